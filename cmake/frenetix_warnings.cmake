@@ -1,0 +1,18 @@
+# Warnings are errors in our own targets only; third-party headers come in as SYSTEM includes
+# through their imported targets, so their warnings never fail our build.
+function(frenetix_target_defaults target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+    -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+    -Werror)
+  # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651, a
+  # false positive fixed in GCC 13); it fires inside libstdc++ for code such as "a" + s + "b".
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+  if(FRENETIX_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

@@ -1,0 +1,15 @@
+#pragma once
+
+namespace frenetix {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;
+
+/// Wraps an angle into (-pi, pi]. Exact at the boundary: -pi maps to +pi so that every heading has
+/// exactly one representation (the checker compares headings modulo 2*pi).
+[[nodiscard]] double wrap_to_pi(double angle);
+
+/// Wraps an angle into [0, 2*pi).
+[[nodiscard]] double wrap_to_two_pi(double angle);
+
+}  // namespace frenetix

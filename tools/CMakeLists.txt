@@ -1,0 +1,19 @@
+add_executable(frenetix
+  cli/main.cpp
+  cli/json.cpp
+  cli/info_command.cpp
+  cli/default_scenario_command.cpp)
+target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(frenetix PRIVATE frenetix::scenario CLI11::CLI11 spdlog::spdlog)
+frenetix_target_defaults(frenetix)
+
+if(FRENETIX_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(frenetix-bench
+    bench/bench_main.cpp
+    bench/bench_parse.cpp)
+  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario benchmark::benchmark)
+  target_compile_definitions(frenetix-bench PRIVATE
+    FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
+  frenetix_target_defaults(frenetix-bench)
+endif()

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace frenetix::cli {
+
+/// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;     ///< ran, but the answer is "no" (e.g. no route)
+inline constexpr int kExitInputError = 2;  ///< bad input or usage
+
+/// Each subcommand registers itself on the app and stores the action to run when it is chosen.
+using Action = std::function<int()>;
+void add_info_command(CLI::App& app, Action& action);
+void add_default_scenario_command(CLI::App& app, Action& action);
+
+}  // namespace frenetix::cli

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Builds (default preset: release) and runs every test with ctest. Extra arguments go to ctest.
+# Scenario-corpus tests read ../shared/scenarios, or $FRENETIX_SCENARIOS when set.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset=release
+if [[ "${1:-}" == --preset=* ]]; then
+  preset=${1#--preset=}
+  shift
+fi
+tools/build.sh "$preset"
+ctest --preset "$preset" -j "$(nproc)" "$@"
