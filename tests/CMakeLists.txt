@@ -1,1 +1,32 @@
 include(GoogleTest)
+
+add_library(frenetix_test_support STATIC support/test_support.cpp)
+target_include_directories(frenetix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(frenetix_test_support PRIVATE
+  FRENETIX_TEST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
+frenetix_target_defaults(frenetix_test_support)
+
+# One test program per folder under test; gtest_discover_tests makes each TEST a ctest case.
+function(frenetix_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE frenetix_test_support GTest::gtest_main)
+  frenetix_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+frenetix_add_test(common_tests common/geometry_test.cpp)
+target_link_libraries(common_tests PRIVATE frenetix::common)
+
+frenetix_add_test(scenario_tests
+  scenario/corpus_test.cpp
+  scenario/default_scenario_test.cpp
+  scenario/malformed_test.cpp
+  scenario/reader_test.cpp
+  scenario/solution_test.cpp
+  scenario/writer_test.cpp)
+target_link_libraries(scenario_tests PRIVATE frenetix::scenario)
+
+frenetix_add_test(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE frenetix::scenario)
+target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>")
+add_dependencies(cli_tests frenetix)

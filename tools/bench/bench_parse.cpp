@@ -34,8 +34,7 @@ void BM_ParseLargestCorpusFile(benchmark::State& state) {
         Scenario s = read_scenario(largest);
         benchmark::DoNotOptimize(s);
     }
-    state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
-                            static_cast<int64_t>(size));
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(size));
 }
 BENCHMARK(BM_ParseLargestCorpusFile)->Unit(benchmark::kMillisecond);
 

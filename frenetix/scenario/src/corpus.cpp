@@ -24,7 +24,8 @@ std::vector<ManifestRow> read_manifest(const std::filesystem::path& manifest) {
     auto split = [](const std::string& line) {
         std::vector<std::string> cells;
         std::stringstream ss(line);
-        for (std::string c; std::getline(ss, c, '\t');) cells.push_back(c);
+        for (std::string c; std::getline(ss, c, '\t');)
+            cells.push_back(c);
         return cells;
     };
     std::string line;
@@ -32,7 +33,8 @@ std::vector<ManifestRow> read_manifest(const std::filesystem::path& manifest) {
     const auto header = split(line);
     auto column = [&](const std::string& name) {
         for (std::size_t i = 0; i < header.size(); ++i) {
-            if (header[i] == name) return i;
+            if (header[i] == name)
+                return i;
         }
         throw std::runtime_error(manifest.string() + ": no column '" + name + "'");
     };
@@ -45,7 +47,8 @@ std::vector<ManifestRow> read_manifest(const std::filesystem::path& manifest) {
     int line_no = 1;
     while (std::getline(in, line)) {
         ++line_no;
-        if (line.empty()) continue;
+        if (line.empty())
+            continue;
         const auto cells = split(line);
         auto cell = [&](std::size_t c) -> const std::string& {
             if (c >= cells.size()) {

@@ -17,16 +17,20 @@ constexpr double kDt = 0.1;
 constexpr int kSteps = 100;
 
 double heading(double s) {
-    if (s <= kStraight1) return 0.0;
-    if (s <= kStraight1 + kArcLength) return (s - kStraight1) / kRadius;
+    if (s <= kStraight1)
+        return 0.0;
+    if (s <= kStraight1 + kArcLength)
+        return (s - kStraight1) / kRadius;
     return kArcLength / kRadius;
 }
 
 Vec2 centre(double s) {
-    if (s <= kStraight1) return {s, 0.0};
+    if (s <= kStraight1)
+        return {s, 0.0};
     const double phi = heading(std::min(s, kStraight1 + kArcLength));
     const Vec2 arc_point{kStraight1 + kRadius * std::sin(phi), kRadius - kRadius * std::cos(phi)};
-    if (s <= kStraight1 + kArcLength) return arc_point;
+    if (s <= kStraight1 + kArcLength)
+        return arc_point;
     const double rest = s - kStraight1 - kArcLength;
     return arc_point + rest * Vec2{std::cos(phi), std::sin(phi)};
 }
@@ -150,8 +154,8 @@ Scenario make_default_scenario() {
     GoalState g;
     g.time = StepRange::between(20, kSteps);
     constexpr double kGoalS = 165.0;
-    g.position = GoalRegion{{}, {Rectangle{12.0, 2.0 * kLaneWidth, at(kGoalS, 0.0), heading(kGoalS)}},
-                            {}};
+    g.position =
+        GoalRegion{{}, {Rectangle{12.0, 2.0 * kLaneWidth, at(kGoalS, 0.0), heading(kGoalS)}}, {}};
     g.orientation = RealRange::between(heading(kGoalS) - 0.5, heading(kGoalS) + 0.5);
     p.goal_states.push_back(g);
     d.planning_problems.push_back(std::move(p));

@@ -9,8 +9,8 @@ namespace {
 template <class E, std::size_t N>
 using Table = std::array<std::pair<E, std::string_view>, N>;
 
-constexpr Table<FormatVersion, 2> kVersions{{{FormatVersion::v2018b, "2018b"},
-                                              {FormatVersion::v2020a, "2020a"}}};
+constexpr Table<FormatVersion, 2> kVersions{
+    {{FormatVersion::v2018b, "2018b"}, {FormatVersion::v2020a, "2020a"}}};
 constexpr Table<LineMarking, 6> kMarkings{{{LineMarking::dashed, "dashed"},
                                            {LineMarking::solid, "solid"},
                                            {LineMarking::broad_dashed, "broad_dashed"},
@@ -102,29 +102,59 @@ std::optional<E> value_of(const Table<E, N>& table, std::string_view text) {
 
 }  // namespace
 
-std::string_view to_xml(FormatVersion v) { return name_of(kVersions, v); }
-std::string_view to_xml(LineMarking v) { return name_of(kMarkings, v); }
-std::string_view to_xml(DrivingDirection v) { return name_of(kDirections, v); }
-std::string_view to_xml(LaneletType v) { return name_of(kLaneletTypes, v); }
-std::string_view to_xml(RoadUser v) { return name_of(kRoadUsers, v); }
-std::string_view to_xml(ObstacleType v) { return name_of(kObstacleTypes, v); }
-std::string_view to_xml(TrafficLightColor v) { return name_of(kColors, v); }
-std::string_view to_xml(TrafficLightDirection v) { return name_of(kLightDirections, v); }
+std::string_view to_xml(FormatVersion v) {
+    return name_of(kVersions, v);
+}
+std::string_view to_xml(LineMarking v) {
+    return name_of(kMarkings, v);
+}
+std::string_view to_xml(DrivingDirection v) {
+    return name_of(kDirections, v);
+}
+std::string_view to_xml(LaneletType v) {
+    return name_of(kLaneletTypes, v);
+}
+std::string_view to_xml(RoadUser v) {
+    return name_of(kRoadUsers, v);
+}
+std::string_view to_xml(ObstacleType v) {
+    return name_of(kObstacleTypes, v);
+}
+std::string_view to_xml(TrafficLightColor v) {
+    return name_of(kColors, v);
+}
+std::string_view to_xml(TrafficLightDirection v) {
+    return name_of(kLightDirections, v);
+}
 
 template <>
-std::optional<FormatVersion> from_xml(std::string_view t) { return value_of(kVersions, t); }
+std::optional<FormatVersion> from_xml(std::string_view t) {
+    return value_of(kVersions, t);
+}
 template <>
-std::optional<LineMarking> from_xml(std::string_view t) { return value_of(kMarkings, t); }
+std::optional<LineMarking> from_xml(std::string_view t) {
+    return value_of(kMarkings, t);
+}
 template <>
-std::optional<DrivingDirection> from_xml(std::string_view t) { return value_of(kDirections, t); }
+std::optional<DrivingDirection> from_xml(std::string_view t) {
+    return value_of(kDirections, t);
+}
 template <>
-std::optional<LaneletType> from_xml(std::string_view t) { return value_of(kLaneletTypes, t); }
+std::optional<LaneletType> from_xml(std::string_view t) {
+    return value_of(kLaneletTypes, t);
+}
 template <>
-std::optional<RoadUser> from_xml(std::string_view t) { return value_of(kRoadUsers, t); }
+std::optional<RoadUser> from_xml(std::string_view t) {
+    return value_of(kRoadUsers, t);
+}
 template <>
-std::optional<ObstacleType> from_xml(std::string_view t) { return value_of(kObstacleTypes, t); }
+std::optional<ObstacleType> from_xml(std::string_view t) {
+    return value_of(kObstacleTypes, t);
+}
 template <>
-std::optional<TrafficLightColor> from_xml(std::string_view t) { return value_of(kColors, t); }
+std::optional<TrafficLightColor> from_xml(std::string_view t) {
+    return value_of(kColors, t);
+}
 template <>
 std::optional<TrafficLightDirection> from_xml(std::string_view t) {
     return value_of(kLightDirections, t);

@@ -64,15 +64,21 @@ Scenario Scenario::create(ScenarioData data, std::string origin,
     impl->origin = std::move(origin);
     impl->warnings = std::move(warnings);
     int max_id = 0;
-    for (const auto& l : data.lanelets) max_id = std::max(max_id, l.id);
-    for (const auto& s : data.traffic_signs) max_id = std::max(max_id, s.id);
-    for (const auto& t : data.traffic_lights) max_id = std::max(max_id, t.id);
+    for (const auto& l : data.lanelets)
+        max_id = std::max(max_id, l.id);
+    for (const auto& s : data.traffic_signs)
+        max_id = std::max(max_id, s.id);
+    for (const auto& t : data.traffic_lights)
+        max_id = std::max(max_id, t.id);
     for (const auto& x : data.intersections) {
         max_id = std::max(max_id, x.id);
-        for (const auto& in : x.incomings) max_id = std::max(max_id, in.id);
+        for (const auto& in : x.incomings)
+            max_id = std::max(max_id, in.id);
     }
-    for (const auto& o : data.obstacles) max_id = std::max(max_id, o.id);
-    for (const auto& p : data.planning_problems) max_id = std::max(max_id, p.id);
+    for (const auto& o : data.obstacles)
+        max_id = std::max(max_id, o.id);
+    for (const auto& p : data.planning_problems)
+        max_id = std::max(max_id, p.id);
     impl->max_id = max_id;
     impl->lanelet_index = index_of(data.lanelets);
     impl->obstacle_index = index_of(data.obstacles);
@@ -100,9 +106,9 @@ const PlanningProblem* Scenario::find_planning_problem(int id) const {
 }
 
 std::size_t Scenario::count(ObstacleRole role) const {
-    return static_cast<std::size_t>(std::count_if(impl_->data.obstacles.begin(),
-                                                  impl_->data.obstacles.end(),
-                                                  [role](const auto& o) { return o.role == role; }));
+    return static_cast<std::size_t>(
+        std::count_if(impl_->data.obstacles.begin(), impl_->data.obstacles.end(),
+                      [role](const auto& o) { return o.role == role; }));
 }
 
 std::optional<double> Scenario::speed_limit(int lanelet_id) const {
@@ -143,7 +149,8 @@ std::optional<BenchmarkId> parse_benchmark_id(std::string_view text) {
     id.country = m[2].str();
     id.map_name = m[3].str();
     id.map_id = m[4].str();
-    if (m[5].matched) id.configuration_id = m[5].str();
+    if (m[5].matched)
+        id.configuration_id = m[5].str();
     if (m[6].matched) {
         id.prediction_type = m[6].str().front();
         id.prediction_id = m[7].str();

@@ -36,32 +36,44 @@ constexpr std::array<std::pair<CostFunction, std::string_view>, 8> kCosts{
 /// The state fields each model's trajectory carries, as XML element names.
 std::vector<const char*> fields_of(VehicleModel m) {
     switch (m) {
-        case VehicleModel::PM: return {"x", "y", "velocity", "velocityY"};
-        case VehicleModel::KS: return {"x", "y", "steeringAngle", "velocity", "orientation"};
+        case VehicleModel::PM:
+            return {"x", "y", "velocity", "velocityY"};
+        case VehicleModel::KS:
+            return {"x", "y", "steeringAngle", "velocity", "orientation"};
         case VehicleModel::ST:
             return {"x", "y", "steeringAngle", "velocity", "orientation", "yawRate", "slipAngle"};
         case VehicleModel::KST:
             return {"x", "y", "steeringAngle", "velocity", "orientation", "hitchAngle"};
-        case VehicleModel::MB: return {};
+        case VehicleModel::MB:
+            return {};
     }
     return {};
 }
 
 double& field(SolutionState& s, std::string_view name) {
-    if (name == "x") return s.x;
-    if (name == "y") return s.y;
-    if (name == "orientation") return s.orientation;
-    if (name == "velocity") return s.velocity;
-    if (name == "steeringAngle") return s.steering_angle;
-    if (name == "velocityY") return s.velocity_y;
-    if (name == "yawRate") return s.yaw_rate;
-    if (name == "slipAngle") return s.slip_angle;
+    if (name == "x")
+        return s.x;
+    if (name == "y")
+        return s.y;
+    if (name == "orientation")
+        return s.orientation;
+    if (name == "velocity")
+        return s.velocity;
+    if (name == "steeringAngle")
+        return s.steering_angle;
+    if (name == "velocityY")
+        return s.velocity_y;
+    if (name == "yawRate")
+        return s.yaw_rate;
+    if (name == "slipAngle")
+        return s.slip_angle;
     return s.hitch_angle;  // "hitchAngle"; callers pass only names from fields_of
 }
 
 std::string lower_prefix(VehicleModel m) {
     std::string p(to_string(m));
-    for (auto& c : p) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (auto& c : p)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return p;
 }
 
@@ -85,7 +97,8 @@ std::vector<std::string> list_items(std::string_view t) {
         const auto comma = t.find(',', start);
         const auto end = comma == std::string_view::npos ? t.size() : comma;
         out.emplace_back(detail::trim(t.substr(start, end - start)));
-        if (comma == std::string_view::npos) break;
+        if (comma == std::string_view::npos)
+            break;
         start = comma + 1;
     }
     return out;
@@ -95,25 +108,29 @@ std::vector<std::string> list_items(std::string_view t) {
 
 std::string_view to_string(VehicleModel m) {
     for (const auto& [k, n] : kModels) {
-        if (k == m) return n;
+        if (k == m)
+            return n;
     }
     return "?";
 }
 std::string_view to_string(CostFunction c) {
     for (const auto& [k, n] : kCosts) {
-        if (k == c) return n;
+        if (k == c)
+            return n;
     }
     return "?";
 }
 std::optional<VehicleModel> vehicle_model_from(std::string_view t) {
     for (const auto& [k, n] : kModels) {
-        if (n == t) return k;
+        if (n == t)
+            return k;
     }
     return std::nullopt;
 }
 std::optional<CostFunction> cost_function_from(std::string_view t) {
     for (const auto& [k, n] : kCosts) {
-        if (n == t) return k;
+        if (n == t)
+            return k;
     }
     return std::nullopt;
 }
@@ -136,7 +153,9 @@ std::string Solution::benchmark_id() const {
     return vehicles + ":" + costs + ":" + scenario_id + ":" + version;
 }
 
-std::string Solution::file_name() const { return "solution_" + benchmark_id() + ".xml"; }
+std::string Solution::file_name() const {
+    return "solution_" + benchmark_id() + ".xml";
+}
 
 std::string solution_to_xml_string(const Solution& s) {
     if (s.problems.empty()) {
@@ -150,7 +169,8 @@ std::string solution_to_xml_string(const Solution& s) {
         p.PushAttribute("computation_time", format_real(*s.computation_time).c_str());
     }
     p.PushAttribute("date", (s.date.empty() ? now_timestamp() : s.date).c_str());
-    if (s.processor_name) p.PushAttribute("processor_name", s.processor_name->c_str());
+    if (s.processor_name)
+        p.PushAttribute("processor_name", s.processor_name->c_str());
     auto put = [&](const char* name, const std::string& v) {
         p.OpenElement(name);
         p.PushText(v.c_str());
@@ -178,10 +198,13 @@ std::string solution_to_xml_string(const Solution& s) {
             p.CloseElement();
             continue;
         }
-        p.OpenElement((prefix + "Trajectory").c_str());
+        // XMLPrinter keeps the name pointer until CloseElement: the strings must outlive it.
+        const std::string trajectory_name = prefix + "Trajectory";
+        const std::string state_name = prefix + "State";
+        p.OpenElement(trajectory_name.c_str());
         p.PushAttribute("planningProblem", pp.planning_problem_id);
         for (auto st : pp.states) {
-            p.OpenElement((prefix + "State").c_str());
+            p.OpenElement(state_name.c_str());
             for (const char* f : fields_of(pp.vehicle_model)) {
                 const double v = field(st, f);
                 if (!std::isfinite(v)) {
@@ -225,8 +248,8 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
         }
     }
     if (parts.size() != 4) {
-        x.fail(root, "benchmark_id '" + id +
-                         "' must have four parts VEHICLES:COSTS:SCENARIO:VERSION");
+        x.fail(root,
+               "benchmark_id '" + id + "' must have four parts VEHICLES:COSTS:SCENARIO:VERSION");
     }
     s.scenario_id = parts[2];
     s.version = parts[3];
@@ -236,7 +259,8 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
         x.fail(root, "benchmark_id '" + id + "' names " + std::to_string(vehicles.size()) +
                          " vehicles but " + std::to_string(costs.size()) + " cost functions");
     }
-    if (auto d = x.opt_attribute(root, "date")) s.date = *d;
+    if (auto d = x.opt_attribute(root, "date"))
+        s.date = *d;
     if (root->Attribute("computation_time")) {
         s.computation_time = x.real_attribute(root, "computation_time");
     }
@@ -279,7 +303,8 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
                 si.time = x.int_child(in, "time");
                 pp.inputs.push_back(si);
             }
-            if (pp.inputs.empty()) x.fail(t, "missing required element <input>");
+            if (pp.inputs.empty())
+                x.fail(t, "missing required element <input>");
         } else if (name == prefix + "Trajectory") {
             if (*model == VehicleModel::MB) {
                 x.fail(t, "MB trajectories are not supported");
@@ -298,7 +323,8 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
                 }
                 pp.states.push_back(ss);
             }
-            if (pp.states.empty()) x.fail(t, "missing required element <" + state_name + ">");
+            if (pp.states.empty())
+                x.fail(t, "missing required element <" + state_name + ">");
         } else {
             x.fail(t, "expected <" + prefix + "Trajectory> or <inputVector> for vehicle " + vid);
         }

@@ -13,7 +13,7 @@ namespace {
 enum class Kind { lanelet, traffic_sign, traffic_light, intersection, obstacle };
 
 class Validator {
-public:
+  public:
     explicit Validator(const ScenarioData& d) : d_(d) {}
 
     std::vector<ValidationProblem> run() {
@@ -33,7 +33,8 @@ public:
         for (const auto& t : d_.traffic_lights) {
             for (const auto& e : t.cycle) {
                 if (e.duration < 0) {
-                    add("trafficLight", t.id, "negative cycle duration " + std::to_string(e.duration));
+                    add("trafficLight", t.id,
+                        "negative cycle duration " + std::to_string(e.duration));
                 }
             }
         }
@@ -52,15 +53,15 @@ public:
         return std::move(problems_);
     }
 
-private:
+  private:
     void add(std::string element, int id, std::string message) {
         problems_.push_back({std::move(element), id, std::move(message)});
     }
 
     void check_metadata() {
         if (!std::isfinite(d_.meta.dt) || d_.meta.dt <= 0.0) {
-            add("commonRoad", 0, "timeStepSize must be a positive number, got " +
-                                     std::to_string(d_.meta.dt));
+            add("commonRoad", 0,
+                "timeStepSize must be a positive number, got " + std::to_string(d_.meta.dt));
         }
         if (d_.meta.benchmark_id.empty()) {
             add("commonRoad", 0, "benchmarkID is empty");
@@ -75,9 +76,12 @@ private:
     }
 
     void collect_ids() {
-        for (const auto& l : d_.lanelets) claim(l.id, Kind::lanelet, "lanelet");
-        for (const auto& s : d_.traffic_signs) claim(s.id, Kind::traffic_sign, "trafficSign");
-        for (const auto& t : d_.traffic_lights) claim(t.id, Kind::traffic_light, "trafficLight");
+        for (const auto& l : d_.lanelets)
+            claim(l.id, Kind::lanelet, "lanelet");
+        for (const auto& s : d_.traffic_signs)
+            claim(s.id, Kind::traffic_sign, "trafficSign");
+        for (const auto& t : d_.traffic_lights)
+            claim(t.id, Kind::traffic_light, "trafficLight");
         for (const auto& x : d_.intersections) {
             claim(x.id, Kind::intersection, "intersection");
             // Incoming IDs only need to be unique within their intersection: real files (the
@@ -90,13 +94,15 @@ private:
                 }
             }
         }
-        for (const auto& o : d_.obstacles) claim(o.id, Kind::obstacle, "obstacle");
+        for (const auto& o : d_.obstacles)
+            claim(o.id, Kind::obstacle, "obstacle");
         // Planning problems form their own set (as in commonroad-io): the official
         // DEU_Frankfurt-34_11_I-1 gives its planning problem the ID of a car.
         std::set<int> problem_ids;
         for (const auto& p : d_.planning_problems) {
             if (!problem_ids.insert(p.id).second) {
-                add("planningProblem", p.id, "ID " + std::to_string(p.id) + " is used more than once");
+                add("planningProblem", p.id,
+                    "ID " + std::to_string(p.id) + " is used more than once");
             }
         }
     }
@@ -104,9 +110,10 @@ private:
     void ref(const char* element, int owner, int target, Kind kind, const char* what) {
         auto it = ids_.find(target);
         if (it == ids_.end() || it->second != kind) {
-            add(element, owner, std::string(what) + " refers to " + std::to_string(target) +
-                                    (it == ids_.end() ? ", which does not exist"
-                                                      : ", which is not a " + std::string(what)));
+            add(element, owner,
+                std::string(what) + " refers to " + std::to_string(target) +
+                    (it == ids_.end() ? ", which does not exist"
+                                      : ", which is not a " + std::string(what)));
         }
     }
 
@@ -131,11 +138,16 @@ private:
         }
         check_points("lanelet", l.id, l.left.points, "leftBound");
         check_points("lanelet", l.id, l.right.points, "rightBound");
-        for (int r : l.predecessors) ref("lanelet", l.id, r, Kind::lanelet, "lanelet");
-        for (int r : l.successors) ref("lanelet", l.id, r, Kind::lanelet, "lanelet");
-        if (l.adjacent_left) ref("lanelet", l.id, l.adjacent_left->ref, Kind::lanelet, "lanelet");
-        if (l.adjacent_right) ref("lanelet", l.id, l.adjacent_right->ref, Kind::lanelet, "lanelet");
-        for (int r : l.traffic_sign_refs) ref("lanelet", l.id, r, Kind::traffic_sign, "trafficSign");
+        for (int r : l.predecessors)
+            ref("lanelet", l.id, r, Kind::lanelet, "lanelet");
+        for (int r : l.successors)
+            ref("lanelet", l.id, r, Kind::lanelet, "lanelet");
+        if (l.adjacent_left)
+            ref("lanelet", l.id, l.adjacent_left->ref, Kind::lanelet, "lanelet");
+        if (l.adjacent_right)
+            ref("lanelet", l.id, l.adjacent_right->ref, Kind::lanelet, "lanelet");
+        for (int r : l.traffic_sign_refs)
+            ref("lanelet", l.id, r, Kind::traffic_sign, "trafficSign");
         for (int r : l.traffic_light_refs) {
             ref("lanelet", l.id, r, Kind::traffic_light, "trafficLight");
         }
@@ -159,11 +171,13 @@ private:
         for (const auto& in : x.incomings) {
             for (const auto* list : {&in.incoming_lanelets, &in.successors_right,
                                      &in.successors_straight, &in.successors_left}) {
-                for (int r : *list) ref("intersection", x.id, r, Kind::lanelet, "lanelet");
+                for (int r : *list)
+                    ref("intersection", x.id, r, Kind::lanelet, "lanelet");
             }
             if (in.is_left_of) {
                 bool found = false;
-                for (const auto& other : x.incomings) found = found || other.id == *in.is_left_of;
+                for (const auto& other : x.incomings)
+                    found = found || other.id == *in.is_left_of;
                 if (!found) {
                     add("intersection", x.id,
                         "isLeftOf refers to " + std::to_string(*in.is_left_of) +
@@ -171,7 +185,8 @@ private:
                 }
             }
         }
-        for (int r : x.crossing_lanelets) ref("intersection", x.id, r, Kind::lanelet, "lanelet");
+        for (int r : x.crossing_lanelets)
+            ref("intersection", x.id, r, Kind::lanelet, "lanelet");
     }
 
     void check_shapes(const char* element, int id, const ShapeGroup& g) {
@@ -192,10 +207,14 @@ private:
 
     static const char* element_of(ObstacleRole role) {
         switch (role) {
-            case ObstacleRole::static_obstacle: return "staticObstacle";
-            case ObstacleRole::dynamic_obstacle: return "dynamicObstacle";
-            case ObstacleRole::environment: return "environmentObstacle";
-            case ObstacleRole::phantom: return "phantomObstacle";
+            case ObstacleRole::static_obstacle:
+                return "staticObstacle";
+            case ObstacleRole::dynamic_obstacle:
+                return "dynamicObstacle";
+            case ObstacleRole::environment:
+                return "environmentObstacle";
+            case ObstacleRole::phantom:
+                return "phantomObstacle";
         }
         return "obstacle";
     }
@@ -220,8 +239,9 @@ private:
         int previous = o.initial_state ? o.initial_state->time.end - 1 : -1;
         for (const auto& s : o.trajectory) {
             if (s.time.start <= previous) {
-                add(el, o.id, "trajectory state at time " + std::to_string(s.time.start) +
-                                  " does not come after time " + std::to_string(previous));
+                add(el, o.id,
+                    "trajectory state at time " + std::to_string(s.time.start) +
+                        " does not come after time " + std::to_string(previous));
                 break;
             }
             previous = s.time.end;
@@ -246,8 +266,8 @@ private:
                 }
                 check_shapes("planningProblem", p.id, g.position->shapes);
             }
-            for (const auto* r : {g.orientation ? &*g.orientation : nullptr,
-                                  g.velocity ? &*g.velocity : nullptr}) {
+            for (const auto* r :
+                 {g.orientation ? &*g.orientation : nullptr, g.velocity ? &*g.velocity : nullptr}) {
                 if (r && r->start > r->end) {
                     add("planningProblem", p.id, "goal interval start is greater than its end");
                 }
@@ -262,6 +282,8 @@ private:
 
 }  // namespace
 
-std::vector<ValidationProblem> validate(const ScenarioData& data) { return Validator(data).run(); }
+std::vector<ValidationProblem> validate(const ScenarioData& data) {
+    return Validator(data).run();
+}
 
 }  // namespace frenetix::scenario

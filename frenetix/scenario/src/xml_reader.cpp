@@ -25,7 +25,7 @@ void for_each(const XMLElement* parent, const char* name, F&& f) {
 }
 
 class ScenarioReader {
-public:
+  public:
     explicit ScenarioReader(std::string origin) : x_(std::move(origin)) {}
 
     Scenario read(const tinyxml2::XMLDocument& doc) {
@@ -50,30 +50,36 @@ public:
         return Scenario::create(std::move(data_), x_.file(), std::move(warnings_));
     }
 
-private:
+  private:
     void warn(int id, const std::string& element, const std::string& message) {
         auto it = lines_.find(id);
         std::string w = x_.file();
-        if (it != lines_.end()) w += ":" + std::to_string(it->second);
+        if (it != lines_.end())
+            w += ":" + std::to_string(it->second);
         w += ": <" + element + "[id=" + std::to_string(id) + "]>: " + message;
         spdlog::debug("{}", w);
         warnings_.push_back(std::move(w));
     }
 
-    /// Published scenarios reference traffic signs that are not in the file (DEU_AAH1-2_76900_T-7049)
-    /// and give a lanelet as isLeftOf (ZAM_Tjunction-1_277_T-1). The Python reader accepts both;
-    /// neither changes where a vehicle may drive, so the reference is dropped with a warning.
-    /// Dangling lanelet references stay errors (validate.cpp): they change the road graph.
+    /// Published scenarios reference traffic signs that are not in the file
+    /// (DEU_AAH1-2_76900_T-7049) and give a lanelet as isLeftOf (ZAM_Tjunction-1_277_T-1). The
+    /// Python reader accepts both; neither changes where a vehicle may drive, so the reference is
+    /// dropped with a warning. Dangling lanelet references stay errors (validate.cpp): they change
+    /// the road graph.
     void drop_dangling_regulatory_refs() {
         std::set<int> signs, lights;
-        for (const auto& t : data_.traffic_signs) signs.insert(t.id);
-        for (const auto& t : data_.traffic_lights) lights.insert(t.id);
+        for (const auto& t : data_.traffic_signs)
+            signs.insert(t.id);
+        for (const auto& t : data_.traffic_lights)
+            lights.insert(t.id);
         auto filter = [&](int owner, const char* element, std::vector<int>& refs,
                           const std::set<int>& known, const char* what) {
             std::erase_if(refs, [&](int r) {
-                if (known.count(r)) return false;
+                if (known.count(r))
+                    return false;
                 warn(owner, element,
-                     std::string(what) + " " + std::to_string(r) + " does not exist; reference ignored");
+                     std::string(what) + " " + std::to_string(r) +
+                         " does not exist; reference ignored");
                 return true;
             });
         };
@@ -87,9 +93,11 @@ private:
         }
         for (auto& x : data_.intersections) {
             for (auto& in : x.incomings) {
-                if (!in.is_left_of) continue;
+                if (!in.is_left_of)
+                    continue;
                 bool found = false;
-                for (const auto& other : x.incomings) found = found || other.id == *in.is_left_of;
+                for (const auto& other : x.incomings)
+                    found = found || other.id == *in.is_left_of;
                 if (!found) {
                     warn(x.id, "intersection",
                          "isLeftOf of incoming " + std::to_string(in.id) + " refers to " +
@@ -120,8 +128,8 @@ private:
         const std::string version = x_.attribute(root, "commonRoadVersion");
         auto v = from_xml<FormatVersion>(version);
         if (!v) {
-            x_.fail(root, "format version '" + version +
-                              "' is not supported (supported: 2018b, 2020a)");
+            x_.fail(root,
+                    "format version '" + version + "' is not supported (supported: 2018b, 2020a)");
         }
         m.format_version = *v;
         m.benchmark_id = x_.attribute(root, "benchmarkID");
@@ -172,31 +180,38 @@ private:
             } else if (role == "dynamic") {
                 data_.obstacles.push_back(read_obstacle(e, ObstacleRole::dynamic_obstacle));
             } else {
-                x_.fail(x_.child(e, "role"), "role must be static or dynamic, found '" + role + "'");
+                x_.fail(x_.child(e, "role"),
+                        "role must be static or dynamic, found '" + role + "'");
             }
         } else if (name == "planningProblem") {
             data_.planning_problems.push_back(read_planning_problem(e));
         } else {
-            spdlog::debug("{}:{}: ignoring unknown element <{}>", x_.file(), e->GetLineNum(),
-                          name);
+            spdlog::debug("{}:{}: ignoring unknown element <{}>", x_.file(), e->GetLineNum(), name);
         }
     }
 
     void read_location(const XMLElement* e) {
         Location loc;
-        if (const auto* c = x_.opt_child(e, "geoNameId")) loc.geo_name_id = x_.integer(c);
-        if (const auto* c = x_.opt_child(e, "gpsLatitude")) loc.gps_latitude = x_.real(c);
-        if (const auto* c = x_.opt_child(e, "gpsLongitude")) loc.gps_longitude = x_.real(c);
+        if (const auto* c = x_.opt_child(e, "geoNameId"))
+            loc.geo_name_id = x_.integer(c);
+        if (const auto* c = x_.opt_child(e, "gpsLatitude"))
+            loc.gps_latitude = x_.real(c);
+        if (const auto* c = x_.opt_child(e, "gpsLongitude"))
+            loc.gps_longitude = x_.real(c);
         if (const auto* g = x_.opt_child(e, "geoTransformation")) {
             GeoTransformation t;
             if (const auto* r = x_.opt_child(g, "geoReference")) {
                 t.geo_reference = r->GetText() ? r->GetText() : "";
             }
             if (const auto* a = x_.opt_child(g, "additionalTransformation")) {
-                if (const auto* c = x_.opt_child(a, "xTranslation")) t.x_translation = x_.real(c);
-                if (const auto* c = x_.opt_child(a, "yTranslation")) t.y_translation = x_.real(c);
-                if (const auto* c = x_.opt_child(a, "zRotation")) t.z_rotation = x_.real(c);
-                if (const auto* c = x_.opt_child(a, "scaling")) t.scaling = x_.real(c);
+                if (const auto* c = x_.opt_child(a, "xTranslation"))
+                    t.x_translation = x_.real(c);
+                if (const auto* c = x_.opt_child(a, "yTranslation"))
+                    t.y_translation = x_.real(c);
+                if (const auto* c = x_.opt_child(a, "zRotation"))
+                    t.z_rotation = x_.real(c);
+                if (const auto* c = x_.opt_child(a, "scaling"))
+                    t.scaling = x_.real(c);
             }
             loc.geo_transformation = std::move(t);
         }
@@ -235,8 +250,8 @@ private:
         Bound b;
         b.points = points(e);
         if (b.points.size() < 2) {
-            x_.fail(e, "a bound needs at least 2 <point>s, found " +
-                           std::to_string(b.points.size()));
+            x_.fail(e,
+                    "a bound needs at least 2 <point>s, found " + std::to_string(b.points.size()));
         }
         if (const auto* m = x_.opt_child(e, "lineMarking")) {
             b.line_marking = enum_text<LineMarking>(m, "lineMarking");
@@ -278,8 +293,8 @@ private:
             StopLine sl;
             sl.points = points(s);
             if (!sl.points.empty() && sl.points.size() != 2) {
-                x_.fail(s, "a stop line has 0 or 2 points, found " +
-                               std::to_string(sl.points.size()));
+                x_.fail(s,
+                        "a stop line has 0 or 2 points, found " + std::to_string(sl.points.size()));
             }
             sl.line_marking = enum_text<LineMarking>(x_.child(s, "lineMarking"), "lineMarking");
             for_each(s, "trafficSignRef",
@@ -329,7 +344,8 @@ private:
         if (const auto* p = x_.opt_child(e, "position")) {
             s.position = x_.point(x_.child(p, "point"));
         }
-        if (const auto* v = x_.opt_child(e, "virtual")) s.is_virtual = x_.boolean(v);
+        if (const auto* v = x_.opt_child(e, "virtual"))
+            s.is_virtual = x_.boolean(v);
         return s;
     }
 
@@ -361,7 +377,8 @@ private:
         if (const auto* d = x_.opt_child(e, "direction")) {
             t.direction = enum_text<TrafficLightDirection>(d, "traffic light direction");
         }
-        if (const auto* a = x_.opt_child(e, "active")) t.active = x_.boolean(a);
+        if (const auto* a = x_.opt_child(e, "active"))
+            t.active = x_.boolean(a);
         return t;
     }
 
@@ -381,7 +398,8 @@ private:
             if (inc.incoming_lanelets.empty()) {
                 x_.fail(in, "missing required element <incomingLanelet>");
             }
-            if (const auto* l = x_.opt_child(in, "isLeftOf")) inc.is_left_of = ref(l);
+            if (const auto* l = x_.opt_child(in, "isLeftOf"))
+                inc.is_left_of = ref(l);
             x.incomings.push_back(std::move(inc));
         });
         if (const auto* c = x_.opt_child(e, "crossing")) {
@@ -400,8 +418,10 @@ private:
             if (r.length <= 0.0 || r.width <= 0.0) {
                 x_.fail(s, "a rectangle needs a positive length and width");
             }
-            if (const auto* o = x_.opt_child(s, "orientation")) r.orientation = x_.real(o);
-            if (const auto* c = x_.opt_child(s, "center")) r.center = x_.point(c);
+            if (const auto* o = x_.opt_child(s, "orientation"))
+                r.orientation = x_.real(o);
+            if (const auto* c = x_.opt_child(s, "center"))
+                r.center = x_.point(c);
             return r;
         }
         if (n == "circle") {
@@ -410,7 +430,8 @@ private:
             if (c.radius <= 0.0) {
                 x_.fail(s, "a circle needs a positive radius");
             }
-            if (const auto* ce = x_.opt_child(s, "center")) c.center = x_.point(ce);
+            if (const auto* ce = x_.opt_child(s, "center"))
+                c.center = x_.point(ce);
             return c;
         }
         Polygon p;
@@ -490,8 +511,9 @@ private:
         const auto* pos = x_.child(e, "position");
         const auto* pt = x_.opt_child(pos, "point");
         if (!pt) {
-            x_.fail(pos, "expected <point> (uncertain positions in obstacle and initial states "
-                         "are not supported)");
+            x_.fail(pos,
+                    "expected <point> (uncertain positions in obstacle and initial states "
+                    "are not supported)");
         }
         s.position = x_.point(pt);
         s.orientation = real_range(x_.child(e, "orientation"));
@@ -508,7 +530,8 @@ private:
         SignalState s;
         s.time = step_range(x_.child(e, "time"));
         auto flag = [&](const char* n, std::optional<bool>& out) {
-            if (const auto* c = x_.opt_child(e, n)) out = x_.boolean(c);
+            if (const auto* c = x_.opt_child(e, n))
+                out = x_.boolean(c);
         };
         flag("horn", s.horn);
         flag("indicatorLeft", s.indicator_left);
@@ -578,8 +601,10 @@ private:
             } else if (n == "lanelet") {
                 g.lanelets.push_back(ref(c));
             } else {
-                x_.fail(c, "a goal position holds <point>, <rectangle>, <circle>, <polygon> or "
-                           "<lanelet>, not <" + std::string(n) + ">");
+                x_.fail(c,
+                        "a goal position holds <point>, <rectangle>, <circle>, <polygon> or "
+                        "<lanelet>, not <" +
+                            std::string(n) + ">");
             }
         }
         if (g.empty()) {
@@ -592,13 +617,13 @@ private:
         PlanningProblem p;
         p.id = x_.int_attribute(e, "id");
         if (auto [it, fresh] = problem_lines_.emplace(p.id, e->GetLineNum()); !fresh) {
-            x_.fail(e, "planning problem ID " + std::to_string(p.id) +
-                           " is already used on line " + std::to_string(it->second));
+            x_.fail(e, "planning problem ID " + std::to_string(p.id) + " is already used on line " +
+                           std::to_string(it->second));
         }
         if (auto it = lines_.find(p.id); it != lines_.end()) {
             warnings_.push_back(x_.file() + ":" + std::to_string(e->GetLineNum()) +
                                 ": <planningProblem[id=" + std::to_string(p.id) +
-                                ">: ID is also used by the element on line " +
+                                "]>: ID is also used by the element on line " +
                                 std::to_string(it->second) +
                                 " (allowed: planning problems have their own ID set)");
         }

@@ -1,8 +1,8 @@
+#include "xml_util.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <vector>
-
-#include "xml_util.hpp"
 
 namespace frenetix::scenario::detail {
 
@@ -54,6 +54,8 @@ std::string XmlContext::path_of(const XMLElement* e) {
         std::string part = cur->Name();
         if (const char* id = cur->Attribute("id")) {
             part += std::string("[id=") + id + "]";
+        } else if (const char* pp = cur->Attribute("planningProblem")) {
+            part += std::string("[planningProblem=") + pp + "]";  // solution trajectories
         }
         parts.push_back(std::move(part));
     }
@@ -78,11 +80,21 @@ void check_loaded(const std::string& file, tinyxml2::XMLDocument& doc, tinyxml2:
     }
     std::string what;
     switch (err) {
-        case tinyxml2::XML_ERROR_FILE_NOT_FOUND: what = "file not found"; break;
-        case tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED: what = "file could not be opened"; break;
-        case tinyxml2::XML_ERROR_FILE_READ_ERROR: what = "file could not be read"; break;
-        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
-        default: what = std::string("malformed XML: ") + doc.ErrorStr(); break;
+        case tinyxml2::XML_ERROR_FILE_NOT_FOUND:
+            what = "file not found";
+            break;
+        case tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED:
+            what = "file could not be opened";
+            break;
+        case tinyxml2::XML_ERROR_FILE_READ_ERROR:
+            what = "file could not be read";
+            break;
+        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+            what = "the document is empty";
+            break;
+        default:
+            what = std::string("malformed XML: ") + doc.ErrorStr();
+            break;
     }
     throw ScenarioError(file, doc.ErrorLineNum(), "", what);
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers shared by the scenario and solution readers: strict typed access to tinyxml2 elements that
-// throws ScenarioError with file, line and element path.
+// Helpers shared by the scenario and solution readers: strict typed access to tinyxml2 elements
+// that throws ScenarioError with file, line and element path.
 
 #include <optional>
 #include <string>
@@ -14,7 +14,7 @@
 namespace frenetix::scenario::detail {
 
 class XmlContext {
-public:
+  public:
     explicit XmlContext(std::string file) : file_(std::move(file)) {}
 
     [[nodiscard]] const std::string& file() const { return file_; }
@@ -54,7 +54,7 @@ public:
     }
     [[nodiscard]] Vec2 point(const tinyxml2::XMLElement* e) const;
 
-private:
+  private:
     std::string file_;
 };
 

@@ -28,15 +28,19 @@ std::string today() {
 }
 
 std::string_view max_speed_code(std::string_view country) {
-    if (country == "USA") return "R2-1";
-    if (country == "ESP") return "r301";
-    if (country == "RUS") return "3.24";
-    if (country == "ARG") return "R15";
+    if (country == "USA")
+        return "R2-1";
+    if (country == "ESP")
+        return "r301";
+    if (country == "RUS")
+        return "3.24";
+    if (country == "ARG")
+        return "R15";
     return "274";
 }
 
 class Writer {
-public:
+  public:
     explicit Writer(const Scenario& s) : s_(s), p_(nullptr, false) {}
 
     std::string run() {
@@ -58,8 +62,10 @@ public:
         }
         p_.CloseElement();
         plan_speed_signs();
-        for (const auto& l : s_.lanelets()) lanelet(l);
-        for (const auto& t : s_.data().traffic_signs) traffic_sign(t);
+        for (const auto& l : s_.lanelets())
+            lanelet(l);
+        for (const auto& t : s_.data().traffic_signs)
+            traffic_sign(t);
         for (const auto& [lanelet_id, sign_id] : speed_signs_) {
             TrafficSign sign;
             sign.id = sign_id;
@@ -69,21 +75,25 @@ public:
             sign.is_virtual = false;
             traffic_sign(sign);
         }
-        for (const auto& t : s_.data().traffic_lights) traffic_light(t);
-        for (const auto& x : s_.data().intersections) intersection(x);
+        for (const auto& t : s_.data().traffic_lights)
+            traffic_light(t);
+        for (const auto& x : s_.data().intersections)
+            intersection(x);
         // 2020a groups obstacles by kind, in this order.
         for (auto role : {ObstacleRole::static_obstacle, ObstacleRole::dynamic_obstacle,
                           ObstacleRole::environment, ObstacleRole::phantom}) {
             for (const auto& o : s_.obstacles()) {
-                if (o.role == role) obstacle(o);
+                if (o.role == role)
+                    obstacle(o);
             }
         }
-        for (const auto& p : s_.planning_problems()) planning_problem(p);
+        for (const auto& p : s_.planning_problems())
+            planning_problem(p);
         p_.CloseElement();
         return std::string(p_.CStr(), static_cast<std::size_t>(p_.CStrSize() - 1));
     }
 
-private:
+  private:
     std::string country() const {
         auto id = parse_benchmark_id(s_.meta().benchmark_id);
         return id ? id->country : "ZAM";
@@ -92,7 +102,8 @@ private:
     void plan_speed_signs() {
         int next = s_.max_id();
         for (const auto& l : s_.lanelets()) {
-            if (l.speed_limit_2018b) speed_signs_.emplace_back(l.id, ++next);
+            if (l.speed_limit_2018b)
+                speed_signs_.emplace_back(l.id, ++next);
         }
     }
 
@@ -137,7 +148,8 @@ private:
     }
     template <class T>
     void opt_range(const char* name, const std::optional<Range<T>>& r) {
-        if (r) range(name, *r);
+        if (r)
+            range(name, *r);
     }
 
     void location(const Location& l) {
@@ -150,20 +162,28 @@ private:
             text("geoReference", g->geo_reference);
             if (g->x_translation || g->y_translation || g->z_rotation || g->scaling) {
                 p_.OpenElement("additionalTransformation");
-                if (g->x_translation) real("xTranslation", *g->x_translation);
-                if (g->y_translation) real("yTranslation", *g->y_translation);
-                if (g->z_rotation) real("zRotation", *g->z_rotation);
-                if (g->scaling) real("scaling", *g->scaling);
+                if (g->x_translation)
+                    real("xTranslation", *g->x_translation);
+                if (g->y_translation)
+                    real("yTranslation", *g->y_translation);
+                if (g->z_rotation)
+                    real("zRotation", *g->z_rotation);
+                if (g->scaling)
+                    real("scaling", *g->scaling);
                 p_.CloseElement();
             }
             p_.CloseElement();
         }
         if (const auto& e = l.environment) {
             p_.OpenElement("environment");
-            if (!e->time.empty()) text("time", e->time);
-            if (!e->time_of_day.empty()) text("timeOfDay", e->time_of_day);
-            if (!e->weather.empty()) text("weather", e->weather);
-            if (!e->underground.empty()) text("underground", e->underground);
+            if (!e->time.empty())
+                text("time", e->time);
+            if (!e->time_of_day.empty())
+                text("timeOfDay", e->time_of_day);
+            if (!e->weather.empty())
+                text("weather", e->weather);
+            if (!e->underground.empty())
+                text("underground", e->underground);
             p_.CloseElement();
         }
         p_.CloseElement();
@@ -171,8 +191,10 @@ private:
 
     void bound(const char* name, const Bound& b) {
         p_.OpenElement(name);
-        for (const auto& pt : b.points) point("point", pt);
-        if (b.line_marking) text("lineMarking", std::string(to_xml(*b.line_marking)));
+        for (const auto& pt : b.points)
+            point("point", pt);
+        if (b.line_marking)
+            text("lineMarking", std::string(to_xml(*b.line_marking)));
         p_.CloseElement();
     }
 
@@ -188,29 +210,42 @@ private:
         p_.PushAttribute("id", l.id);
         bound("leftBound", l.left);
         bound("rightBound", l.right);
-        for (int r : l.predecessors) ref("predecessor", r);
-        for (int r : l.successors) ref("successor", r);
-        if (l.adjacent_left) adjacent("adjacentLeft", *l.adjacent_left);
-        if (l.adjacent_right) adjacent("adjacentRight", *l.adjacent_right);
+        for (int r : l.predecessors)
+            ref("predecessor", r);
+        for (int r : l.successors)
+            ref("successor", r);
+        if (l.adjacent_left)
+            adjacent("adjacentLeft", *l.adjacent_left);
+        if (l.adjacent_right)
+            adjacent("adjacentRight", *l.adjacent_right);
         if (const auto& s = l.stop_line) {
             p_.OpenElement("stopLine");
-            for (const auto& pt : s->points) point("point", pt);
+            for (const auto& pt : s->points)
+                point("point", pt);
             text("lineMarking", std::string(to_xml(s->line_marking)));
-            for (int r : s->traffic_sign_refs) ref("trafficSignRef", r);
-            for (int r : s->traffic_light_refs) ref("trafficLightRef", r);
+            for (int r : s->traffic_sign_refs)
+                ref("trafficSignRef", r);
+            for (int r : s->traffic_light_refs)
+                ref("trafficLightRef", r);
             p_.CloseElement();
         }
         if (l.types.empty()) {
             text("laneletType", "unknown");  // required in 2020a; 2018b had no types
         }
-        for (auto t : l.types) text("laneletType", std::string(to_xml(t)));
-        for (auto u : l.user_one_way) text("userOneWay", std::string(to_xml(u)));
-        for (auto u : l.user_bidirectional) text("userBidirectional", std::string(to_xml(u)));
-        for (int r : l.traffic_sign_refs) ref("trafficSignRef", r);
+        for (auto t : l.types)
+            text("laneletType", std::string(to_xml(t)));
+        for (auto u : l.user_one_way)
+            text("userOneWay", std::string(to_xml(u)));
+        for (auto u : l.user_bidirectional)
+            text("userBidirectional", std::string(to_xml(u)));
+        for (int r : l.traffic_sign_refs)
+            ref("trafficSignRef", r);
         for (const auto& [lanelet_id, sign_id] : speed_signs_) {
-            if (lanelet_id == l.id) ref("trafficSignRef", sign_id);
+            if (lanelet_id == l.id)
+                ref("trafficSignRef", sign_id);
         }
-        for (int r : l.traffic_light_refs) ref("trafficLightRef", r);
+        for (int r : l.traffic_light_refs)
+            ref("trafficLightRef", r);
         p_.CloseElement();
     }
 
@@ -220,7 +255,8 @@ private:
         for (const auto& e : t.elements) {
             p_.OpenElement("trafficSignElement");
             text("trafficSignID", e.sign_id);
-            for (const auto& v : e.additional_values) text("additionalValue", v);
+            for (const auto& v : e.additional_values)
+                text("additionalValue", v);
             p_.CloseElement();
         }
         if (t.position) {
@@ -228,7 +264,8 @@ private:
             point("point", *t.position);
             p_.CloseElement();
         }
-        if (t.is_virtual) boolean("virtual", *t.is_virtual);
+        if (t.is_virtual)
+            boolean("virtual", *t.is_virtual);
         p_.CloseElement();
     }
 
@@ -249,8 +286,10 @@ private:
             point("point", *t.position);
             p_.CloseElement();
         }
-        if (t.direction) text("direction", std::string(to_xml(*t.direction)));
-        if (t.active) boolean("active", *t.active);
+        if (t.direction)
+            text("direction", std::string(to_xml(*t.direction)));
+        if (t.active)
+            boolean("active", *t.active);
         p_.CloseElement();
     }
 
@@ -260,16 +299,22 @@ private:
         for (const auto& in : x.incomings) {
             p_.OpenElement("incoming");
             p_.PushAttribute("id", in.id);
-            for (int r : in.incoming_lanelets) ref("incomingLanelet", r);
-            for (int r : in.successors_right) ref("successorsRight", r);
-            for (int r : in.successors_straight) ref("successorsStraight", r);
-            for (int r : in.successors_left) ref("successorsLeft", r);
-            if (in.is_left_of) ref("isLeftOf", *in.is_left_of);
+            for (int r : in.incoming_lanelets)
+                ref("incomingLanelet", r);
+            for (int r : in.successors_right)
+                ref("successorsRight", r);
+            for (int r : in.successors_straight)
+                ref("successorsStraight", r);
+            for (int r : in.successors_left)
+                ref("successorsLeft", r);
+            if (in.is_left_of)
+                ref("isLeftOf", *in.is_left_of);
             p_.CloseElement();
         }
         if (!x.crossing_lanelets.empty()) {
             p_.OpenElement("crossing");
-            for (int r : x.crossing_lanelets) ref("crossingLanelet", r);
+            for (int r : x.crossing_lanelets)
+                ref("crossingLanelet", r);
             p_.CloseElement();
         }
         p_.CloseElement();
@@ -280,24 +325,29 @@ private:
             p_.OpenElement("rectangle");
             real("length", r->length);
             real("width", r->width);
-            if (r->orientation != 0.0) real("orientation", r->orientation);
-            if (r->center != Vec2{}) point("center", r->center);
+            if (r->orientation != 0.0)
+                real("orientation", r->orientation);
+            if (r->center != Vec2{})
+                point("center", r->center);
             p_.CloseElement();
         } else if (const auto* c = std::get_if<Circle>(&s)) {
             p_.OpenElement("circle");
             real("radius", c->radius);
-            if (c->center != Vec2{}) point("center", c->center);
+            if (c->center != Vec2{})
+                point("center", c->center);
             p_.CloseElement();
         } else {
             p_.OpenElement("polygon");
-            for (const auto& v : std::get<Polygon>(s).vertices) point("point", v);
+            for (const auto& v : std::get<Polygon>(s).vertices)
+                point("point", v);
             p_.CloseElement();
         }
     }
 
     void shape_group(const ShapeGroup& g) {
         p_.OpenElement("shape");
-        for (const auto& s : g) shape(s);
+        for (const auto& s : g)
+            shape(s);
         p_.CloseElement();
     }
 
@@ -320,7 +370,8 @@ private:
         p_.OpenElement(name);
         range("time", s.time);
         auto flag = [&](const char* n, const std::optional<bool>& v) {
-            if (v) boolean(n, *v);
+            if (v)
+                boolean(n, *v);
         };
         flag("horn", s.horn);
         flag("indicatorLeft", s.indicator_left);
@@ -340,11 +391,14 @@ private:
             text("type", std::string(to_xml(o.type)));
             shape_group(o.shape);
         }
-        if (o.initial_state) state("initialState", *o.initial_state);
-        if (o.initial_signal_state) signal_state("initialSignalState", *o.initial_signal_state);
+        if (o.initial_state)
+            state("initialState", *o.initial_state);
+        if (o.initial_signal_state)
+            signal_state("initialSignalState", *o.initial_signal_state);
         if (!o.trajectory.empty()) {
             p_.OpenElement("trajectory");
-            for (const auto& s : o.trajectory) state("state", s);
+            for (const auto& s : o.trajectory)
+                state("state", s);
             p_.CloseElement();
         }
         if (!o.occupancy_set.empty()) {
@@ -359,7 +413,8 @@ private:
         }
         if (!o.signal_series.empty()) {
             p_.OpenElement("signalSeries");
-            for (const auto& s : o.signal_series) signal_state("signalState", s);
+            for (const auto& s : o.signal_series)
+                signal_state("signalState", s);
             p_.CloseElement();
         }
         p_.CloseElement();
@@ -373,9 +428,12 @@ private:
             p_.OpenElement("goalState");
             if (g.position) {
                 p_.OpenElement("position");
-                for (const auto& pt : g.position->points) point("point", pt);
-                for (const auto& s : g.position->shapes) shape(s);
-                for (int l : g.position->lanelets) ref("lanelet", l);
+                for (const auto& pt : g.position->points)
+                    point("point", pt);
+                for (const auto& s : g.position->shapes)
+                    shape(s);
+                for (int l : g.position->lanelets)
+                    ref("lanelet", l);
                 p_.CloseElement();
             }
             range("time", g.time);
@@ -393,7 +451,9 @@ private:
 
 }  // namespace
 
-std::string to_xml_string(const Scenario& scenario) { return Writer(scenario).run(); }
+std::string to_xml_string(const Scenario& scenario) {
+    return Writer(scenario).run();
+}
 
 void write_scenario(const Scenario& scenario, const std::filesystem::path& file) {
     write_file_atomically(file, to_xml_string(scenario));

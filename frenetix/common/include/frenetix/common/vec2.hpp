@@ -27,12 +27,24 @@ struct Vec2 {
     friend constexpr bool operator==(Vec2 a, Vec2 b) = default;
 };
 
-[[nodiscard]] constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+[[nodiscard]] constexpr double dot(Vec2 a, Vec2 b) {
+    return a.x * b.x + a.y * b.y;
+}
 /// z-component of the 3-D cross product: positive when b lies counter-clockwise of a.
-[[nodiscard]] constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-[[nodiscard]] inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
-[[nodiscard]] inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
-[[nodiscard]] constexpr Vec2 midpoint(Vec2 a, Vec2 b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
-[[nodiscard]] inline bool is_finite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y); }
+[[nodiscard]] constexpr double cross(Vec2 a, Vec2 b) {
+    return a.x * b.y - a.y * b.x;
+}
+[[nodiscard]] inline double norm(Vec2 a) {
+    return std::hypot(a.x, a.y);
+}
+[[nodiscard]] inline double distance(Vec2 a, Vec2 b) {
+    return norm(a - b);
+}
+[[nodiscard]] constexpr Vec2 midpoint(Vec2 a, Vec2 b) {
+    return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+}
+[[nodiscard]] inline bool is_finite(Vec2 a) {
+    return std::isfinite(a.x) && std::isfinite(a.y);
+}
 
 }  // namespace frenetix

@@ -19,7 +19,8 @@ struct ManifestRow {
     std::size_t planning_problems = 0;
     double dt = 0.0;
 
-    /// The scenario XML of the row: the file itself, or `<folder>/<ID>.cr.xml` for interactive rows.
+    /// The scenario XML of the row: the file itself, or `<folder>/<ID>.cr.xml` for interactive
+    /// rows.
     [[nodiscard]] std::filesystem::path scenario_file(const std::filesystem::path& corpus) const;
 };
 

@@ -13,14 +13,40 @@ enum class DrivingDirection { same, opposite };
 
 /// 2020a `laneletType` values. `restricted_area` is spelled as in the XSD.
 enum class LaneletType {
-    urban, interstate, country, highway, sidewalk, crosswalk, bus_lane, bicycle_lane, exit_ramp,
-    main_carriage_way, access_ramp, shoulder, drive_way, bus_stop, intersection, border, parking,
-    restricted, restricted_area, unknown
+    urban,
+    interstate,
+    country,
+    highway,
+    sidewalk,
+    crosswalk,
+    bus_lane,
+    bicycle_lane,
+    exit_ramp,
+    main_carriage_way,
+    access_ramp,
+    shoulder,
+    drive_way,
+    bus_stop,
+    intersection,
+    border,
+    parking,
+    restricted,
+    restricted_area,
+    unknown
 };
 
 /// Road users in `userOneWay` / `userBidirectional`.
 enum class RoadUser {
-    vehicle, car, truck, bus, priority_vehicle, motorcycle, bicycle, pedestrian, train, taxi
+    vehicle,
+    car,
+    truck,
+    bus,
+    priority_vehicle,
+    motorcycle,
+    bicycle,
+    pedestrian,
+    train,
+    taxi
 };
 
 enum class ObstacleRole { static_obstacle, dynamic_obstacle, environment, phantom };
@@ -28,14 +54,34 @@ enum class ObstacleRole { static_obstacle, dynamic_obstacle, environment, phanto
 /// Obstacle types of static, dynamic and environment obstacles (one enum: 2018b files use the same
 /// `<type>` element for all roles).
 enum class ObstacleType {
-    unknown, car, truck, bus, motorcycle, bicycle, pedestrian, priority_vehicle, parked_vehicle,
-    construction_zone, train, road_boundary, taxi, building, pillar, median_strip
+    unknown,
+    car,
+    truck,
+    bus,
+    motorcycle,
+    bicycle,
+    pedestrian,
+    priority_vehicle,
+    parked_vehicle,
+    construction_zone,
+    train,
+    road_boundary,
+    taxi,
+    building,
+    pillar,
+    median_strip
 };
 
 enum class TrafficLightColor { red, red_yellow, yellow, green, inactive };
 
 enum class TrafficLightDirection {
-    right, straight, left, left_straight, straight_right, left_right, all
+    right,
+    straight,
+    left,
+    left_straight,
+    straight_right,
+    left_right,
+    all
 };
 
 // Names as written in CommonRoad XML. from_xml returns nullopt for an unknown spelling so that the

@@ -86,7 +86,7 @@ struct BenchmarkId {
 /// A validated, immutable scenario. Copies are cheap (shared, read-only contents) and safe to use
 /// from many threads.
 class Scenario {
-public:
+  public:
     /// Validates `data` (unique IDs, resolvable references, well-formed geometry, consistent
     /// obstacles) and computes lanelet centre lines. Throws ScenarioError naming the element.
     /// `origin` names the source in error messages (a file path, or "<memory>").
@@ -124,7 +124,7 @@ public:
     /// The largest ID in use (for creating new elements in the shared ID space).
     [[nodiscard]] int max_id() const { return impl_->max_id; }
 
-private:
+  private:
     struct Impl {
         ScenarioData data;
         std::string origin;

@@ -7,9 +7,9 @@
 
 namespace frenetix::scenario {
 
-/// `<rectangle>`: length along its own x-axis, width across; centre and orientation default to 0, which
-/// for an obstacle means "relative to the obstacle's state" (shape centred on the state position and
-/// turned by the state orientation).
+/// `<rectangle>`: length along its own x-axis, width across; centre and orientation default to 0,
+/// which for an obstacle means "relative to the obstacle's state" (shape centred on the state
+/// position and turned by the state orientation).
 struct Rectangle {
     double length = 0.0;
     double width = 0.0;

@@ -30,7 +30,9 @@ struct GoalRegion {
     std::vector<Vec2> points;
     ShapeGroup shapes;
     std::vector<int> lanelets;
-    [[nodiscard]] bool empty() const { return points.empty() && shapes.empty() && lanelets.empty(); }
+    [[nodiscard]] bool empty() const {
+        return points.empty() && shapes.empty() && lanelets.empty();
+    }
     friend bool operator==(const GoalRegion&, const GoalRegion&) = default;
 };
 

@@ -40,8 +40,8 @@ struct TrafficLight {
     std::optional<TrafficLightDirection> direction;
     std::optional<bool> active;
 
-    /// Colour at a time step: the cycle repeats, shifted by time_offset. Throws std::logic_error for
-    /// an empty cycle.
+    /// Colour at a time step: the cycle repeats, shifted by time_offset. Throws std::logic_error
+    /// for an empty cycle.
     [[nodiscard]] TrafficLightColor color_at(int time_step) const;
     friend bool operator==(const TrafficLight&, const TrafficLight&) = default;
 };

@@ -5,8 +5,8 @@
 namespace frenetix::scenario {
 
 /// A CommonRoad value: either `<exact>v</exact>` or `<intervalStart>a</intervalStart>
-/// <intervalEnd>b</intervalEnd>`. Both forms are kept as a closed interval [start, end] plus a flag,
-/// so a writer reproduces the form it read and a consumer never has to branch on the form.
+/// <intervalEnd>b</intervalEnd>`. Both forms are kept as a closed interval [start, end] plus a
+/// flag, so a writer reproduces the form it read and a consumer never has to branch on the form.
 template <class T>
 struct Range {
     T start{};

@@ -1,0 +1,54 @@
+#pragma once
+// Helpers shared by the test programs: temporary folders, small files, running the CLI, and the
+// scenario corpus location.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace frenetix::test {
+
+/// A fresh folder under the system temp dir, removed with everything in it on destruction.
+class TempDir {
+  public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+    /// Writes `content` to `name` inside the folder and returns the full path.
+    std::filesystem::path write(const std::string& name, std::string_view content) const;
+
+  private:
+    std::filesystem::path path_;
+};
+
+[[nodiscard]] std::string read_text(const std::filesystem::path& file);
+
+struct CommandResult {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+/// Runs a shell command line, capturing stdout and stderr separately.
+[[nodiscard]] CommandResult run_command(const std::string& command_line);
+
+/// The scenario corpus (FRENETIX_SCENARIOS or ../shared/scenarios beside the source tree), or
+/// nullopt when it is absent.
+[[nodiscard]] std::optional<std::filesystem::path> corpus_dir();
+
+/// A small, valid 2020a scenario written by hand for the reader tests: two lanelets (1 -> 2, 3 to
+/// the left of 1), a speed sign, a traffic light, an intersection, a static and a dynamic
+/// obstacle, and a planning problem with a lanelet goal and a shape goal. Tests mutate it with
+/// replace_once to make malformed variants.
+[[nodiscard]] std::string small_scenario_xml();
+
+/// Replaces the single occurrence of `from` in `text`; fails the test (throws) when `from` does
+/// not occur exactly once, so a fixture edit can never silently test nothing.
+[[nodiscard]] std::string replace_once(std::string text, std::string_view from,
+                                       std::string_view to);
+
+}  // namespace frenetix::test
