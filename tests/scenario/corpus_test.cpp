@@ -54,6 +54,13 @@ TEST_P(Corpus, LoadsAndCountsMatchManifest) {
     EXPECT_EQ(sum.dynamic_obstacles, row.dynamic_obstacles);
     EXPECT_EQ(sum.static_obstacles, row.static_obstacles);
     EXPECT_EQ(sum.planning_problems, row.planning_problems);
+    const auto id = parse_benchmark_id(row.benchmark_id);
+    ASSERT_TRUE(id.has_value()) << row.benchmark_id;
+    if (row.kind == "interactive") {
+        EXPECT_EQ(id->prediction_type, 'I');
+    } else {
+        EXPECT_TRUE(id->prediction_type == 'T' || id->prediction_type == 'S') << row.benchmark_id;
+    }
     if (row.kind == "interactive") {
         // Interactive files describe only the current traffic: no future states at all.
         for (const auto& o : s.obstacles()) {

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <limits>
-#include <regex>
 
 #include <frenetix/common/polyline.hpp>
 #include <frenetix/scenario/scenario.hpp>
@@ -137,23 +137,56 @@ std::optional<double> Scenario::speed_limit(int lanelet_id) const {
 }
 
 std::optional<BenchmarkId> parse_benchmark_id(std::string_view text) {
-    // [C-]CCC_Map-Id[_Config[_P-Pred]]; the map name may itself contain letters, digits and dots.
-    static const std::regex re(
-        R"(^(C-)?([A-Z]{3})_([A-Za-z0-9.]+)-([0-9]+)(?:_([0-9]+)(?:_([TSPI])-([0-9]+))?)?$)");
-    std::match_results<std::string_view::const_iterator> m;
-    if (!std::regex_match(text.begin(), text.end(), m, re)) {
+    // [C-]CCC_Map-Id[_Config[_P-Pred]]; the map name holds letters, digits and dots.
+    auto all_of = [](std::string_view t, auto pred) {
+        return !t.empty() && std::all_of(t.begin(), t.end(), [&](char c) {
+            return pred(static_cast<unsigned char>(c));
+        });
+    };
+    auto is_digits = [&](std::string_view t) { return all_of(t, ::isdigit); };
+    BenchmarkId id;
+    if (text.starts_with("C-")) {
+        id.cooperative = true;
+        text.remove_prefix(2);
+    }
+    std::vector<std::string_view> parts;
+    for (std::size_t start = 0;;) {
+        const auto sep = text.find('_', start);
+        parts.push_back(text.substr(start, sep == std::string_view::npos ? sep : sep - start));
+        if (sep == std::string_view::npos)
+            break;
+        start = sep + 1;
+    }
+    if (parts.size() < 2 || parts.size() > 4 || parts[0].size() != 3 ||
+        !all_of(parts[0], ::isupper)) {
         return std::nullopt;
     }
-    BenchmarkId id;
-    id.cooperative = m[1].matched;
-    id.country = m[2].str();
-    id.map_name = m[3].str();
-    id.map_id = m[4].str();
-    if (m[5].matched)
-        id.configuration_id = m[5].str();
-    if (m[6].matched) {
-        id.prediction_type = m[6].str().front();
-        id.prediction_id = m[7].str();
+    id.country = std::string(parts[0]);
+    const auto dash = parts[1].rfind('-');
+    if (dash == std::string_view::npos)
+        return std::nullopt;
+    const auto map_name = parts[1].substr(0, dash);
+    const auto map_id = parts[1].substr(dash + 1);
+    if (!all_of(map_name, [](unsigned char c) { return std::isalnum(c) || c == '.'; }) ||
+        !is_digits(map_id)) {
+        return std::nullopt;
+    }
+    id.map_name = std::string(map_name);
+    id.map_id = std::string(map_id);
+    if (parts.size() >= 3) {
+        if (!is_digits(parts[2]))
+            return std::nullopt;
+        id.configuration_id = std::string(parts[2]);
+    }
+    if (parts.size() == 4) {
+        const auto pred = parts[3];
+        if (pred.size() < 3 || pred[1] != '-' ||
+            std::string_view("TSPI").find(pred[0]) == std::string_view::npos ||
+            !is_digits(pred.substr(2))) {
+            return std::nullopt;
+        }
+        id.prediction_type = pred[0];
+        id.prediction_id = std::string(pred.substr(2));
     }
     return id;
 }
