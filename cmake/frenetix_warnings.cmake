@@ -1,9 +1,10 @@
 # Warnings are errors in our own targets only; third-party headers come in as SYSTEM includes
 # through their imported targets, so their warnings never fail our build.
+# Not used: -Wnull-dereference, which GCC 12 at -O3 reports inside libstdc++'s own vector code.
 function(frenetix_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-    -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+    -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
     -Werror)
   # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651, a
   # false positive fixed in GCC 13); it fires inside libstdc++ for code such as "a" + s + "b".

@@ -1,4 +1,8 @@
-# Route search on the lanelet graph, reference path, curvilinear frame (the route issue).
-add_library(frenetix_curvilinear INTERFACE)
+# Route search on the lanelet graph, reference path, curvilinear frame.
+add_library(frenetix_curvilinear
+  src/frame.cpp
+  src/frenet_state.cpp)
 add_library(frenetix::curvilinear ALIAS frenetix_curvilinear)
-target_link_libraries(frenetix_curvilinear INTERFACE frenetix::scenario)
+target_include_directories(frenetix_curvilinear PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(frenetix_curvilinear PUBLIC frenetix::scenario frenetix::common)
+frenetix_target_defaults(frenetix_curvilinear)

@@ -30,3 +30,8 @@ frenetix_add_test(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE frenetix::scenario)
 target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>")
 add_dependencies(cli_tests frenetix)
+
+frenetix_add_test(curvilinear_tests
+  curvilinear/frame_test.cpp
+  curvilinear/frenet_state_test.cpp)
+target_link_libraries(curvilinear_tests PRIVATE frenetix::curvilinear)

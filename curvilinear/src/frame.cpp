@@ -1,0 +1,328 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <curvilinear/frame.hpp>
+#include <frenetix/common/angle.hpp>
+
+namespace frenetix::curvilinear {
+
+std::string_view to_string(FrameStatus s) {
+    switch (s) {
+        case FrameStatus::ok:
+            return "ok";
+        case FrameStatus::before_start:
+            return "before_start";
+        case FrameStatus::beyond_end:
+            return "beyond_end";
+        case FrameStatus::too_far_lateral:
+            return "too_far_lateral";
+        case FrameStatus::inside_curvature:
+            return "inside_curvature";
+        case FrameStatus::ambiguous:
+            return "ambiguous";
+        case FrameStatus::not_finite:
+            return "not_finite";
+    }
+    return "?";
+}
+
+CurvilinearFrame::CurvilinearFrame(std::vector<Vec2> v, FrameConfig config) : config_(config) {
+    const std::size_t n = v.size();
+    if (n < 3) {
+        throw std::invalid_argument("a curvilinear frame needs at least 3 points, got " +
+                                    std::to_string(n));
+    }
+    if (!(config.lateral_limit > 0.0) || !(config.min_q > 0.0 && config.min_q < 1.0)) {
+        throw std::invalid_argument("frame config: lateral_limit must be > 0 and min_q in (0, 1)");
+    }
+    s_.resize(n);
+    x_.resize(n);
+    y_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!is_finite(v[i])) {
+            throw std::invalid_argument("reference point " + std::to_string(i) + " is not finite");
+        }
+        x_[i] = v[i].x;
+        y_[i] = v[i].y;
+        if (i > 0) {
+            const double len = distance(v[i - 1], v[i]);
+            if (!(len > 1e-9)) {
+                throw std::invalid_argument("reference points " + std::to_string(i - 1) + " and " +
+                                            std::to_string(i) + " coincide");
+            }
+            s_[i] = s_[i - 1] + len;
+        }
+        if (i > 0 && i + 1 < n) {
+            const Vec2 a = v[i] - v[i - 1];
+            const Vec2 b = v[i + 1] - v[i];
+            if (dot(a, b) <= 0.0) {
+                throw std::invalid_argument("reference turns by 90 degrees or more at point " +
+                                            std::to_string(i));
+            }
+        }
+    }
+    mean_spacing_ = s_.back() / static_cast<double>(n - 1);
+
+    // Heading: direction of the chord from the previous to the next vertex (the tangent of the
+    // circle through three points when they are equally spaced); one-sided at the ends.
+    theta_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 a = v[i == 0 ? 0 : i - 1];
+        const Vec2 b = v[i + 1 == n ? n - 1 : i + 1];
+        theta_[i] = std::atan2(b.y - a.y, b.x - a.x);
+        if (i > 0) {  // unwrap: keep successive headings within pi of each other
+            while (theta_[i] - theta_[i - 1] > kPi)
+                theta_[i] -= kTwoPi;
+            while (theta_[i] - theta_[i - 1] < -kPi)
+                theta_[i] += kTwoPi;
+        }
+    }
+    // Curvature: Menger curvature of three consecutive points (exact for points on a circle).
+    kappa_.resize(n);
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const Vec2 a = v[i - 1], b = v[i], c = v[i + 1];
+        kappa_[i] = 2.0 * cross(b - a, c - b) / (distance(a, b) * distance(b, c) * distance(a, c));
+    }
+    kappa_[0] = kappa_[1];
+    kappa_[n - 1] = kappa_[n - 2];
+    dkappa_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t lo = i == 0 ? 0 : i - 1;
+        const std::size_t hi = i + 1 == n ? n - 1 : i + 1;
+        dkappa_[i] = (kappa_[hi] - kappa_[lo]) / (s_[hi] - s_[lo]);
+    }
+    nx_.resize(n);
+    ny_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        nx_[i] = -std::sin(theta_[i]);
+        ny_[i] = std::cos(theta_[i]);
+    }
+    build_grid();
+}
+
+void CurvilinearFrame::build_grid() {
+    const double grow = config_.lateral_limit;
+    const auto [xmin, xmax] = std::minmax_element(x_.begin(), x_.end());
+    const auto [ymin, ymax] = std::minmax_element(y_.begin(), y_.end());
+    cell_ = std::max(config_.lateral_limit / 2.0, 1.0);
+    grid_x0_ = *xmin - grow;
+    grid_y0_ = *ymin - grow;
+    grid_nx_ = static_cast<std::int64_t>((*xmax - *xmin + 2 * grow) / cell_) + 1;
+    grid_ny_ = static_cast<std::int64_t>((*ymax - *ymin + 2 * grow) / cell_) + 1;
+    const std::size_t cells = static_cast<std::size_t>(grid_nx_ * grid_ny_);
+    std::vector<std::uint32_t> counts(cells + 1, 0);
+    auto for_cells = [&](std::size_t seg, auto&& f) {
+        const double x0 = std::min(x_[seg], x_[seg + 1]) - grow;
+        const double x1 = std::max(x_[seg], x_[seg + 1]) + grow;
+        const double y0 = std::min(y_[seg], y_[seg + 1]) - grow;
+        const double y1 = std::max(y_[seg], y_[seg + 1]) + grow;
+        const auto cx0 = static_cast<std::int64_t>((x0 - grid_x0_) / cell_);
+        const auto cx1 = std::min(grid_nx_ - 1, static_cast<std::int64_t>((x1 - grid_x0_) / cell_));
+        const auto cy0 = static_cast<std::int64_t>((y0 - grid_y0_) / cell_);
+        const auto cy1 = std::min(grid_ny_ - 1, static_cast<std::int64_t>((y1 - grid_y0_) / cell_));
+        for (auto cy = std::max<std::int64_t>(cy0, 0); cy <= cy1; ++cy) {
+            for (auto cx = std::max<std::int64_t>(cx0, 0); cx <= cx1; ++cx) {
+                f(static_cast<std::size_t>(cy * grid_nx_ + cx));
+            }
+        }
+    };
+    for (std::size_t seg = 0; seg + 1 < size(); ++seg) {
+        for_cells(seg, [&](std::size_t c) { ++counts[c + 1]; });
+    }
+    for (std::size_t c = 0; c < cells; ++c)
+        counts[c + 1] += counts[c];
+    cell_start_ = counts;
+    cell_segments_.resize(counts.back());
+    std::vector<std::uint32_t> fill(counts.begin(), counts.end() - 1);
+    for (std::size_t seg = 0; seg + 1 < size(); ++seg) {
+        for_cells(seg, [&](std::size_t c) {
+            cell_segments_[fill[c]++] = static_cast<std::uint32_t>(seg);
+        });
+    }
+}
+
+double CurvilinearFrame::max_abs_kappa() const {
+    double m = 0.0;
+    for (double k : kappa_)
+        m = std::max(m, std::abs(k));
+    return m;
+}
+
+double CurvilinearFrame::max_abs_dkappa() const {
+    double m = 0.0;
+    for (double k : dkappa_)
+        m = std::max(m, std::abs(k));
+    return m;
+}
+
+std::size_t CurvilinearFrame::segment_of(double s) const {
+    const std::size_t last = size() - 2;
+    if (!(s > 0.0))
+        return 0;
+    if (s >= s_.back())
+        return last;
+    // Vertices are nearly equally spaced: start from the proportional guess, then step.
+    auto i =
+        static_cast<std::size_t>(std::min<double>(s / mean_spacing_, static_cast<double>(last)));
+    while (i > 0 && s_[i] > s)
+        --i;
+    while (i < last && s_[i + 1] <= s)
+        ++i;
+    return i;
+}
+
+ReferenceSample CurvilinearFrame::at(double s) const {
+    s = std::clamp(s, 0.0, s_.back());
+    const std::size_t i = segment_of(s);
+    const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
+    ReferenceSample r;
+    r.position = {x_[i] + t * (x_[i + 1] - x_[i]), y_[i] + t * (y_[i + 1] - y_[i])};
+    r.theta = theta_[i] + t * (theta_[i + 1] - theta_[i]);
+    r.kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    r.dkappa = dkappa_[i] + t * (dkappa_[i + 1] - dkappa_[i]);
+    return r;
+}
+
+FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const {
+    if (!std::isfinite(s) || !std::isfinite(d))
+        return FrameStatus::not_finite;
+    if (s < 0.0)
+        return FrameStatus::before_start;
+    if (s > s_.back())
+        return FrameStatus::beyond_end;
+    if (std::abs(d) > config_.lateral_limit)
+        return FrameStatus::too_far_lateral;
+    const std::size_t i = segment_of(s);
+    const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
+    const double kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    if (1.0 - kappa * d < config_.min_q)
+        return FrameStatus::inside_curvature;
+    const double nx = nx_[i] + t * (nx_[i + 1] - nx_[i]);
+    const double ny = ny_[i] + t * (ny_[i + 1] - ny_[i]);
+    const double inv = 1.0 / std::hypot(nx, ny);
+    out = {x_[i] + t * (x_[i + 1] - x_[i]) + d * nx * inv,
+           y_[i] + t * (y_[i + 1] - y_[i]) + d * ny * inv};
+    return FrameStatus::ok;
+}
+
+FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
+    if (!is_finite(p))
+        return {0.0, 0.0, FrameStatus::not_finite};
+    const auto cx = static_cast<std::int64_t>(std::floor((p.x - grid_x0_) / cell_));
+    const auto cy = static_cast<std::int64_t>(std::floor((p.y - grid_y0_) / cell_));
+    if (cx < 0 || cy < 0 || cx >= grid_nx_ || cy >= grid_ny_) {
+        return {0.0, 0.0, FrameStatus::too_far_lateral};
+    }
+    const std::size_t cell = static_cast<std::size_t>(cy * grid_nx_ + cx);
+    const std::size_t last = size() - 2;
+    constexpr double kTol = 1e-9;  // accepts roots a hair outside [0, 1] at shared vertices
+    FrenetPoint best{0.0, std::numeric_limits<double>::infinity(), FrameStatus::too_far_lateral};
+    // Every preimage within the lateral limit; more than one distinct place means ambiguous.
+    constexpr int kMaxCandidates = 64;
+    double candidates[kMaxCandidates];
+    int ncand = 0;
+    bool overflow = false;
+    bool before = false, beyond = false;
+    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+        const std::size_t i = cell_segments_[k];
+        // Solve cross(n(t), p - r(t)) = 0 with r(t) = P_i + t D, n(t) = a + t b (unnormalised).
+        const double ax = nx_[i], ay = ny_[i];
+        const double bx = nx_[i + 1] - ax, by = ny_[i + 1] - ay;
+        const double Dx = x_[i + 1] - x_[i], Dy = y_[i + 1] - y_[i];
+        const double wx = p.x - x_[i], wy = p.y - y_[i];
+        const double A = -(bx * Dy - by * Dx);
+        const double B = (bx * wy - by * wx) - (ax * Dy - ay * Dx);
+        const double C = ax * wy - ay * wx;
+        double roots[2];
+        int nroots = 0;
+        if (std::abs(A) < 1e-12 * std::abs(B)) {
+            if (B != 0.0)
+                roots[nroots++] = -C / B;
+        } else {
+            const double disc = B * B - 4.0 * A * C;
+            if (disc >= 0.0) {
+                // Numerically stable pair of roots.
+                const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+                roots[nroots++] = q / A;
+                if (q != 0.0)
+                    roots[nroots++] = C / q;
+            }
+        }
+        for (int r = 0; r < nroots; ++r) {
+            double t = roots[r];
+            if (t < -kTol) {
+                if (i == 0 && t > -1e6)
+                    before = true;
+                continue;
+            }
+            if (t > 1.0 + kTol) {
+                if (i == last && t < 1e6)
+                    beyond = true;
+                continue;
+            }
+            t = std::clamp(t, 0.0, 1.0);
+            const double nxv = ax + t * bx, nyv = ay + t * by;
+            const double d = ((wx - t * Dx) * nxv + (wy - t * Dy) * nyv) / std::hypot(nxv, nyv);
+            if (std::abs(d) > config_.lateral_limit)
+                continue;
+            const double s = s_[i] + t * (s_[i + 1] - s_[i]);
+            if (ncand < kMaxCandidates) {
+                candidates[ncand++] = s;
+            } else {
+                overflow = true;
+            }
+            if (std::abs(d) < std::abs(best.d)) {
+                best = {s, d, FrameStatus::ok};
+            }
+        }
+    }
+    // The same preimage appears twice at a shared vertex (s equal up to rounding); a distinct one
+    // lies at least a few segments away.
+    bool have_second = overflow;
+    for (int c = 0; c < ncand; ++c) {
+        have_second = have_second || std::abs(candidates[c] - best.s) > 2.0 * mean_spacing_;
+    }
+    if (best.status != FrameStatus::ok) {
+        if (before)
+            return {0.0, 0.0, FrameStatus::before_start};
+        if (beyond)
+            return {0.0, 0.0, FrameStatus::beyond_end};
+        return {0.0, 0.0, FrameStatus::too_far_lateral};
+    }
+    if (have_second)
+        return {best.s, best.d, FrameStatus::ambiguous};
+    const std::size_t i = segment_of(best.s);
+    const double t = (best.s - s_[i]) / (s_[i + 1] - s_[i]);
+    const double kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    if (1.0 - kappa * best.d < config_.min_q) {
+        return {best.s, best.d, FrameStatus::inside_curvature};
+    }
+    return best;
+}
+
+void CurvilinearFrame::to_cartesian(std::span<const double> s, std::span<const double> d,
+                                    std::span<double> x, std::span<double> y,
+                                    std::span<FrameStatus> status) const {
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        Vec2 p{};
+        status[k] = to_cartesian(s[k], d[k], p);
+        x[k] = p.x;
+        y[k] = p.y;
+    }
+}
+
+void CurvilinearFrame::to_frenet(std::span<const double> x, std::span<const double> y,
+                                 std::span<double> s, std::span<double> d,
+                                 std::span<FrameStatus> status) const {
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        const FrenetPoint f = to_frenet(Vec2{x[k], y[k]});
+        s[k] = f.s;
+        d[k] = f.d;
+        status[k] = f.status;
+    }
+}
+
+}  // namespace frenetix::curvilinear

@@ -1,0 +1,103 @@
+#include <cmath>
+
+#include <curvilinear/frenet_state.hpp>
+#include <frenetix/common/angle.hpp>
+
+namespace frenetix::curvilinear {
+
+std::string_view to_string(StateStatus s) {
+    switch (s) {
+        case StateStatus::ok:
+            return "ok";
+        case StateStatus::out_of_domain:
+            return "out_of_domain";
+        case StateStatus::reverse:
+            return "reverse";
+        case StateStatus::low_speed:
+            return "low_speed";
+    }
+    return "?";
+}
+
+StateStatus to_arc_form(const FrenetState& in, FrenetStateArc& out, double min_s_dot) {
+    out.s = in.s;
+    out.s_dot = in.s_dot;
+    out.s_ddot = in.s_ddot;
+    out.d = in.d;
+    if (in.s_dot < -min_s_dot) {
+        out.d_prime = out.d_pprime = 0.0;
+        return StateStatus::reverse;
+    }
+    if (in.s_dot <= min_s_dot) {
+        out.d_prime = out.d_pprime = 0.0;
+        return StateStatus::low_speed;
+    }
+    out.d_prime = in.d_dot / in.s_dot;
+    out.d_pprime = (in.d_ddot - out.d_prime * in.s_ddot) / (in.s_dot * in.s_dot);
+    return StateStatus::ok;
+}
+
+FrenetState to_time_form(const FrenetStateArc& in) {
+    return {in.s,
+            in.s_dot,
+            in.s_ddot,
+            in.d,
+            in.d_prime * in.s_dot,
+            in.d_pprime * in.s_dot * in.s_dot + in.d_prime * in.s_ddot};
+}
+
+StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetStateArc& in,
+                                CartesianState& out) {
+    Vec2 p{};
+    if (frame.to_cartesian(in.s, in.d, p) != FrameStatus::ok) {
+        return StateStatus::out_of_domain;
+    }
+    const ReferenceSample r = frame.at(in.s);
+    const double q = 1.0 - r.kappa * in.d;
+    const double delta = std::atan2(in.d_prime, q);
+    const double cos_d = std::cos(delta);
+    const double tan_d = std::tan(delta);
+    const double kappa =
+        ((in.d_pprime + (r.kappa * in.d_prime + r.dkappa * in.d) * tan_d) * cos_d * cos_d / q +
+         r.kappa) *
+        cos_d / q;
+    out.x = p.x;
+    out.y = p.y;
+    out.theta = r.theta + delta;
+    out.kappa = kappa;
+    out.v = in.s_dot * q / cos_d;
+    out.a = in.s_ddot * q / cos_d + in.s_dot * in.s_dot / cos_d *
+                                        (q * tan_d * (kappa * q / cos_d - r.kappa) -
+                                         (r.dkappa * in.d + r.kappa * in.d_prime));
+    return in.s_dot < 0.0 ? StateStatus::reverse : StateStatus::ok;
+}
+
+StateStatus cartesian_to_frenet(const CurvilinearFrame& frame, const CartesianState& in,
+                                FrenetStateArc& out) {
+    const FrenetPoint f = frame.to_frenet(Vec2{in.x, in.y});
+    if (f.status != FrameStatus::ok) {
+        return StateStatus::out_of_domain;
+    }
+    const ReferenceSample r = frame.at(f.s);
+    const double q = 1.0 - r.kappa * f.d;
+    // Heading relative to the reference, wrapped to (-pi, pi]: beyond +-90 degrees the vehicle
+    // faces against the reference and the Frenet description breaks down.
+    const double delta = std::remainder(in.theta - r.theta, kTwoPi);
+    const double cos_d = std::cos(delta);
+    if (cos_d <= 1e-6) {
+        out = {f.s, 0.0, 0.0, f.d, 0.0, 0.0};
+        return StateStatus::reverse;
+    }
+    const double tan_d = std::tan(delta);
+    const double d_prime = q * tan_d;
+    const double d_pprime = -(r.dkappa * f.d + r.kappa * d_prime) * tan_d +
+                            q / (cos_d * cos_d) * (in.kappa * q / cos_d - r.kappa);
+    const double s_dot = in.v * cos_d / q;
+    const double bracket =
+        q * tan_d * (in.kappa * q / cos_d - r.kappa) - (r.dkappa * f.d + r.kappa * d_prime);
+    const double s_ddot = (in.a - s_dot * s_dot / cos_d * bracket) * cos_d / q;
+    out = {f.s, s_dot, s_ddot, f.d, d_prime, d_pprime};
+    return s_dot < 0.0 ? StateStatus::reverse : StateStatus::ok;
+}
+
+}  // namespace frenetix::curvilinear
