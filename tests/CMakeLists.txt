@@ -35,3 +35,6 @@ frenetix_add_test(curvilinear_tests
   curvilinear/frame_test.cpp
   curvilinear/frenet_state_test.cpp)
 target_link_libraries(curvilinear_tests PRIVATE frenetix::curvilinear)
+
+frenetix_add_test(checks_tests checks/goal_test.cpp)
+target_link_libraries(checks_tests PRIVATE frenetix::checks)

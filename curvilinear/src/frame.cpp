@@ -101,6 +101,92 @@ CurvilinearFrame::CurvilinearFrame(std::vector<Vec2> v, FrameConfig config) : co
         ny_[i] = std::cos(theta_[i]);
     }
     build_grid();
+    build_domain();
+}
+
+void CurvilinearFrame::build_domain() {
+    const std::size_t n = size();
+    extent_left_.assign(n, config_.lateral_limit);
+    extent_right_.assign(n, config_.lateral_limit);
+    // A preimage counts as the vertex's own while its s stays within a few segments of it.
+    const double local = std::max(2.0 * mean_spacing_, 0.5);
+    auto good = [&](std::size_t i, double side, double d) {
+        if (1.0 - kappa_[i] * side * d < config_.min_q) {
+            return false;
+        }
+        const Vec2 p{x_[i] + side * d * nx_[i], y_[i] + side * d * ny_[i]};
+        const FrenetPoint f = nearest_preimage(p);
+        return f.status == FrameStatus::ok && std::abs(f.s - s_[i]) <= local;
+    };
+    // Sample every ~2 m of path (the medial axis moves slowly); the vertices in between take the
+    // smaller extent of the two samples around them.
+    const std::size_t stride =
+        std::max<std::size_t>(1, static_cast<std::size_t>(2.0 / mean_spacing_));
+    std::vector<std::size_t> samples;
+    for (std::size_t i = 0; i < n; i += stride) {
+        samples.push_back(i);
+    }
+    if (samples.back() != n - 1) {
+        samples.push_back(n - 1);
+    }
+    const double step = std::min(1.0, config_.lateral_limit);
+    for (int side_index = 0; side_index < 2; ++side_index) {
+        const double side = side_index == 0 ? 1.0 : -1.0;
+        std::vector<double>& extent = side_index == 0 ? extent_left_ : extent_right_;
+        std::vector<double> at_sample(samples.size());
+        for (std::size_t k = 0; k < samples.size(); ++k) {
+            const std::size_t i = samples[k];
+            double lo = 0.0;
+            double hi = -1.0;
+            for (int m = 1; m * step <= config_.lateral_limit + 1e-9; ++m) {
+                if (!good(i, side, m * step)) {
+                    hi = m * step;
+                    break;
+                }
+                lo = m * step;
+            }
+            if (hi > 0.0) {
+                for (int it = 0; it < 5; ++it) {  // bisection to ~3 cm
+                    const double mid = 0.5 * (lo + hi);
+                    (good(i, side, mid) ? lo : hi) = mid;
+                }
+            } else {
+                lo = config_.lateral_limit;
+            }
+            at_sample[k] = lo;
+        }
+        for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+            const double e = std::min(at_sample[k], at_sample[k + 1]);
+            for (std::size_t i = samples[k]; i <= samples[k + 1]; ++i) {
+                extent[i] = std::min(extent[i], e);
+            }
+        }
+    }
+}
+
+double CurvilinearFrame::lateral_extent(double s, bool left) const {
+    const std::size_t i = segment_of(s);
+    const auto& e = left ? extent_left_ : extent_right_;
+    return std::min(e[i], e[i + 1]);
+}
+
+FrameStatus CurvilinearFrame::classify(double s, double d) const {
+    if (std::abs(d) > config_.lateral_limit) {
+        return FrameStatus::too_far_lateral;
+    }
+    const std::size_t i = segment_of(s);
+    const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
+    const double kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    if (1.0 - kappa * d < config_.min_q) {
+        return FrameStatus::inside_curvature;
+    }
+    if (std::abs(d) > lateral_extent(s, d > 0.0)) {
+        // Within the limit and off the curvature centre here: the extent was cut either by the
+        // curvature of a neighbouring vertex or by another part of the path.
+        const double q_min = 1.0 - std::max(kappa_[i] * d, kappa_[i + 1] * d);
+        return q_min < config_.min_q ? FrameStatus::inside_curvature : FrameStatus::ambiguous;
+    }
+    return FrameStatus::ok;
 }
 
 void CurvilinearFrame::build_grid() {
@@ -193,13 +279,11 @@ FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const 
         return FrameStatus::before_start;
     if (s > s_.back())
         return FrameStatus::beyond_end;
-    if (std::abs(d) > config_.lateral_limit)
-        return FrameStatus::too_far_lateral;
+    if (const FrameStatus st = classify(s, d); st != FrameStatus::ok) {
+        return st;
+    }
     const std::size_t i = segment_of(s);
     const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
-    const double kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
-    if (1.0 - kappa * d < config_.min_q)
-        return FrameStatus::inside_curvature;
     const double nx = nx_[i] + t * (nx_[i + 1] - nx_[i]);
     const double ny = ny_[i] + t * (ny_[i + 1] - ny_[i]);
     const double inv = 1.0 / std::hypot(nx, ny);
@@ -209,8 +293,17 @@ FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const 
 }
 
 FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
-    if (!is_finite(p))
+    if (!is_finite(p)) {
         return {0.0, 0.0, FrameStatus::not_finite};
+    }
+    FrenetPoint f = nearest_preimage(p);
+    if (f.status == FrameStatus::ok) {
+        f.status = classify(f.s, f.d);
+    }
+    return f;
+}
+
+FrenetPoint CurvilinearFrame::nearest_preimage(Vec2 p) const {
     const auto cx = static_cast<std::int64_t>(std::floor((p.x - grid_x0_) / cell_));
     const auto cy = static_cast<std::int64_t>(std::floor((p.y - grid_y0_) / cell_));
     if (cx < 0 || cy < 0 || cx >= grid_nx_ || cy >= grid_ny_) {
@@ -220,11 +313,6 @@ FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
     const std::size_t last = size() - 2;
     constexpr double kTol = 1e-9;  // accepts roots a hair outside [0, 1] at shared vertices
     FrenetPoint best{0.0, std::numeric_limits<double>::infinity(), FrameStatus::too_far_lateral};
-    // Every preimage within the lateral limit; more than one distinct place means ambiguous.
-    constexpr int kMaxCandidates = 64;
-    double candidates[kMaxCandidates];
-    int ncand = 0;
-    bool overflow = false;
     bool before = false, beyond = false;
     for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
         const std::size_t i = cell_segments_[k];
@@ -269,21 +357,10 @@ FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
             if (std::abs(d) > config_.lateral_limit)
                 continue;
             const double s = s_[i] + t * (s_[i + 1] - s_[i]);
-            if (ncand < kMaxCandidates) {
-                candidates[ncand++] = s;
-            } else {
-                overflow = true;
-            }
             if (std::abs(d) < std::abs(best.d)) {
                 best = {s, d, FrameStatus::ok};
             }
         }
-    }
-    // The same preimage appears twice at a shared vertex (s equal up to rounding); a distinct one
-    // lies at least a few segments away.
-    bool have_second = overflow;
-    for (int c = 0; c < ncand; ++c) {
-        have_second = have_second || std::abs(candidates[c] - best.s) > 2.0 * mean_spacing_;
     }
     if (best.status != FrameStatus::ok) {
         if (before)
@@ -291,14 +368,6 @@ FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
         if (beyond)
             return {0.0, 0.0, FrameStatus::beyond_end};
         return {0.0, 0.0, FrameStatus::too_far_lateral};
-    }
-    if (have_second)
-        return {best.s, best.d, FrameStatus::ambiguous};
-    const std::size_t i = segment_of(best.s);
-    const double t = (best.s - s_[i]) / (s_[i + 1] - s_[i]);
-    const double kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
-    if (1.0 - kappa * best.d < config_.min_q) {
-        return {best.s, best.d, FrameStatus::inside_curvature};
     }
     return best;
 }

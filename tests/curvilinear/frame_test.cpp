@@ -119,13 +119,24 @@ TEST(Frame, InnerSideBeyondRadiusIsNeverOk) {
     for (int i = 0; i <= 100; ++i)
         hairpin.push_back({50.0 - i * 0.5, 8.0});
     const CurvilinearFrame u_turn(hairpin, FrameConfig{20.0, 0.1});
-    EXPECT_EQ(u_turn.to_frenet({25.0, 4.0}).status, FrameStatus::ambiguous);
-    EXPECT_EQ(u_turn.to_frenet({25.0, -1.0}).status, FrameStatus::ambiguous);  // 1 m and 9 m away
-    const FrenetPoint near = u_turn.to_frenet({25.0, 0.5});
-    EXPECT_EQ(near.status, FrameStatus::ambiguous);
-    // Far outside the bend (d beyond the other leg's reach): still unique? 25 m on the outer side
-    // of the lower leg is 33 m from the upper leg: outside its 20 m limit, so unique.
+    // Between the legs (8 m apart) the domain ends at the medial axis, 4 m from each leg.
+    EXPECT_NEAR(u_turn.lateral_extent(25.0, true), 4.0, 0.1);
+    EXPECT_NEAR(u_turn.lateral_extent(25.0, false), 20.0, 1e-9);
+    const FrenetPoint lower = u_turn.to_frenet({25.0, 3.5});
+    EXPECT_EQ(lower.status, FrameStatus::ok);
+    EXPECT_NEAR(lower.s, 25.0, 1e-9);
+    EXPECT_NEAR(lower.d, 3.5, 1e-9);
+    const FrenetPoint upper = u_turn.to_frenet({25.0, 4.5});  // nearer to the upper leg
+    EXPECT_EQ(upper.status, FrameStatus::ok);
+    EXPECT_NEAR(upper.d, 3.5, 1e-6);
+    EXPECT_GT(upper.s, 80.0);
+    // Offsets beyond the medial axis are refused: they would come back on the other leg.
+    Vec2 p{};
+    EXPECT_EQ(u_turn.to_cartesian(25.0, 5.0, p), FrameStatus::ambiguous);
+    EXPECT_EQ(u_turn.to_cartesian(25.0, 3.9, p), FrameStatus::ok);
     EXPECT_EQ(u_turn.to_frenet({25.0, -15.0}).status, FrameStatus::ok);
+    // Every accepted (s, d) comes back to itself, right up to the medial axis.
+    EXPECT_LT(worst_round_trip(u_turn, 19.9, 20000, 6), 1e-6);
 }
 
 TEST(Frame, BatchMatchesScalar) {

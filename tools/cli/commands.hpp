@@ -15,5 +15,6 @@ inline constexpr int kExitInputError = 2;  ///< bad input or usage
 using Action = std::function<int()>;
 void add_info_command(CLI::App& app, Action& action);
 void add_default_scenario_command(CLI::App& app, Action& action);
+void add_route_command(CLI::App& app, Action& action);
 
 }  // namespace frenetix::cli

@@ -5,6 +5,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <frenetix/common/config.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
 #include "commands.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
     Action action;
     add_info_command(app, action);
     add_default_scenario_command(app, action);
+    add_route_command(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -31,6 +33,9 @@ int main(int argc, char** argv) {
     try {
         return action ? action() : kExitInputError;
     } catch (const frenetix::ScenarioError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitInputError;
+    } catch (const frenetix::ConfigError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return kExitInputError;
     } catch (const std::exception& e) {

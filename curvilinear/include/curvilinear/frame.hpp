@@ -24,7 +24,7 @@ enum class FrameStatus : std::uint8_t {
     beyond_end,        ///< projects past the end of the path
     too_far_lateral,   ///< |d| > lateral_limit (or no projection at all)
     inside_curvature,  ///< on the inner side past the local radius of curvature (q < min_q)
-    ambiguous,         ///< projects onto two distinct places of the path
+    ambiguous,         ///< nearer to another part of the path than the domain allows
     not_finite,        ///< NaN or infinite input
 };
 [[nodiscard]] std::string_view to_string(FrameStatus s);
@@ -47,6 +47,11 @@ struct ReferenceSample {
 /// the normal is the linear blend of the vertex normals (as in CommonRoad's CLCS), so the map
 /// (s, d) -> (x, y) is continuous and its inverse on a segment is the root of a quadratic: the
 /// Cartesian -> Frenet -> Cartesian round trip is exact up to rounding. Immutable and thread-safe.
+///
+/// Projection domain: at every vertex and on each side, the largest |d| up to which the point
+/// P + d n still has that vertex's neighbourhood as its nearest preimage, capped by the lateral
+/// limit and by q = 1 - kappa d >= min_q. Where the path comes back near itself this is the
+/// medial axis between the two parts. Both conversions accept only points inside it.
 class CurvilinearFrame {
   public:
     /// Throws std::invalid_argument for fewer than 3 points, repeated or non-finite points, or a
@@ -86,11 +91,20 @@ class CurvilinearFrame {
     /// Index i of the segment [i, i+1] containing arc length s (s clamped into the path).
     [[nodiscard]] std::size_t segment_of(double s) const;
 
+    /// Domain extent at arc length s to the left (d > 0) or to the right, metres.
+    [[nodiscard]] double lateral_extent(double s, bool left) const;
+
   private:
     void build_grid();
+    void build_domain();
+    /// Nearest preimage within the lateral limit (status ok), or why there is none.
+    [[nodiscard]] FrenetPoint nearest_preimage(Vec2 p) const;
+    /// Domain membership of (s, d) for s inside the path.
+    [[nodiscard]] FrameStatus classify(double s, double d) const;
 
     FrameConfig config_;
     std::vector<double> s_, x_, y_, theta_, kappa_, dkappa_, nx_, ny_;
+    std::vector<double> extent_left_, extent_right_;  // per-vertex domain extent, metres
     double mean_spacing_ = 1.0;
     // Uniform grid over the plane; each cell lists the segments whose bounding box, grown by the
     // lateral limit, touches it: every segment a point can project onto within the limit.

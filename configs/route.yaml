@@ -1,0 +1,25 @@
+# Route search, reference path and curvilinear frame. Every key is required; unknown keys are
+# errors (frenetix fails at load time naming the key).
+route:
+  # A lane change costs as much as this many metres of driving.
+  lane_change_cost_m: 30.0
+  # Lanelet types a car must not route over (CommonRoad laneletType names).
+  excluded_types: [sidewalk, bicycleLane, crosswalk]
+  # Without a goal position: how far the longest continuation ahead may reach.
+  max_continuation_m: 2000.0
+  # The reference follows real lanes this far before the start and after the goal lanelet.
+  lead_in_out_m: 60.0
+reference_path:
+  # Final vertex spacing (see ReferencePathConfig for the trade-off).
+  spacing_m: 0.5
+  # Control-point spacing of the smoothing cubic B-spline.
+  control_spacing_m: 2.0
+  # Distance over which a lane change blends from one centre line into the next.
+  lane_change_length_m: 40.0
+  # Straight extension beyond both ends, so start and goal lie well inside.
+  extension_m: 50.0
+frame:
+  # Largest |d| in the projection domain (CommonRoad's CLCS default).
+  lateral_limit_m: 20.0
+  # Smallest 1 - kappa*d accepted: keeps points a tenth of the radius off the curvature centre.
+  min_q: 0.1

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <vector>
+
+#include <curvilinear/route.hpp>
+#include <frenetix/common/config.hpp>
+#include <frenetix/common/vec2.hpp>
+#include <frenetix/scenario/scenario.hpp>
+
+namespace frenetix::curvilinear {
+
+struct ReferencePathConfig {
+    /// Vertex spacing of the final path, metres. 0.5 m: the frame's chord-vs-arc heading error is
+    /// kappa*h/2 (5 mrad at R = 50 m) and a 300 m route stays at 600 vertices.
+    double spacing_m = 0.5;
+    /// Control-point spacing of the smoothing cubic B-spline, metres: the spline cuts corners by
+    /// about h^2 / (6 R) (0.07 m at R = 10 m for 2 m) while ironing out lanelet-joint kinks.
+    double control_spacing_m = 2.0;
+    /// Length over which a lane change moves from one centre line to the next.
+    double lane_change_length_m = 40.0;
+    /// Straight extension beyond both ends of the route.
+    double extension_m = 50.0;
+
+    /// Reads the `reference_path` mapping (the four keys above, each required).
+    [[nodiscard]] static ReferencePathConfig from_config(ConfigNode node);
+};
+
+/// Smooths and resamples a polyline: arc-length resampling at the control spacing, straight
+/// extension at both ends, uniform cubic B-spline (C2: continuous curvature), evaluated at equal
+/// arc-length steps. Throws std::invalid_argument for a path shorter than 1 m.
+[[nodiscard]] std::vector<Vec2> smooth_path(const std::vector<Vec2>& polyline,
+                                            const ReferencePathConfig& config);
+
+/// The route's lane centre lines joined (lane changes as smooth-step blends between the two
+/// centre lines over lane_change_length_m), then smooth_path.
+[[nodiscard]] std::vector<Vec2> build_reference_path(const scenario::Scenario& s,
+                                                     const Route& route,
+                                                     const ReferencePathConfig& config);
+
+/// The joined centre lines before smoothing (exposed for tests).
+[[nodiscard]] std::vector<Vec2> join_centre_lines(const scenario::Scenario& s, const Route& route,
+                                                  const ReferencePathConfig& config);
+
+}  // namespace frenetix::curvilinear

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <frenetix/common/config.hpp>
+#include <frenetix/scenario/scenario.hpp>
+
+namespace frenetix::curvilinear {
+
+struct RouteConfig {
+    /// Cost of one lane change, in metres of driving (a change is taken when it saves more).
+    double lane_change_cost_m = 30.0;
+    /// Lanelet types a car may not use for its route.
+    std::vector<scenario::LaneletType> excluded_types = {scenario::LaneletType::sidewalk,
+                                                         scenario::LaneletType::bicycle_lane,
+                                                         scenario::LaneletType::crosswalk};
+    /// When the goal has no position: how far ahead the longest continuation may reach.
+    double max_continuation_m = 2000.0;
+    /// How far the reference continues along real lanes before the start lanelet and after the
+    /// goal lanelet (lowest-ID drivable predecessor / successor), before the straight extension.
+    double lead_in_out_m = 60.0;
+
+    /// Reads the `route` mapping (keys lane_change_cost_m, excluded_types,
+    /// max_continuation_m, lead_in_out_m).
+    [[nodiscard]] static RouteConfig from_config(ConfigNode node);
+};
+
+enum class Step { start, successor, change_left, change_right };
+
+struct Route {
+    bool found = false;
+    /// Why no route exists (empty when found).
+    std::string reason;
+    std::vector<int> lanelets;  ///< in driving order
+    std::vector<Step> steps;    ///< how each lanelet was entered (steps[0] == start)
+    std::vector<int> start_lanelets;
+    std::vector<int> goal_lanelets;  ///< empty for a goal without position
+    std::vector<int> lead_in;        ///< predecessors before lanelets[0], in driving order
+    std::vector<int> run_out;        ///< successors after lanelets.back(), in driving order
+    [[nodiscard]] int lane_changes() const;
+};
+
+/// Searches the lanelet graph (successors; lane changes to same-direction neighbours at a cost;
+/// never excluded lanelet types) from the drivable lanelets under the initial position to the
+/// goal: any goal state's lanelets, else the lanelets its shapes touch; without any goal
+/// position, the longest continuation ahead. Dijkstra with ties broken by lanelet ID, so the
+/// answer is deterministic.
+[[nodiscard]] Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                               const RouteConfig& config);
+
+}  // namespace frenetix::curvilinear

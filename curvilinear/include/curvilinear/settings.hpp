@@ -1,0 +1,24 @@
+#pragma once
+
+#include <filesystem>
+
+#include <curvilinear/frame.hpp>
+#include <curvilinear/reference_path.hpp>
+#include <curvilinear/route.hpp>
+
+namespace frenetix::curvilinear {
+
+/// The `route`, `reference_path` and `frame` sections of a configuration file.
+struct RouteSettings {
+    RouteConfig route;
+    ReferencePathConfig reference_path;
+    FrameConfig frame;
+};
+
+[[nodiscard]] FrameConfig frame_config_from(ConfigNode node);
+
+/// Loads the three sections from a YAML file; throws ConfigError naming the file and key on a
+/// missing or unknown key.
+[[nodiscard]] RouteSettings load_route_settings(const std::filesystem::path& file);
+
+}  // namespace frenetix::curvilinear

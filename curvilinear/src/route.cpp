@@ -1,0 +1,268 @@
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <queue>
+#include <set>
+#include <sstream>
+
+#include <curvilinear/lanelet_geometry.hpp>
+#include <curvilinear/route.hpp>
+#include <frenetix/common/polygon.hpp>
+#include <frenetix/common/polyline.hpp>
+
+namespace frenetix::curvilinear {
+
+using scenario::Lanelet;
+using scenario::LaneletType;
+
+RouteConfig RouteConfig::from_config(ConfigNode node) {
+    RouteConfig c;
+    c.lane_change_cost_m = node.real_in("lane_change_cost_m", 0.0, 1e6);
+    c.max_continuation_m = node.real_in("max_continuation_m", 1.0, 1e6);
+    c.lead_in_out_m = node.real_in("lead_in_out_m", 0.0, 1e4);
+    c.excluded_types.clear();
+    for (const auto& name : node.texts("excluded_types")) {
+        auto t = scenario::from_xml<LaneletType>(name);
+        if (!t)
+            throw ConfigError("route.excluded_types: unknown lanelet type '" + name + "'");
+        c.excluded_types.push_back(*t);
+    }
+    node.finish();
+    return c;
+}
+
+int Route::lane_changes() const {
+    return static_cast<int>(std::count_if(steps.begin(), steps.end(), [](Step s) {
+        return s == Step::change_left || s == Step::change_right;
+    }));
+}
+
+namespace {
+
+std::string join(const std::vector<int>& ids) {
+    std::ostringstream os;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        os << (i ? ", " : "") << ids[i];
+    return os.str();
+}
+
+class Planner {
+  public:
+    Planner(const scenario::Scenario& s, const RouteConfig& c) : s_(s), c_(c) {}
+
+    bool drivable(const Lanelet& l) const {
+        return std::none_of(c_.excluded_types.begin(), c_.excluded_types.end(),
+                            [&](LaneletType t) { return l.has_type(t); });
+    }
+    bool drivable(int id) const {
+        const Lanelet* l = s_.find_lanelet(id);
+        return l && drivable(*l);
+    }
+    double length(int id) const { return polyline_length(s_.find_lanelet(id)->center); }
+
+    /// Neighbours of a lanelet with the step that reaches them and its cost.
+    template <class F>
+    void for_each_edge(int id, F&& f) const {
+        const Lanelet& l = *s_.find_lanelet(id);
+        std::vector<int> succ = l.successors;
+        std::sort(succ.begin(), succ.end());
+        for (int n : succ) {
+            if (drivable(n))
+                f(n, Step::successor, length(id));
+        }
+        using scenario::DrivingDirection;
+        if (l.adjacent_left && l.adjacent_left->direction == DrivingDirection::same &&
+            drivable(l.adjacent_left->ref)) {
+            f(l.adjacent_left->ref, Step::change_left, c_.lane_change_cost_m);
+        }
+        if (l.adjacent_right && l.adjacent_right->direction == DrivingDirection::same &&
+            drivable(l.adjacent_right->ref)) {
+            f(l.adjacent_right->ref, Step::change_right, c_.lane_change_cost_m);
+        }
+    }
+
+    Route to_goal(Route r) const {
+        const std::set<int> goals(r.goal_lanelets.begin(), r.goal_lanelets.end());
+        struct Node {
+            double cost;
+            int id;
+            bool operator>(const Node& o) const {
+                return cost != o.cost ? cost > o.cost : id > o.id;
+            }
+        };
+        std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
+        std::map<int, double> best;
+        std::map<int, std::pair<int, Step>> parent;
+        for (int id : r.start_lanelets) {
+            best[id] = 0.0;
+            parent[id] = {0, Step::start};
+            open.push({0.0, id});
+        }
+        std::set<int> closed;
+        while (!open.empty()) {
+            const Node n = open.top();
+            open.pop();
+            if (!closed.insert(n.id).second)
+                continue;
+            if (goals.count(n.id)) {
+                for (int cur = n.id;;) {
+                    const auto [prev, step] = parent.at(cur);
+                    r.lanelets.push_back(cur);
+                    r.steps.push_back(step);
+                    if (step == Step::start)
+                        break;
+                    cur = prev;
+                }
+                std::reverse(r.lanelets.begin(), r.lanelets.end());
+                std::reverse(r.steps.begin(), r.steps.end());
+                r.found = true;
+                return r;
+            }
+            for_each_edge(n.id, [&](int next, Step step, double cost) {
+                const double c = n.cost + cost;
+                auto it = best.find(next);
+                if (it == best.end() || c < it->second) {
+                    best[next] = c;
+                    parent[next] = {n.id, step};
+                    open.push({c, next});
+                }
+            });
+        }
+        r.reason = "goal lanelet(s) " + join(r.goal_lanelets) +
+                   " cannot be reached from start lanelet(s) " + join(r.start_lanelets) +
+                   " along successors and same-direction lane changes";
+        return r;
+    }
+
+    /// Longest successor chain from `id` (no lane changes), bounded by max_continuation_m.
+    std::pair<double, std::vector<int>> longest(int id, double so_far,
+                                                std::set<int>& on_path) const {
+        std::pair<double, std::vector<int>> best{0.0, {}};
+        const double len = length(id);
+        if (so_far + len < c_.max_continuation_m) {
+            std::vector<int> succ = s_.find_lanelet(id)->successors;
+            std::sort(succ.begin(), succ.end());
+            for (int n : succ) {
+                if (!drivable(n) || on_path.count(n))
+                    continue;
+                on_path.insert(n);
+                auto sub = longest(n, so_far + len, on_path);
+                on_path.erase(n);
+                if (sub.first > best.first)
+                    best = std::move(sub);  // strict: lowest ID wins ties
+            }
+        }
+        best.first += len;
+        best.second.insert(best.second.begin(), id);
+        return best;
+    }
+
+    /// Lanes along successors (forward) or predecessors from `id` up to `length` metres.
+    std::vector<int> follow(int id, double length, bool forward,
+                            const std::vector<int>& used) const {
+        std::vector<int> out;
+        std::set<int> seen(used.begin(), used.end());
+        double covered = 0.0;
+        while (covered < length) {
+            const Lanelet& l = *s_.find_lanelet(id);
+            std::vector<int> next = forward ? l.successors : l.predecessors;
+            std::sort(next.begin(), next.end());
+            auto it = std::find_if(next.begin(), next.end(),
+                                   [&](int n) { return drivable(n) && !seen.count(n); });
+            if (it == next.end())
+                break;
+            id = *it;
+            seen.insert(id);
+            out.push_back(id);
+            covered += length_of(id);
+        }
+        if (!forward)
+            std::reverse(out.begin(), out.end());
+        return out;
+    }
+
+    void add_lead_in_out(Route& r) const {
+        r.lead_in = follow(r.lanelets.front(), c_.lead_in_out_m, false, r.lanelets);
+        r.run_out = follow(r.lanelets.back(), c_.lead_in_out_m, true, r.lanelets);
+    }
+
+  private:
+    double length_of(int id) const { return length(id); }
+    const scenario::Scenario& s_;
+    const RouteConfig& c_;
+};
+
+}  // namespace
+
+Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                 const RouteConfig& config) {
+    Planner planner(s, config);
+    Route r;
+    const Vec2 start = p.initial_state.position;
+    const auto under = lanelets_containing(s, start);
+    for (int id : under) {
+        if (planner.drivable(id))
+            r.start_lanelets.push_back(id);
+    }
+    if (r.start_lanelets.empty()) {
+        std::ostringstream os;
+        os << "no drivable lanelet under the initial position (" << start.x << ", " << start.y
+           << ")";
+        if (!under.empty())
+            os << "; it lies only on excluded lanelet(s) " << join(under);
+        r.reason = os.str();
+        return r;
+    }
+    bool any_position = false;
+    std::set<int> goal_ids;
+    for (const auto& g : p.goal_states) {
+        if (!g.position)
+            continue;
+        any_position = true;
+        for (int id : g.position->lanelets) {
+            if (planner.drivable(id))
+                goal_ids.insert(id);
+        }
+        for (const auto& l : s.lanelets()) {
+            if (!planner.drivable(l) || goal_ids.count(l.id))
+                continue;
+            const auto ring = lanelet_polygon(l);
+            bool hit = false;
+            for (const auto& shape : g.position->shapes)
+                hit = hit || shape_intersects_lanelet(shape, ring);
+            for (const Vec2 pt : g.position->points)
+                hit = hit || point_in_polygon(pt, ring);
+            if (hit)
+                goal_ids.insert(l.id);
+        }
+    }
+    if (any_position) {
+        r.goal_lanelets.assign(goal_ids.begin(), goal_ids.end());
+        if (r.goal_lanelets.empty()) {
+            r.reason = "the goal region touches no drivable lanelet";
+            return r;
+        }
+        r = planner.to_goal(std::move(r));
+        if (r.found)
+            planner.add_lead_in_out(r);
+        return r;
+    }
+    // No goal position: the longest continuation ahead from the first start lanelet that gives
+    // the longest one.
+    double best_len = -1.0;
+    for (int id : r.start_lanelets) {
+        std::set<int> on_path{id};
+        auto [len, chain] = planner.longest(id, 0.0, on_path);
+        if (len > best_len) {
+            best_len = len;
+            r.lanelets = chain;
+        }
+    }
+    r.steps.assign(r.lanelets.size(), Step::successor);
+    r.steps.front() = Step::start;
+    r.found = true;
+    planner.add_lead_in_out(r);
+    return r;
+}
+
+}  // namespace frenetix::curvilinear
