@@ -14,7 +14,7 @@ function(frenetix_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-frenetix_add_test(common_tests common/geometry_test.cpp)
+frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/polygon_test.cpp)
 target_link_libraries(common_tests PRIVATE frenetix::common)
 
 frenetix_add_test(scenario_tests
@@ -28,13 +28,18 @@ target_link_libraries(scenario_tests PRIVATE frenetix::scenario)
 
 frenetix_add_test(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE frenetix::scenario)
-target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>")
+target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
+  FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(cli_tests frenetix)
 
 frenetix_add_test(curvilinear_tests
   curvilinear/frame_test.cpp
-  curvilinear/frenet_state_test.cpp)
+  curvilinear/frenet_state_test.cpp
+  curvilinear/route_test.cpp
+  curvilinear/corpus_route_test.cpp)
 target_link_libraries(curvilinear_tests PRIVATE frenetix::curvilinear)
+target_compile_definitions(curvilinear_tests PRIVATE
+  FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 frenetix_add_test(checks_tests checks/goal_test.cpp)
 target_link_libraries(checks_tests PRIVATE frenetix::checks)

@@ -13,8 +13,10 @@ if(FRENETIX_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(frenetix-bench
     bench/bench_main.cpp
-    bench/bench_parse.cpp)
-  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario benchmark::benchmark)
+    bench/bench_parse.cpp
+    bench/bench_frame.cpp)
+  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear TBB::tbb
+                                             benchmark::benchmark)
   target_compile_definitions(frenetix-bench PRIVATE
     FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
   frenetix_target_defaults(frenetix-bench)

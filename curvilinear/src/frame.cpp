@@ -272,24 +272,42 @@ ReferenceSample CurvilinearFrame::at(double s) const {
     return r;
 }
 
-FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const {
-    if (!std::isfinite(s) || !std::isfinite(d))
+FrameStatus CurvilinearFrame::evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const {
+    if (!std::isfinite(s) || !std::isfinite(d)) {
         return FrameStatus::not_finite;
-    if (s < 0.0)
+    }
+    if (s < 0.0) {
         return FrameStatus::before_start;
-    if (s > s_.back())
+    }
+    if (s > s_.back()) {
         return FrameStatus::beyond_end;
-    if (const FrameStatus st = classify(s, d); st != FrameStatus::ok) {
-        return st;
+    }
+    if (std::abs(d) > config_.lateral_limit) {
+        return FrameStatus::too_far_lateral;
     }
     const std::size_t i = segment_of(s);
     const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
+    ref.kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    if (1.0 - ref.kappa * d < config_.min_q) {
+        return FrameStatus::inside_curvature;
+    }
+    if (std::abs(d) > std::min((d > 0.0 ? extent_left_ : extent_right_)[i],
+                               (d > 0.0 ? extent_left_ : extent_right_)[i + 1])) {
+        return classify(s, d);
+    }
+    ref.position = {x_[i] + t * (x_[i + 1] - x_[i]), y_[i] + t * (y_[i + 1] - y_[i])};
+    ref.theta = theta_[i] + t * (theta_[i + 1] - theta_[i]);
+    ref.dkappa = dkappa_[i] + t * (dkappa_[i + 1] - dkappa_[i]);
     const double nx = nx_[i] + t * (nx_[i + 1] - nx_[i]);
     const double ny = ny_[i] + t * (ny_[i + 1] - ny_[i]);
-    const double inv = 1.0 / std::hypot(nx, ny);
-    out = {x_[i] + t * (x_[i + 1] - x_[i]) + d * nx * inv,
-           y_[i] + t * (y_[i + 1] - y_[i]) + d * ny * inv};
+    const double scale = d / std::sqrt(nx * nx + ny * ny);
+    out = {ref.position.x + scale * nx, ref.position.y + scale * ny};
     return FrameStatus::ok;
+}
+
+FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const {
+    ReferenceSample ignored;
+    return evaluate(s, d, out, ignored);
 }
 
 FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {

@@ -49,27 +49,44 @@ FrenetState to_time_form(const FrenetStateArc& in) {
 StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetStateArc& in,
                                 CartesianState& out) {
     Vec2 p{};
-    if (frame.to_cartesian(in.s, in.d, p) != FrameStatus::ok) {
+    ReferenceSample r;
+    if (frame.evaluate(in.s, in.d, p, r) != FrameStatus::ok) {
         return StateStatus::out_of_domain;
     }
-    const ReferenceSample r = frame.at(in.s);
+    // With delta = atan2(d', q): cos delta = q / hypot, tan delta = d' / q (q > 0 in the domain),
+    // so only the heading itself needs a trigonometric call.
     const double q = 1.0 - r.kappa * in.d;
-    const double delta = std::atan2(in.d_prime, q);
-    const double cos_d = std::cos(delta);
-    const double tan_d = std::tan(delta);
+    const double root = std::sqrt(q * q + in.d_prime * in.d_prime);
+    const double cos_d = q / root;
+    const double tan_d = in.d_prime / q;
     const double kappa =
         ((in.d_pprime + (r.kappa * in.d_prime + r.dkappa * in.d) * tan_d) * cos_d * cos_d / q +
          r.kappa) *
         cos_d / q;
     out.x = p.x;
     out.y = p.y;
-    out.theta = r.theta + delta;
+    out.theta = r.theta + std::atan2(in.d_prime, q);
     out.kappa = kappa;
-    out.v = in.s_dot * q / cos_d;
-    out.a = in.s_ddot * q / cos_d + in.s_dot * in.s_dot / cos_d *
-                                        (q * tan_d * (kappa * q / cos_d - r.kappa) -
-                                         (r.dkappa * in.d + r.kappa * in.d_prime));
+    out.v = in.s_dot * root;  // s_dot q / cos delta
+    out.a = in.s_ddot * root +
+            in.s_dot * in.s_dot / cos_d *
+                (q * tan_d * (kappa * root - r.kappa) - (r.dkappa * in.d + r.kappa * in.d_prime));
     return in.s_dot < 0.0 ? StateStatus::reverse : StateStatus::ok;
+}
+
+void frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetArrays& in,
+                         const CartesianArrays& out, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+        CartesianState c{};
+        out.status[i] = frenet_to_cartesian(
+            frame, {in.s[i], in.s_dot[i], in.s_ddot[i], in.d[i], in.d_prime[i], in.d_pprime[i]}, c);
+        out.x[i] = c.x;
+        out.y[i] = c.y;
+        out.theta[i] = c.theta;
+        out.v[i] = c.v;
+        out.a[i] = c.a;
+        out.kappa[i] = c.kappa;
+    }
 }
 
 StateStatus cartesian_to_frenet(const CurvilinearFrame& frame, const CartesianState& in,

@@ -134,27 +134,45 @@ class Planner {
         return r;
     }
 
-    /// Longest successor chain from `id` (no lane changes), bounded by max_continuation_m.
-    std::pair<double, std::vector<int>> longest(int id, double so_far,
-                                                std::set<int>& on_path) const {
-        std::pair<double, std::vector<int>> best{0.0, {}};
-        const double len = length(id);
-        if (so_far + len < c_.max_continuation_m) {
-            std::vector<int> succ = s_.find_lanelet(id)->successors;
-            std::sort(succ.begin(), succ.end());
-            for (int n : succ) {
-                if (!drivable(n) || on_path.count(n))
-                    continue;
-                on_path.insert(n);
-                auto sub = longest(n, so_far + len, on_path);
-                on_path.erase(n);
-                if (sub.first > best.first)
-                    best = std::move(sub);  // strict: lowest ID wins ties
+    /// Longest successor chain from `id` (no lane changes). Memoised depth-first search: linear
+    /// in the graph size; a successor already on the current chain is skipped (cuts cycles).
+    /// Ties go to the lowest successor ID.
+    double longest(int id, std::map<int, std::pair<double, int>>& memo,
+                   std::set<int>& on_stack) const {
+        if (auto it = memo.find(id); it != memo.end())
+            return it->second.first;
+        on_stack.insert(id);
+        std::vector<int> succ = s_.find_lanelet(id)->successors;
+        std::sort(succ.begin(), succ.end());
+        double best = 0.0;
+        int next = 0;
+        for (int n : succ) {
+            if (!drivable(n) || on_stack.count(n))
+                continue;
+            const double sub = longest(n, memo, on_stack);
+            if (sub > best) {
+                best = sub;
+                next = n;
             }
         }
-        best.first += len;
-        best.second.insert(best.second.begin(), id);
-        return best;
+        on_stack.erase(id);
+        const double total = best + length(id);
+        memo[id] = {total, next};
+        return total;
+    }
+
+    /// The chain behind longest(), cut once it reaches max_continuation_m.
+    std::vector<int> longest_chain(int id,
+                                   const std::map<int, std::pair<double, int>>& memo) const {
+        std::vector<int> chain;
+        double covered = 0.0;
+        std::set<int> seen;
+        while (id != 0 && seen.insert(id).second && covered < c_.max_continuation_m) {
+            chain.push_back(id);
+            covered += length(id);
+            id = memo.at(id).second;
+        }
+        return chain;
     }
 
     /// Lanes along successors (forward) or predecessors from `id` up to `length` metres.
@@ -250,12 +268,13 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
     // No goal position: the longest continuation ahead from the first start lanelet that gives
     // the longest one.
     double best_len = -1.0;
+    std::map<int, std::pair<double, int>> memo;
     for (int id : r.start_lanelets) {
-        std::set<int> on_path{id};
-        auto [len, chain] = planner.longest(id, 0.0, on_path);
+        std::set<int> on_stack;
+        const double len = planner.longest(id, memo, on_stack);
         if (len > best_len) {
             best_len = len;
-            r.lanelets = chain;
+            r.lanelets = planner.longest_chain(id, memo);
         }
     }
     r.steps.assign(r.lanelets.size(), Step::successor);

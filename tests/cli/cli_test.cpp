@@ -90,3 +90,55 @@ TEST(Cli, InfoMatchesManifestForEveryCorpusScenario) {
 
 }  // namespace
 }  // namespace frenetix
+
+namespace frenetix {
+namespace {
+
+TEST(CliRoute, DefaultScenarioJsonAndExitCodes) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto file = dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml";
+    const auto r = test::run_command(kExe + " route " + quote(file));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("{\"planning_problem\": 300, \"found\": true, \"reason\": \"\", "
+                          "\"lanelets\": [1, 2], \"lane_changes\": 0, \"reference_length_m\": ",
+                          0),
+              0u)
+        << r.out;
+    EXPECT_NE(r.out.find("\"initial_in_domain\": true, \"goal_covered\": true}"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+}
+
+TEST(CliRoute, NoRouteExitsOneWithReason) {
+    test::TempDir dir;
+    // Move the fixture's start off every lanelet.
+    const auto bad =
+        dir.write("offroad.xml",
+                  test::replace_once(test::small_scenario_xml(),
+                                     "<position><point><x>2.0</x><y>0.0</y></point></position>",
+                                     "<position><point><x>2.0</x><y>-40.0</y></point></position>"));
+    const auto r = test::run_command(kExe + " route " + quote(bad));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.out.find("\"found\": false"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no drivable lanelet under the initial position (2, -40)"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST(CliRoute, BadConfigExitsTwoNamingTheKey) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    std::string yaml = test::read_text(FRENETIX_TEST_CONFIG_DIR "/route.yaml");
+    yaml = test::replace_once(yaml, "  spacing_m: 0.5", "  spacing_mm: 0.5");
+    const auto cfg = dir.write("bad.yaml", yaml);
+    const auto r =
+        test::run_command(kExe + " route " + quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml") +
+                          " --config " + quote(cfg));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("reference_path.spacing_m: missing required key"), std::string::npos)
+        << r.err;
+}
+
+}  // namespace
+}  // namespace frenetix

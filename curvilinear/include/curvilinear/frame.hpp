@@ -75,6 +75,9 @@ class CurvilinearFrame {
     /// Reference values at arc length s, clamped to [0, length()].
     [[nodiscard]] ReferenceSample at(double s) const;
 
+    /// to_cartesian and at() in one segment lookup (the state conversion's hot path).
+    [[nodiscard]] FrameStatus evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const;
+
     /// (s, d) -> (x, y). Status before_start / beyond_end outside [0, length()], too_far_lateral
     /// beyond the lateral limit, inside_curvature for q < min_q; `out` is written only when ok.
     [[nodiscard]] FrameStatus to_cartesian(double s, double d, Vec2& out) const;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include <curvilinear/frame.hpp>
@@ -53,6 +55,18 @@ enum class StateStatus : std::uint8_t {
 /// s_dot = v cos delta / q, s_ddot = (a - s_dot^2 / cos delta (...)) cos delta / q.
 [[nodiscard]] StateStatus cartesian_to_frenet(const CurvilinearFrame& frame,
                                               const CartesianState& in, FrenetStateArc& out);
+
+/// Structure-of-arrays views for batch conversion (all spans of one size; no allocation).
+struct FrenetArrays {
+    std::span<const double> s, s_dot, s_ddot, d, d_prime, d_pprime;
+};
+struct CartesianArrays {
+    std::span<double> x, y, theta, v, a, kappa;
+    std::span<StateStatus> status;
+};
+/// frenet_to_cartesian for every index in [begin, end).
+void frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetArrays& in,
+                         const CartesianArrays& out, std::size_t begin, std::size_t end);
 
 /// Converts the arc-length form back to time derivatives: d_dot = d' s_dot,
 /// d_ddot = d'' s_dot^2 + d' s_ddot.

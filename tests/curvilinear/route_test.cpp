@@ -1,0 +1,185 @@
+// Route search and reference path on hand-built lanelet networks.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <curvilinear/frame.hpp>
+#include <curvilinear/reference_path.hpp>
+#include <curvilinear/route.hpp>
+#include <curvilinear/route_report.hpp>
+#include <frenetix/scenario/default_scenario.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::curvilinear {
+namespace {
+
+using scenario::Lanelet;
+using scenario::ScenarioData;
+
+/// A straight lane segment from x0 to x1 centred at y.
+Lanelet lane(int id, double x0, double x1, double y, double width = 3.5) {
+    Lanelet l;
+    l.id = id;
+    const int n = std::max(2, static_cast<int>((x1 - x0) / 5.0) + 1);
+    for (int i = 0; i < n; ++i) {
+        const double x = x0 + (x1 - x0) * i / (n - 1);
+        l.left.points.push_back({x, y + width / 2});
+        l.right.points.push_back({x, y - width / 2});
+    }
+    l.types = {scenario::LaneletType::urban};
+    return l;
+}
+
+/// Three sections of two parallel lanes: right lanes 1-2-3 (y = 0), left lanes 11-12-13 (y = 3.5).
+ScenarioData two_lane_road() {
+    ScenarioData d;
+    d.meta.benchmark_id = "ZAM_RouteTest-1_1_T-1";
+    for (int k = 0; k < 3; ++k) {
+        Lanelet r = lane(1 + k, 100.0 * k, 100.0 * (k + 1), 0.0);
+        Lanelet l = lane(11 + k, 100.0 * k, 100.0 * (k + 1), 3.5);
+        r.adjacent_left = scenario::Adjacent{l.id, scenario::DrivingDirection::same};
+        l.adjacent_right = scenario::Adjacent{r.id, scenario::DrivingDirection::same};
+        if (k > 0) {
+            r.predecessors = {r.id - 1};
+            l.predecessors = {l.id - 1};
+        }
+        if (k < 2) {
+            r.successors = {r.id + 1};
+            l.successors = {l.id + 1};
+        }
+        d.lanelets.push_back(r);
+        d.lanelets.push_back(l);
+    }
+    scenario::PlanningProblem p;
+    p.id = 100;
+    p.initial_state.position = {10.0, 0.0};
+    p.initial_state.velocity = scenario::RealRange::of(10.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 100);
+    g.position = scenario::GoalRegion{{}, {}, {13}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return d;
+}
+
+TEST(Route, OneLaneChangeToTheGoalLane) {
+    const auto s = scenario::Scenario::create(two_lane_road());
+    const Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found) << r.reason;
+    EXPECT_EQ(r.start_lanelets, std::vector<int>{1});
+    EXPECT_EQ(r.goal_lanelets, std::vector<int>{13});
+    EXPECT_EQ(r.lane_changes(), 1);
+    ASSERT_EQ(r.lanelets.size(), 4u);  // 1, one change somewhere, then the left lane to 13
+    EXPECT_EQ(r.lanelets.front(), 1);
+    EXPECT_EQ(r.lanelets.back(), 13);
+    EXPECT_EQ(r.steps[0], Step::start);
+    // Deterministic: the same answer every time.
+    EXPECT_EQ(plan_route(s, s.planning_problems()[0], RouteConfig{}).lanelets, r.lanelets);
+}
+
+TEST(Route, ExcludedTypesAreAvoidedAndReasonsGiven) {
+    ScenarioData d = two_lane_road();
+    d.lanelets[3].types = {scenario::LaneletType::bicycle_lane};  // lanelet 12: the left middle
+    d.lanelets[2].types = {scenario::LaneletType::sidewalk};      // lanelet 2: the right middle
+    const auto s = scenario::Scenario::create(d);
+    const Route blocked = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    EXPECT_FALSE(blocked.found);
+    EXPECT_NE(blocked.reason.find("cannot be reached"), std::string::npos) << blocked.reason;
+
+    RouteConfig allow_all;
+    allow_all.excluded_types.clear();
+    EXPECT_TRUE(plan_route(s, s.planning_problems()[0], allow_all).found);
+
+    ScenarioData off = two_lane_road();
+    off.planning_problems[0].initial_state.position = {10.0, 50.0};
+    const auto s2 = scenario::Scenario::create(off);
+    const Route none = plan_route(s2, s2.planning_problems()[0], RouteConfig{});
+    EXPECT_FALSE(none.found);
+    EXPECT_NE(none.reason.find("no drivable lanelet under the initial position"),
+              std::string::npos);
+}
+
+TEST(Route, ShapeGoalAndNoPositionGoal) {
+    ScenarioData d = two_lane_road();
+    d.planning_problems[0].goal_states[0].position =
+        scenario::GoalRegion{{}, {scenario::Circle{1.0, {250.0, 0.0}}}, {}};
+    auto s = scenario::Scenario::create(d);
+    Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2, 3}));
+    EXPECT_EQ(r.lane_changes(), 0);
+
+    d.planning_problems[0].goal_states[0].position.reset();
+    s = scenario::Scenario::create(d);
+    r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found);
+    EXPECT_TRUE(r.goal_lanelets.empty());
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2, 3}));  // the longest continuation ahead
+}
+
+TEST(ReferencePath, LaneChangeIsSmoothAndStaysBetweenTheLanes) {
+    const auto s = scenario::Scenario::create(two_lane_road());
+    const Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ReferencePathConfig cfg;
+    const CurvilinearFrame f(build_reference_path(s, r, cfg));
+    // Covers the route plus the straight extensions at both ends.
+    // (The spline ends a control step inside its polygon, which is grown by two extra steps.)
+    EXPECT_GE(f.length(), 300.0 + 2 * cfg.extension_m);
+    EXPECT_LE(f.length(), 300.0 + 2 * cfg.extension_m + 4 * cfg.control_spacing_m);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        ASSERT_GE(f.y()[i], -1e-6);
+        ASSERT_LE(f.y()[i], 3.5 + 1e-6);
+    }
+    // A 3.5 m change over 40 m with a quintic smooth step: |kappa| about 10 * 3.5 / 40^2 / ...
+    // well below 0.05; and curvature continuous (no jump bigger than its rate allows).
+    EXPECT_LT(f.max_abs_kappa(), 0.05);
+    EXPECT_GT(f.max_abs_kappa(), 0.005);
+    for (std::size_t i = 1; i < f.size(); ++i) {
+        ASSERT_LT(std::abs(f.kappa()[i] - f.kappa()[i - 1]), 0.002) << i;
+    }
+    EXPECT_EQ(f.to_frenet(s.planning_problems()[0].initial_state.position).status, FrameStatus::ok);
+}
+
+TEST(ReferencePath, SmoothsAKinkIntoBoundedCurvature) {
+    // A 30-degree kink between two straight 50 m pieces.
+    std::vector<Vec2> kinked;
+    for (int i = 0; i <= 50; ++i)
+        kinked.push_back({static_cast<double>(i), 0.0});
+    for (int i = 1; i <= 50; ++i) {
+        kinked.push_back({50.0 + i * std::cos(0.5236), i * std::sin(0.5236)});
+    }
+    const ReferencePathConfig cfg;
+    const CurvilinearFrame f(smooth_path(kinked, cfg));
+    EXPECT_LT(f.max_abs_kappa(), 0.5);  // a raw 30-degree corner has unbounded curvature
+    EXPECT_NEAR(f.theta().back() - f.theta().front(), 0.5236, 1e-3);
+    // Vertices equally spaced.
+    for (std::size_t i = 1; i < f.size(); ++i) {
+        ASSERT_NEAR(f.s()[i] - f.s()[i - 1], cfg.spacing_m, 0.02 * cfg.spacing_m);
+    }
+    // The smoothed path stays within a few decimetres of the kinked one away from the corner.
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        const Vec2 p{f.x()[i], f.y()[i]};
+        if (p.x > 0.0 && p.x < 45.0) {
+            ASSERT_NEAR(p.y, 0.0, 1e-6);
+        }
+    }
+}
+
+TEST(ReferencePath, DefaultScenarioReport) {
+    const auto s = scenario::make_default_scenario();
+    const RouteReport r = analyze_route(s, s.planning_problems()[0], RouteConfig{},
+                                        ReferencePathConfig{}, FrameConfig{});
+    ASSERT_TRUE(r.frame.has_value()) << r.reason;
+    EXPECT_TRUE(r.initial_in_domain);
+    EXPECT_TRUE(r.goal_covered);
+    EXPECT_TRUE(r.reason.empty());
+    // The 150 m arc with the right lane 1.75 m outside it: kappa = 1 / 151.75.
+    EXPECT_NEAR(r.max_curvature, 1.0 / 151.75, 2e-4);
+    EXPECT_EQ(r.route.lanelets, (std::vector<int>{1, 2}));
+    EXPECT_EQ(r.route.run_out, std::vector<int>{3});
+}
+
+}  // namespace
+}  // namespace frenetix::curvilinear
