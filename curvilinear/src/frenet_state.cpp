@@ -74,12 +74,25 @@ StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetState
     return in.s_dot < 0.0 ? StateStatus::reverse : StateStatus::ok;
 }
 
+StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetState& in,
+                                CartesianState& out) {
+    FrenetStateArc arc{};
+    const StateStatus form = to_arc_form(in, arc);
+    if (form == StateStatus::reverse) {
+        return form;
+    }
+    const StateStatus st = frenet_to_cartesian(frame, arc, out);
+    return st == StateStatus::ok ? form : st;
+}
+
 void frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetArrays& in,
                          const CartesianArrays& out, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
         CartesianState c{};
-        out.status[i] = frenet_to_cartesian(
-            frame, {in.s[i], in.s_dot[i], in.s_ddot[i], in.d[i], in.d_prime[i], in.d_pprime[i]}, c);
+        out.status[i] = frenet_to_cartesian(frame,
+                                            FrenetStateArc{in.s[i], in.s_dot[i], in.s_ddot[i],
+                                                           in.d[i], in.d_prime[i], in.d_pprime[i]},
+                                            c);
         out.x[i] = c.x;
         out.y[i] = c.y;
         out.theta[i] = c.theta;

@@ -36,10 +36,8 @@ Vec2 position(const CurvilinearFrame& f, const Motion& m, double t) {
 void check_against_finite_differences(const CurvilinearFrame& f, const Motion& m, double t_end) {
     const double h = 0.05;  // s; ~0.5 m of travel: several chords, so vertex kinks average out
     for (double t = 0.2; t < t_end; t += 0.37) {
-        FrenetStateArc arc{};
-        ASSERT_EQ(to_arc_form(m.at(t), arc), StateStatus::ok);
         CartesianState c{};
-        ASSERT_EQ(frenet_to_cartesian(f, arc, c), StateStatus::ok);
+        ASSERT_EQ(frenet_to_cartesian(f, m.at(t), c), StateStatus::ok);  // time-domain input
         const Vec2 pm = position(f, m, t - h), p0 = position(f, m, t), pp = position(f, m, t + h);
         EXPECT_NEAR(c.x, p0.x, 1e-12);
         const Vec2 vel = (1.0 / (2 * h)) * (pp - pm);
@@ -126,7 +124,7 @@ TEST(FrenetState, ReverseHeadingAndOutOfDomain) {
     EXPECT_EQ(cartesian_to_frenet(f, {50.0, 40.0, 0.0, 5.0, 0.0, 0.0}, out),
               StateStatus::out_of_domain);
     CartesianState c{};
-    EXPECT_EQ(frenet_to_cartesian(f, {150.0, 1.0, 0.0, 0.0, 0.0, 0.0}, c),
+    EXPECT_EQ(frenet_to_cartesian(f, FrenetStateArc{150.0, 1.0, 0.0, 0.0, 0.0, 0.0}, c),
               StateStatus::out_of_domain);
 }
 

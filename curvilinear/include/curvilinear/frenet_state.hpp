@@ -50,6 +50,11 @@ enum class StateStatus : std::uint8_t {
 [[nodiscard]] StateStatus frenet_to_cartesian(const CurvilinearFrame& frame,
                                               const FrenetStateArc& in, CartesianState& out);
 
+/// Time-domain form: to_arc_form, then the exact relations. low_speed (s_dot ~ 0) converts with
+/// d' = d'' = 0, i.e. the heading of the reference; use the arc form for standstill manoeuvres.
+[[nodiscard]] StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetState& in,
+                                              CartesianState& out);
+
 /// The exact inverse: projection for (s, d), then d' = q tan delta,
 /// d'' = -(kappa_r' d + kappa_r d') tan delta + q / cos^2 delta (kappa q / cos delta - kappa_r),
 /// s_dot = v cos delta / q, s_ddot = (a - s_dot^2 / cos delta (...)) cos delta / q.
