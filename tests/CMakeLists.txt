@@ -14,8 +14,10 @@ function(frenetix_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/polygon_test.cpp)
+frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/polygon_test.cpp
+  common/vehicle_test.cpp)
 target_link_libraries(common_tests PRIVATE frenetix::common)
+target_compile_definitions(common_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 frenetix_add_test(scenario_tests
   scenario/corpus_test.cpp

@@ -3,6 +3,7 @@ add_library(frenetix_common
   src/angle.cpp
   src/config.cpp
   src/polygon.cpp
+  src/vehicle.cpp
   src/polyline.cpp)
 add_library(frenetix::common ALIAS frenetix_common)
 target_include_directories(frenetix_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
