@@ -1,6 +1,8 @@
-# Sampling grid and levels, quartic/quintic polynomials. Depends on nothing else of ours but
-# frenetix/common. Sources arrive with the sampling issue; the target exists now so that the
-# dependency graph of DESIGN.md is fixed in the build from the start.
-add_library(frenetix_sampling INTERFACE)
+# Sampling grid and levels, quartic/quintic polynomials. Uses nothing of ours but frenetix/common.
+add_library(frenetix_sampling
+  src/grid.cpp
+  src/polynomial.cpp)
 add_library(frenetix::sampling ALIAS frenetix_sampling)
-target_link_libraries(frenetix_sampling INTERFACE frenetix::common)
+target_include_directories(frenetix_sampling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(frenetix_sampling PUBLIC frenetix::common)
+frenetix_target_defaults(frenetix_sampling)

@@ -45,3 +45,7 @@ target_compile_definitions(curvilinear_tests PRIVATE
 
 frenetix_add_test(checks_tests checks/goal_test.cpp)
 target_link_libraries(checks_tests PRIVATE frenetix::checks)
+
+frenetix_add_test(sampling_tests sampling/polynomial_test.cpp sampling/grid_test.cpp)
+target_link_libraries(sampling_tests PRIVATE frenetix::sampling)
+target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

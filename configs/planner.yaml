@@ -1,0 +1,27 @@
+# Sampling, feasibility and cost settings of one planning cycle. Every key is required; unknown
+# keys are errors.
+sampling:
+  dt_s: 0.1
+  horizon_s: 3.0                    # every candidate is extended to the full horizon
+  t_min_s: 1.1
+  d_min_m: -3.0
+  d_max_m: 3.0
+  level_min: 2                      # 800 candidates
+  level_max: 5                      # 87,120 candidates: the last rung of densification
+  base_count: 3                     # end speeds/offsets at level 0; n_{i+1} = 2 n_i - 1
+  low_velocity_threshold_mps: 2.0   # below: lateral motion planned over arc length
+  velocity_floor_mps: 0.001
+  velocity_cap_mps: 36.0
+  accel_up_fraction: 0.1666667      # end speeds up to v0 + a_max * horizon / 6
+evaluator:
+  threads: 2
+  block_size: 64                    # candidates per parallel task
+  vehicle_type: 1                   # configs/vehicles/vehicle_<type>.yaml
+costs:
+  # FRENETIX defaults (velocity_offset 1, distance_to_reference_path 5, jerks 0.2).
+  lateral_jerk: 0.2
+  longitudinal_jerk: 0.2
+  velocity_offset: 1.0
+  distance_to_reference_path: 5.0
+  orientation_offset: 0.0
+  acceleration: 0.0
