@@ -1,7 +1,8 @@
 # KS feasibility, collision, road compliance, goal checks, solution-checker rules. May use the
 # curvilinear frame and the prediction, never costs or the planner.
 add_library(frenetix_checks
-  src/goal.cpp)
+  src/goal.cpp
+  src/kinematic.cpp)
 add_library(frenetix::checks ALIAS frenetix_checks)
 target_include_directories(frenetix_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frenetix_checks PUBLIC frenetix::curvilinear frenetix::prediction)

@@ -1,0 +1,105 @@
+// Hand-built trajectories that violate exactly one limit each, for every vehicle type.
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <checks/kinematic.hpp>
+
+namespace frenetix::checks {
+namespace {
+
+struct Traj {
+    std::vector<double> theta, v, a, kappa;
+    KinematicView view() const { return {theta, v, a, kappa}; }
+};
+
+/// A gentle feasible motion: 10 m/s, mild curvature held constant, heading consistent with it.
+Traj gentle(double dt, int n = 31) {
+    Traj t;
+    for (int i = 0; i < n; ++i) {
+        t.v.push_back(10.0);
+        t.a.push_back(0.0);
+        t.kappa.push_back(0.01);
+        t.theta.push_back(0.01 * 10.0 * dt * i);
+    }
+    return t;
+}
+
+class KinematicPerVehicle : public ::testing::TestWithParam<int> {
+  protected:
+    VehicleParameters p = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", GetParam());
+    double dt = 0.1;
+};
+
+TEST_P(KinematicPerVehicle, GentleMotionIsFeasible) {
+    EXPECT_EQ(check_kinematics(p, dt, gentle(dt).view()), Infeasibility::none);
+}
+
+TEST_P(KinematicPerVehicle, EachLimitAlone) {
+    {  // velocity above v_max at one point, nothing else off (a and kappa stay 0 there)
+        Traj t = gentle(dt);
+        for (auto& k : t.kappa)
+            k = 0.0;
+        for (auto& th : t.theta)
+            th = 0.0;
+        t.v[15] = p.v_max + 0.5;
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::velocity);
+    }
+    {  // braking harder than a_max
+        Traj t = gentle(dt);
+        t.a[10] = -p.a_max - 0.1;
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::acceleration);
+    }
+    {  // accelerating within a_max but beyond the v_switch limit at 10 m/s (if it applies)
+        Traj t = gentle(dt);
+        const double limit = p.max_acceleration(10.0);
+        t.a[10] = limit + 0.05;
+        // The point stays inside the friction circle (lateral 1 m/s^2), so only this limit fails.
+        ASSERT_LT((limit + 0.05) * (limit + 0.05) + 1.0, p.a_max * p.a_max);
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::acceleration);
+        t.a[10] = limit;  // exactly on the limit: feasible
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::none);
+    }
+    {  // curvature above kappa_max at low speed (so friction is not hit first), rate within bounds
+        Traj t = gentle(dt);
+        const double k = p.kappa_max() * 1.01;
+        for (int i = 0; i < 31; ++i) {
+            t.v[i] = 1.0;
+            t.kappa[i] = k;
+            t.theta[i] = k * 1.0 * dt * i;
+        }
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::curvature);
+    }
+    {  // a curvature step faster than the steering can turn
+        Traj t = gentle(dt);
+        const double jump = 1.5 * p.kappa_rate_max(0.01) * dt;
+        for (int i = 16; i < 31; ++i)
+            t.kappa[i] = 0.01 + jump;
+        for (int i = 1; i < 31; ++i)
+            t.theta[i] = t.theta[i - 1] + t.kappa[i] * 10.0 * dt;
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::curvature_rate);
+    }
+    {  // heading turning faster than kappa_max * v allows, with small curvature values
+        Traj t = gentle(dt);
+        t.theta[20] = t.theta[19] + 1.2 * p.kappa_max() * 10.0 * dt;
+        for (int i = 21; i < 31; ++i)
+            t.theta[i] = t.theta[i - 1] + 0.01 * 10.0 * dt;
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::yaw_rate);
+    }
+    {  // within every single limit, but a^2 + (v^2 kappa)^2 > a_max^2
+        Traj t = gentle(dt);
+        const double v = 20.0, k = 0.02;  // lateral 8 m/s^2
+        for (int i = 0; i < 31; ++i) {
+            t.v[i] = v;
+            t.kappa[i] = k;
+            t.theta[i] = k * v * dt * i;
+            t.a[i] = -9.0;  // braking 9 m/s^2: sqrt(81 + 64) = 12.04 > 11.5
+        }
+        EXPECT_EQ(check_kinematics(p, dt, t.view()), Infeasibility::friction);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Types, KinematicPerVehicle, ::testing::Values(1, 2, 3));
+
+}  // namespace
+}  // namespace frenetix::checks
