@@ -1,4 +1,7 @@
 # Planner cost terms and the TR1 partial costs shared by planner and solution checker.
-add_library(frenetix_costs INTERFACE)
+add_library(frenetix_costs
+  src/planner_costs.cpp)
 add_library(frenetix::costs ALIAS frenetix_costs)
-target_link_libraries(frenetix_costs INTERFACE frenetix::curvilinear frenetix::prediction)
+target_include_directories(frenetix_costs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(frenetix_costs PUBLIC frenetix::curvilinear frenetix::prediction)
+frenetix_target_defaults(frenetix_costs)

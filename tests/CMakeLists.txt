@@ -50,3 +50,10 @@ target_compile_definitions(checks_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJ
 frenetix_add_test(sampling_tests sampling/polynomial_test.cpp sampling/grid_test.cpp)
 target_link_libraries(sampling_tests PRIVATE frenetix::sampling)
 target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+frenetix_add_test(costs_tests costs/planner_costs_test.cpp)
+target_link_libraries(costs_tests PRIVATE frenetix::costs)
+
+frenetix_add_test(planner_tests planner/evaluator_test.cpp)
+target_link_libraries(planner_tests PRIVATE frenetix::planner)
+target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -14,10 +14,12 @@ if(FRENETIX_BUILD_BENCHMARKS)
   add_executable(frenetix-bench
     bench/bench_main.cpp
     bench/bench_parse.cpp
-    bench/bench_frame.cpp)
-  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear TBB::tbb
+    bench/bench_frame.cpp
+    bench/bench_evaluate.cpp)
+  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner TBB::tbb
                                              benchmark::benchmark)
   target_compile_definitions(frenetix-bench PRIVATE
-    FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
+    FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios"
+    FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
   frenetix_target_defaults(frenetix-bench)
 endif()

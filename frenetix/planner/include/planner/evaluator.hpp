@@ -1,0 +1,145 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <checks/kinematic.hpp>
+#include <costs/planner_costs.hpp>
+#include <curvilinear/frame.hpp>
+#include <curvilinear/frenet_state.hpp>
+#include <frenetix/common/config.hpp>
+#include <frenetix/common/vehicle.hpp>
+#include <sampling/grid.hpp>
+#include <sampling/polynomial.hpp>
+
+namespace frenetix::planner {
+
+struct EvaluatorConfig {
+    int threads = 2;      ///< size of the evaluator's TBB task arena
+    int block_size = 64;  ///< candidates per parallel task
+    int vehicle_type = 1;
+    [[nodiscard]] static EvaluatorConfig from_config(ConfigNode node);
+};
+
+/// Where the plan starts, in Frenet coordinates: the time-domain state, and the arc-length form
+/// of the lateral state (d' = dd/ds, d'' = d2d/ds2), which low-velocity mode uses instead.
+struct StartState {
+    curvilinear::FrenetState frenet;
+    double d_prime = 0.0;
+    double d_pprime = 0.0;
+};
+
+/// Longitudinal end condition of the sampled profiles.
+enum class LongitudinalMode {
+    velocity_keeping,  ///< quartic to an end speed (the grid's end_speeds)
+    stopping,          ///< quintic to standstill at stop_position
+};
+
+struct EvaluationRequest {
+    StartState start;
+    sampling::SamplingGrid grid;
+    double desired_speed = 0.0;
+    LongitudinalMode mode = LongitudinalMode::velocity_keeping;
+    double stop_position = 0.0;  ///< s of the stop point, stopping mode only
+};
+
+struct EvaluationResult {
+    std::size_t sampled = 0;      ///< |T| x |v| x |d| (stopping: |T| x |d|)
+    std::size_t prefiltered = 0;  ///< pairs removed by the 1-D longitudinal prefilter
+    std::size_t evaluated = 0;    ///< pairs converted and checked
+    std::size_t feasible = 0;
+    bool low_velocity_mode = false;
+    /// Rejections by reason over all sampled pairs (prefiltered pairs included).
+    checks::RejectionCounts rejections{};
+    /// Evaluated candidate indices: feasible ones by ascending cost, then infeasible ones; ties
+    /// by index, so the order is the same whatever the thread count.
+    std::vector<std::uint32_t> ranking;
+};
+
+/// Generates, converts, checks, costs and ranks sampled trajectories for one planning cycle.
+/// Allocates its arena once and grows it only when a request needs more room; the per-candidate
+/// hot path allocates nothing.
+class Evaluator {
+  public:
+    Evaluator(const curvilinear::CurvilinearFrame& frame, VehicleParameters vehicle,
+              sampling::SamplingConfig sampling, costs::CostWeights weights,
+              EvaluatorConfig config);
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
+
+    /// All stages.
+    const EvaluationResult& evaluate(const EvaluationRequest& request);
+
+    // The stages one by one (the benchmark times them separately).
+    void generate(const EvaluationRequest& request);  ///< 1-D sets, prefilter, pairing
+    void evaluate_candidates();                       ///< conversion, feasibility, costs
+    void rank();
+    [[nodiscard]] const EvaluationResult& result() const { return result_; }
+
+    [[nodiscard]] std::size_t steps() const { return steps_; }
+    [[nodiscard]] std::size_t candidate_count() const { return pairs_.size(); }
+
+    /// Channels of evaluated candidate c, one value per step (t = i dt).
+    [[nodiscard]] std::span<const double> x(std::size_t c) const { return channel(x_, c); }
+    [[nodiscard]] std::span<const double> y(std::size_t c) const { return channel(y_, c); }
+    [[nodiscard]] std::span<const double> theta(std::size_t c) const { return channel(theta_, c); }
+    [[nodiscard]] std::span<const double> v(std::size_t c) const { return channel(v_, c); }
+    [[nodiscard]] std::span<const double> a(std::size_t c) const { return channel(a_, c); }
+    [[nodiscard]] std::span<const double> kappa(std::size_t c) const { return channel(kappa_, c); }
+    [[nodiscard]] std::span<const double> kappa_dot(std::size_t c) const {
+        return channel(kappa_dot_, c);
+    }
+    [[nodiscard]] double cost(std::size_t c) const { return cost_[c]; }
+    [[nodiscard]] checks::Infeasibility reason(std::size_t c) const { return reason_[c]; }
+    [[nodiscard]] double end_time(std::size_t c) const { return lon_T_[pairs_[c].lon]; }
+    [[nodiscard]] const sampling::Quintic& longitudinal(std::size_t c) const {
+        return lon_poly_[pairs_[c].lon];
+    }
+    [[nodiscard]] const sampling::Quintic& lateral(std::size_t c) const {
+        return lat_poly_[pairs_[c].lat];
+    }
+    [[nodiscard]] double end_offset(std::size_t c) const { return lat_d1_[pairs_[c].lat]; }
+
+    /// The Frenet state of candidate c at step i, exactly as the evaluator converted it (for tests
+    /// and for materialising a chosen plan).
+    [[nodiscard]] curvilinear::FrenetStateArc frenet_at(std::size_t c, std::size_t i) const;
+
+  private:
+    struct Pair {
+        std::uint32_t lon, lat;
+    };
+    [[nodiscard]] std::span<const double> channel(const std::vector<double>& ch,
+                                                  std::size_t c) const {
+        return {ch.data() + c * steps_, steps_};
+    }
+    void evaluate_one(std::size_t c);
+
+    const curvilinear::CurvilinearFrame& frame_;
+    VehicleParameters vehicle_;
+    sampling::SamplingConfig sampling_;
+    costs::CostWeights weights_;
+    EvaluatorConfig config_;
+    struct Arena;  // the TBB task_arena, kept out of this header (TBB headers are heavy)
+    std::unique_ptr<Arena> arena_;
+    std::size_t steps_ = 0;
+
+    EvaluationRequest request_;
+    bool low_velocity_ = false;
+    // 1-D sets (longitudinal profiles are stored as quintics; a quartic has c5 = 0).
+    std::vector<sampling::Quintic> lon_poly_;
+    std::vector<double> lon_T_;
+    std::vector<checks::Infeasibility> lon_reject_;
+    std::vector<sampling::Quintic> lat_poly_;
+    std::vector<double> lat_T_, lat_d1_;
+    std::vector<Pair> pairs_;
+    // Arena: channel x candidate x step, grown on demand, never shrunk.
+    std::vector<double> x_, y_, theta_, v_, a_, kappa_, kappa_dot_;
+    std::vector<double> cost_;
+    std::vector<checks::Infeasibility> reason_;
+    EvaluationResult result_;
+};
+
+}  // namespace frenetix::planner

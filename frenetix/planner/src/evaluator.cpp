@@ -1,0 +1,307 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <planner/evaluator.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+
+namespace frenetix::planner {
+
+using checks::Infeasibility;
+using curvilinear::FrenetStateArc;
+
+namespace {
+constexpr std::size_t kMaxSteps = 1024;  // per-candidate scratch lives on the stack
+constexpr double kMinSpeed = 1e-3;       // below it d' and d'' are not derived from time rates
+}  // namespace
+
+struct Evaluator::Arena {
+    tbb::task_arena arena;
+    explicit Arena(int threads) : arena(threads) {}
+};
+
+EvaluatorConfig EvaluatorConfig::from_config(ConfigNode n) {
+    EvaluatorConfig c;
+    c.threads = n.integer("threads");
+    c.block_size = n.integer("block_size");
+    c.vehicle_type = n.integer("vehicle_type");
+    n.finish();
+    if (c.threads < 1 || c.threads > 256)
+        throw ConfigError("evaluator.threads must be 1..256");
+    if (c.block_size < 1)
+        throw ConfigError("evaluator.block_size must be positive");
+    return c;
+}
+
+Evaluator::Evaluator(const curvilinear::CurvilinearFrame& frame, VehicleParameters vehicle,
+                     sampling::SamplingConfig sampling, costs::CostWeights weights,
+                     EvaluatorConfig config)
+    : frame_(frame),
+      vehicle_(std::move(vehicle)),
+      sampling_(sampling),
+      weights_(weights),
+      config_(config),
+      arena_(std::make_unique<Arena>(config.threads)) {
+    steps_ = static_cast<std::size_t>(sampling_.horizon_steps()) + 1;
+    if (steps_ > kMaxSteps) {
+        throw std::invalid_argument("evaluator: horizon / dt gives more than 1023 steps");
+    }
+}
+
+Evaluator::~Evaluator() = default;
+
+const EvaluationResult& Evaluator::evaluate(const EvaluationRequest& request) {
+    generate(request);
+    evaluate_candidates();
+    rank();
+    return result_;
+}
+
+void Evaluator::generate(const EvaluationRequest& req) {
+    request_ = req;
+    result_ = EvaluationResult{};
+    const auto& st = req.start.frenet;
+    low_velocity_ = st.s_dot < sampling_.low_velocity_threshold;
+    result_.low_velocity_mode = low_velocity_;
+    const double dt = sampling_.dt;
+    const auto& times = req.grid.end_times;
+    const bool stopping = req.mode == LongitudinalMode::stopping;
+    const std::size_t n_lon_per_T = stopping ? 1 : req.grid.end_speeds.size();
+    const std::size_t n_lat_per_T = req.grid.end_offsets.size();
+
+    // Longitudinal set: one profile per (T, end speed), checked in 1-D before pairing.
+    lon_poly_.clear();
+    lon_T_.clear();
+    lon_reject_.clear();
+    for (double T : times) {
+        for (std::size_t k = 0; k < n_lon_per_T; ++k) {
+            sampling::Quintic p;
+            if (stopping) {
+                p = sampling::quintic_boundary(st.s, st.s_dot, st.s_ddot, req.stop_position, 0.0,
+                                               0.0, T);
+            } else {
+                const auto q = sampling::quartic_velocity_keeping(st.s, st.s_dot, st.s_ddot,
+                                                                  req.grid.end_speeds[k], 0.0, T);
+                std::copy(q.c.begin(), q.c.end(), p.c.begin());  // c5 stays 0
+            }
+            Infeasibility reject = Infeasibility::none;
+            const auto last = static_cast<std::size_t>(std::floor(T / dt + 1e-9));
+            for (std::size_t i = 0; i <= last && reject == Infeasibility::none; ++i) {
+                const auto e = p.eval(static_cast<double>(i) * dt);
+                if (e.dx < -1e-5) {
+                    reject = Infeasibility::negative_speed;
+                } else if (e.ddx < -vehicle_.a_max || e.ddx > vehicle_.a_max) {
+                    reject = Infeasibility::acceleration;
+                }
+            }
+            lon_poly_.push_back(p);
+            lon_T_.push_back(T);
+            lon_reject_.push_back(reject);
+        }
+    }
+    // Lateral set: one quintic per (T, end offset), to rest at the offset (time domain). In
+    // low-velocity mode the lateral motion is a quintic over arc length whose length depends on
+    // the longitudinal profile, so it is built per candidate instead.
+    lat_poly_.clear();
+    lat_T_.clear();
+    lat_d1_.clear();
+    for (double T : times) {
+        for (double d1 : req.grid.end_offsets) {
+            lat_poly_.push_back(low_velocity_ ? sampling::Quintic{}
+                                              : sampling::quintic_boundary(
+                                                    st.d, st.d_dot, st.d_ddot, d1, 0.0, 0.0, T));
+            lat_T_.push_back(T);
+            lat_d1_.push_back(d1);
+        }
+    }
+    // Pairs with the same T, in (T, speed, offset) order.
+    pairs_.clear();
+    result_.sampled = times.size() * n_lon_per_T * n_lat_per_T;
+    for (std::size_t t = 0; t < times.size(); ++t) {
+        for (std::size_t k = 0; k < n_lon_per_T; ++k) {
+            const std::size_t lon = t * n_lon_per_T + k;
+            if (lon_reject_[lon] != Infeasibility::none) {
+                result_.prefiltered += n_lat_per_T;
+                result_.rejections[static_cast<std::size_t>(lon_reject_[lon])] += n_lat_per_T;
+                continue;
+            }
+            for (std::size_t j = 0; j < n_lat_per_T; ++j) {
+                pairs_.push_back({static_cast<std::uint32_t>(lon),
+                                  static_cast<std::uint32_t>(t * n_lat_per_T + j)});
+            }
+        }
+    }
+    result_.evaluated = pairs_.size();
+    const std::size_t need = pairs_.size() * steps_;
+    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_, &kappa_dot_}) {
+        if (ch->size() < need)
+            ch->resize(need);
+    }
+    cost_.resize(pairs_.size());
+    reason_.resize(pairs_.size());
+}
+
+FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
+    const auto& st = request_.start;
+    const double dt = sampling_.dt;
+    const double T = lon_T_[pairs_[c].lon];
+    const double d1 = lat_d1_[pairs_[c].lat];
+    const auto& lon = lon_poly_[pairs_[c].lon];
+    const double t = static_cast<double>(i) * dt;
+    FrenetStateArc f{};
+    // Longitudinal: the profile up to T, then constant speed to the horizon.
+    if (t <= T) {
+        const auto e = lon.eval(t);
+        f.s = e.x;
+        f.s_dot = e.dx;
+        f.s_ddot = e.ddx;
+    } else {
+        const auto e = lon.eval(T);
+        f.s = e.x + e.dx * (t - T);
+        f.s_dot = e.dx;
+        f.s_ddot = 0.0;
+    }
+    if (!low_velocity_) {
+        double d = d1, d_dot = 0.0, d_ddot = 0.0;
+        if (t <= T) {
+            const auto e = lat_poly_[pairs_[c].lat].eval(t);
+            d = e.x;
+            d_dot = e.dx;
+            d_ddot = e.ddx;
+        }
+        f.d = d;
+        if (f.s_dot > kMinSpeed) {
+            f.d_prime = d_dot / f.s_dot;
+            f.d_pprime = (d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
+        }
+        return f;
+    }
+    // Low-velocity mode: d as a quintic in sigma = s - s0 over the distance the profile covers.
+    const double length = lon.eval(T).x - st.frenet.s;
+    if (length <= 1e-3) {
+        f.d = st.frenet.d;
+        return f;
+    }
+    const auto lat =
+        sampling::quintic_boundary(st.frenet.d, st.d_prime, st.d_pprime, d1, 0.0, 0.0, length);
+    const double sigma = f.s - st.frenet.s;
+    if (sigma >= length) {
+        f.d = d1;
+    } else {
+        const auto e = lat.eval(std::max(0.0, sigma));
+        f.d = e.x;
+        f.d_prime = e.dx;
+        f.d_pprime = e.ddx;
+    }
+    return f;
+}
+
+void Evaluator::evaluate_one(std::size_t c) {
+    const std::size_t n = steps_;
+    const std::size_t base = c * n;
+    std::array<double, kMaxSteps> d_scratch;
+    std::array<double, kMaxSteps> heading_scratch;
+    Infeasibility reason = Infeasibility::none;
+    for (std::size_t i = 0; i < n; ++i) {
+        const FrenetStateArc f = frenet_at(c, i);
+        if (f.s_dot < -1e-5) {
+            reason = Infeasibility::negative_speed;
+            break;
+        }
+        curvilinear::CartesianState out{};
+        if (curvilinear::frenet_to_cartesian(frame_, f, out) ==
+            curvilinear::StateStatus::out_of_domain) {
+            reason = Infeasibility::out_of_domain;
+            break;
+        }
+        x_[base + i] = out.x;
+        y_[base + i] = out.y;
+        theta_[base + i] = out.theta;
+        v_[base + i] = out.v;
+        a_[base + i] = out.a;
+        kappa_[base + i] = out.kappa;
+        d_scratch[i] = f.d;
+        if (weights_.orientation_offset > 0.0) {
+            heading_scratch[i] = out.theta - frame_.at(f.s).theta;
+        } else {
+            heading_scratch[i] = 0.0;
+        }
+    }
+    if (reason == Infeasibility::none) {
+        const double inv_dt = 1.0 / sampling_.dt;
+        kappa_dot_[base] = 0.0;
+        for (std::size_t i = 1; i < n; ++i) {
+            kappa_dot_[base + i] = (kappa_[base + i] - kappa_[base + i - 1]) * inv_dt;
+        }
+        reason = checks::check_kinematics(vehicle_, sampling_.dt,
+                                          {{theta_.data() + base, n},
+                                           {v_.data() + base, n},
+                                           {a_.data() + base, n},
+                                           {kappa_.data() + base, n}});
+    }
+    reason_[c] = reason;
+    if (reason != Infeasibility::none) {
+        cost_[c] = 0.0;
+        return;
+    }
+    // Costs only for feasible candidates.
+    const double T = lon_T_[pairs_[c].lon];
+    costs::CostInputs in;
+    in.longitudinal_jerk_integral = lon_poly_[pairs_[c].lon].squared_jerk_integral(T);
+    in.lateral_jerk_integral =
+        low_velocity_ ? 0.0 : lat_poly_[pairs_[c].lat].squared_jerk_integral(T);
+    in.v = {v_.data() + base, n};
+    in.a = {a_.data() + base, n};
+    in.d = {d_scratch.data(), n};
+    in.heading_offset = {heading_scratch.data(), n};
+    in.desired_speed = request_.desired_speed;
+    in.dt = sampling_.dt;
+    cost_[c] = costs::evaluate_costs(weights_, in).total;
+}
+
+void Evaluator::evaluate_candidates() {
+    const std::size_t count = pairs_.size();
+    const auto block = static_cast<std::size_t>(config_.block_size);
+    arena_->arena.execute([&] {
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, count, block),
+            [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t c = r.begin(); c != r.end(); ++c)
+                    evaluate_one(c);
+            },
+            tbb::simple_partitioner());
+    });
+    // Counting after the parallel pass keeps the counts independent of scheduling.
+    result_.feasible = 0;
+    for (std::size_t c = 0; c < count; ++c) {
+        if (reason_[c] == Infeasibility::none) {
+            ++result_.feasible;
+        } else {
+            ++result_.rejections[static_cast<std::size_t>(reason_[c])];
+        }
+    }
+}
+
+void Evaluator::rank() {
+    auto& order = result_.ranking;
+    order.resize(pairs_.size());
+    for (std::size_t c = 0; c < order.size(); ++c)
+        order[c] = static_cast<std::uint32_t>(c);
+    // A strict total order (feasible first, cost, index): any sort gives the same answer.
+    auto before = [this](std::uint32_t l, std::uint32_t r) {
+        const bool fl = reason_[l] == Infeasibility::none;
+        const bool fr = reason_[r] == Infeasibility::none;
+        if (fl != fr)
+            return fl;
+        if (fl && cost_[l] != cost_[r])
+            return cost_[l] < cost_[r];
+        return l < r;
+    };
+    arena_->arena.execute([&] { tbb::parallel_sort(order.begin(), order.end(), before); });
+}
+
+}  // namespace frenetix::planner

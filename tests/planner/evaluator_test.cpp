@@ -1,0 +1,235 @@
+// The evaluator: counts add up, ranking order, candidate conversion against single-point
+// conversion, 1 vs 2 threads bit-identical, stopping and low-velocity modes, and the fast state
+// conversion against a slow reference implementation.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <planner/evaluator.hpp>
+
+#include <frenetix/common/vehicle.hpp>
+
+namespace frenetix::planner {
+namespace {
+
+using checks::Infeasibility;
+
+const curvilinear::CurvilinearFrame& arc() {
+    static const curvilinear::CurvilinearFrame f = [] {
+        std::vector<Vec2> pts;
+        for (int i = 0; i <= 600; ++i) {
+            const double phi = 300.0 / 500.0 * i / 600.0;
+            pts.push_back({500.0 * std::sin(phi), 500.0 - 500.0 * std::cos(phi)});
+        }
+        return curvilinear::CurvilinearFrame(std::move(pts));
+    }();
+    return f;
+}
+
+EvaluationRequest request(int nt, int nv, int nd, double v0 = 10.0) {
+    EvaluationRequest r;
+    r.start.frenet = {10.0, v0, 0.0, 0.5, 0.0, 0.0};
+    r.grid.end_times = sampling::linspace(1.1, 3.0, nt);
+    r.grid.end_speeds = sampling::linspace(0.1, 20.0, nv);
+    r.grid.end_offsets = sampling::linspace(-3.0, 3.0, nd);
+    r.desired_speed = 15.0;
+    return r;
+}
+
+std::unique_ptr<Evaluator> evaluator(int threads, costs::CostWeights w = {}) {
+    EvaluatorConfig c;
+    c.threads = threads;
+    c.block_size = 16;
+    return std::make_unique<Evaluator>(arc(), load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2),
+                                       sampling::SamplingConfig{}, w, c);
+}
+
+TEST(Evaluator, CountsAddUpAndRankingIsOrdered) {
+    auto e = evaluator(2);
+    const EvaluationResult& r = e->evaluate(request(8, 10, 10));
+    EXPECT_EQ(r.sampled, 800u);
+    EXPECT_EQ(r.evaluated + r.prefiltered, r.sampled);
+    std::size_t rejected = 0;
+    for (std::size_t k = 0; k < checks::kInfeasibilityCount; ++k)
+        rejected += r.rejections[k];
+    EXPECT_EQ(r.rejections[0], 0u);  // "none" is never a rejection
+    EXPECT_EQ(r.feasible + rejected, r.sampled);
+    EXPECT_GT(r.feasible, 100u);
+    EXPECT_GT(r.prefiltered, 0u);  // braking from 10 to 0.1 m/s in 1.1 s exceeds a_max
+    ASSERT_EQ(r.ranking.size(), r.evaluated);
+    for (std::size_t k = 0; k < r.ranking.size(); ++k) {
+        const bool feasible = e->reason(r.ranking[k]) == Infeasibility::none;
+        EXPECT_EQ(feasible, k < r.feasible);
+        if (k > 0 && feasible) {
+            EXPECT_LE(e->cost(r.ranking[k - 1]), e->cost(r.ranking[k]));
+        }
+    }
+    // The best candidate heads for the desired speed and the reference path.
+    const auto best = r.ranking.front();
+    EXPECT_NEAR(e->v(best).back(), 15.0, 3.0);
+    EXPECT_LT(std::abs(e->end_offset(best)), 1.0);
+}
+
+TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
+    auto e = evaluator(1);
+    const EvaluationResult& r = e->evaluate(request(8, 10, 10));
+    const double dt = 0.1;
+    int checked = 0;
+    for (std::size_t k = 0; k < r.feasible; k += 7) {
+        const std::size_t c = r.ranking[k];
+        const double T = e->end_time(c);
+        for (std::size_t i = 0; i < e->steps(); ++i) {
+            // Independent: the time-domain state straight from the two polynomials.
+            const double t = static_cast<double>(i) * dt;
+            const auto lon = e->longitudinal(c).eval(std::min(t, T));
+            const auto lat = e->lateral(c).eval(std::min(t, T));
+            curvilinear::FrenetState fs{lon.x + (t > T ? lon.dx * (t - T) : 0.0),
+                                        lon.dx,
+                                        t > T ? 0.0 : lon.ddx,
+                                        t > T ? e->end_offset(c) : lat.x,
+                                        t > T ? 0.0 : lat.dx,
+                                        t > T ? 0.0 : lat.ddx};
+            curvilinear::CartesianState cs{};
+            ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), fs, cs),
+                      curvilinear::StateStatus::ok);
+            ASSERT_NEAR(e->x(c)[i], cs.x, 1e-9) << c << " " << i;
+            ASSERT_NEAR(e->y(c)[i], cs.y, 1e-9);
+            ASSERT_NEAR(e->theta(c)[i], cs.theta, 1e-9);
+            ASSERT_NEAR(e->v(c)[i], cs.v, 1e-9);
+            ASSERT_NEAR(e->a(c)[i], cs.a, 1e-9);
+            ASSERT_NEAR(e->kappa(c)[i], cs.kappa, 1e-9);
+            Vec2 p{};
+            ASSERT_EQ(arc().to_cartesian(fs.s, fs.d, p), curvilinear::FrameStatus::ok);
+            ASSERT_NEAR(e->x(c)[i], p.x, 1e-9);
+            if (i > 0) {
+                ASSERT_NEAR(e->kappa_dot(c)[i], (e->kappa(c)[i] - e->kappa(c)[i - 1]) / dt, 1e-9);
+            }
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, 10);
+}
+
+TEST(Evaluator, OneAndTwoThreadsGiveBitIdenticalResults) {
+    costs::CostWeights w;
+    w.orientation_offset = 0.5;  // exercise every term
+    w.acceleration = 0.1;
+    auto one = evaluator(1, w);
+    auto two = evaluator(2, w);
+    const auto req = request(11, 34, 34);
+    const EvaluationResult& a = one->evaluate(req);
+    const EvaluationResult& b = two->evaluate(req);
+    ASSERT_EQ(a.ranking, b.ranking);
+    EXPECT_EQ(a.rejections, b.rejections);
+    EXPECT_EQ(a.feasible, b.feasible);
+    for (std::size_t c = 0; c < one->candidate_count(); ++c) {
+        ASSERT_EQ(one->cost(c), two->cost(c)) << c;  // bit-identical, not just close
+        ASSERT_EQ(one->reason(c), two->reason(c));
+    }
+}
+
+TEST(Evaluator, ReusesItsArenaAcrossRequestsOfDifferentSize) {
+    auto e = evaluator(2);
+    const auto big = e->evaluate(request(11, 34, 34)).ranking;
+    const auto small = e->evaluate(request(8, 10, 10));
+    auto fresh = evaluator(2);
+    EXPECT_EQ(fresh->evaluate(request(8, 10, 10)).ranking, small.ranking);
+    EXPECT_EQ(e->evaluate(request(11, 34, 34)).ranking, big);
+}
+
+TEST(Evaluator, StoppingModeComesToRestAtTheStopPoint) {
+    auto e = evaluator(1);
+    EvaluationRequest r = request(8, 1, 5);
+    r.mode = LongitudinalMode::stopping;
+    r.stop_position = 30.0;  // 20 m ahead at 10 m/s
+    // Keep the current offset among the end offsets (as the level grids do): moving sideways
+    // while coming to rest needs unbounded curvature (d' = d_dot / s_dot), so only the
+    // straight stops can be feasible.
+    r.grid.end_offsets.push_back(0.5);
+    const EvaluationResult& res = e->evaluate(r);
+    EXPECT_EQ(res.sampled, 8u * 6u);
+    ASSERT_GT(res.feasible, 0u);
+    for (std::size_t k = 0; k < res.feasible; ++k) {
+        const auto c = res.ranking[k];
+        const auto end = e->frenet_at(c, e->steps() - 1);
+        EXPECT_NEAR(end.s, 30.0, 1e-9);
+        EXPECT_NEAR(end.s_dot, 0.0, 1e-9);
+    }
+}
+
+TEST(Evaluator, LowVelocityModePlansLaterallyOverArcLength) {
+    auto e = evaluator(1);
+    EvaluationRequest r = request(8, 10, 5, 1.0);  // 1 m/s < the 2 m/s threshold
+    r.start.d_prime = 0.0;
+    const EvaluationResult& res = e->evaluate(r);
+    EXPECT_TRUE(res.low_velocity_mode);
+    ASSERT_GT(res.feasible, 0u);
+    for (std::size_t k = 0; k < res.feasible; ++k) {
+        const auto c = res.ranking[k];
+        const auto end = e->frenet_at(c, e->steps() - 1);
+        EXPECT_NEAR(end.d, e->end_offset(c), 1e-9);  // the offset is reached by the horizon
+        // Heading follows d' = dd/ds, defined at any speed.
+        const auto mid = e->frenet_at(c, 5);
+        curvilinear::CartesianState cs{};
+        ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), mid, cs), curvilinear::StateStatus::ok);
+        EXPECT_NEAR(e->theta(c)[5], cs.theta, 1e-12);
+    }
+}
+
+/// The straightforward Werling relations with trigonometry, for the fast path to be checked
+/// against.
+curvilinear::CartesianState slow_reference(const curvilinear::CurvilinearFrame& f,
+                                           const curvilinear::FrenetStateArc& in) {
+    const auto r = f.at(in.s);
+    Vec2 p{};
+    EXPECT_EQ(f.to_cartesian(in.s, in.d, p), curvilinear::FrameStatus::ok);
+    const double q = 1.0 - r.kappa * in.d;
+    const double delta = std::atan2(in.d_prime, q);
+    const double cd = std::cos(delta), td = std::tan(delta);
+    const double kappa =
+        ((in.d_pprime + (r.kappa * in.d_prime + r.dkappa * in.d) * td) * cd * cd / q + r.kappa) *
+        cd / q;
+    curvilinear::CartesianState c;
+    c.x = p.x;
+    c.y = p.y;
+    c.theta = r.theta + delta;
+    c.kappa = kappa;
+    c.v = in.s_dot * q / cd;
+    c.a = in.s_ddot * q / cd +
+          in.s_dot * in.s_dot / cd *
+              (q * td * (kappa * q / cd - r.kappa) - (r.dkappa * in.d + r.kappa * in.d_prime));
+    return c;
+}
+
+TEST(Evaluator, FastStateConversionMatchesSlowReference) {
+    // A reference with varying curvature so every term of the relations matters.
+    std::vector<Vec2> pts;
+    double th = 0.0;
+    Vec2 p{0.0, 0.0};
+    for (int i = 0; i <= 800; ++i) {
+        pts.push_back(p);
+        const double kappa = 0.02 * std::sin(i * 0.01);
+        th += kappa * 0.5;
+        p += 0.5 * Vec2{std::cos(th), std::sin(th)};
+    }
+    const curvilinear::CurvilinearFrame f(pts);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> us(5.0, f.length() - 5.0), ud(-5.0, 5.0), udp(-0.4, 0.4),
+        udpp(-0.1, 0.1), usd(0.0, 30.0), usdd(-8.0, 4.0);
+    for (int i = 0; i < 10000; ++i) {
+        const curvilinear::FrenetStateArc in{us(rng), usd(rng), usdd(rng),
+                                             ud(rng), udp(rng), udpp(rng)};
+        curvilinear::CartesianState fast{};
+        ASSERT_EQ(curvilinear::frenet_to_cartesian(f, in, fast), curvilinear::StateStatus::ok);
+        const auto slow = slow_reference(f, in);
+        ASSERT_NEAR(fast.x, slow.x, 1e-9);
+        ASSERT_NEAR(fast.y, slow.y, 1e-9);
+        ASSERT_NEAR(fast.theta, slow.theta, 1e-12);
+        ASSERT_NEAR(fast.v, slow.v, 1e-9 * std::max(1.0, slow.v));
+        ASSERT_NEAR(fast.a, slow.a, 1e-9 * std::max(1.0, std::abs(slow.a)));
+        ASSERT_NEAR(fast.kappa, slow.kappa, 1e-12);
+    }
+}
+
+}  // namespace
+}  // namespace frenetix::planner
