@@ -28,43 +28,42 @@ std::string_view to_string(Infeasibility r) {
     return "?";
 }
 
-Infeasibility check_kinematics(const VehicleParameters& p, double dt, const KinematicView& t) {
-    const std::size_t n = t.v.size();
-    const double kappa_max = p.kappa_max() * (1.0 + 1e-9);
+Infeasibility check_step(const VehicleParameters& p, double dt, const KinematicView& t,
+                         std::size_t i) {
+    const double v = t.v[i];
+    if (v < p.v_min || v > p.v_max)
+        return Infeasibility::velocity;
+    const double a = t.a[i];
     const double a_max = p.a_max * (1.0 + 1e-9);
-    const double inv_dt = 1.0 / dt;
-    // One pass per limit, cheapest and most selective first; each stops at its first violation.
-    for (std::size_t i = 0; i < n; ++i) {
-        if (t.v[i] < p.v_min || t.v[i] > p.v_max)
-            return Infeasibility::velocity;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (t.a[i] < -a_max || t.a[i] > p.max_acceleration(t.v[i]) * (1.0 + 1e-9)) {
-            return Infeasibility::acceleration;
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (std::abs(t.kappa[i]) > kappa_max)
-            return Infeasibility::curvature;
-    }
-    for (std::size_t i = 1; i < n; ++i) {
-        const double rate = (t.kappa[i] - t.kappa[i - 1]) * inv_dt;
-        const double mid = 0.5 * (t.kappa[i] + t.kappa[i - 1]);
+    if (a < -a_max || a > p.max_acceleration(v) * (1.0 + 1e-9))
+        return Infeasibility::acceleration;
+    const double kappa = t.kappa[i];
+    const double kappa_max = p.kappa_max() * (1.0 + 1e-9);
+    if (std::abs(kappa) > kappa_max)
+        return Infeasibility::curvature;
+    if (i > 0) {
+        const double inv_dt = 1.0 / dt;
+        const double rate = (kappa - t.kappa[i - 1]) * inv_dt;
+        const double mid = 0.5 * (kappa + t.kappa[i - 1]);
         if (rate > p.kappa_rate_max(mid) * (1.0 + 1e-9) ||
             rate < p.kappa_rate_min(mid) * (1.0 + 1e-9)) {
             return Infeasibility::curvature_rate;
         }
-    }
-    for (std::size_t i = 1; i < n; ++i) {
         const double yaw_rate = (t.theta[i] - t.theta[i - 1]) * inv_dt;
-        const double v_mid = 0.5 * (std::abs(t.v[i]) + std::abs(t.v[i - 1]));
+        const double v_mid = 0.5 * (std::abs(v) + std::abs(t.v[i - 1]));
         if (std::abs(yaw_rate) > kappa_max * v_mid + 1e-9)
             return Infeasibility::yaw_rate;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const double lateral = t.v[i] * t.v[i] * t.kappa[i];  // v * yaw rate, yaw rate = v kappa
-        if (t.a[i] * t.a[i] + lateral * lateral > a_max * a_max)
-            return Infeasibility::friction;
+    const double lateral = v * v * kappa;  // v * yaw rate with yaw rate = v kappa
+    if (a * a + lateral * lateral > a_max * a_max)
+        return Infeasibility::friction;
+    return Infeasibility::none;
+}
+
+Infeasibility check_kinematics(const VehicleParameters& p, double dt, const KinematicView& t) {
+    for (std::size_t i = 0; i < t.v.size(); ++i) {
+        if (const Infeasibility r = check_step(p, dt, t, i); r != Infeasibility::none)
+            return r;
     }
     return Infeasibility::none;
 }

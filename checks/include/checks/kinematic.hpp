@@ -32,10 +32,15 @@ struct KinematicView {
     std::span<const double> theta, v, a, kappa;
 };
 
-/// Checks every point of a candidate against the KS limits of the vehicle and returns the first
-/// violated limit, in the order of the enum. Curvature rate and yaw rate use backward
-/// differences over dt; the curvature-rate bound is taken at the mean curvature of the interval.
-/// Small tolerances (1e-9 relative) keep values exactly on a limit feasible.
+/// Checks point i of a candidate against the KS limits of the vehicle (rates use point i - 1)
+/// and returns the first violated limit in the order of the enum. Curvature rate and yaw rate
+/// are backward differences over dt; the curvature-rate bound is taken at the mean curvature of
+/// the interval. Small tolerances (1e-9 relative) keep values exactly on a limit feasible.
+[[nodiscard]] Infeasibility check_step(const VehicleParameters& vehicle, double dt,
+                                       const KinematicView& t, std::size_t i);
+
+/// check_step for i = 0, 1, ...: the result of the first point that violates a limit. The
+/// evaluator calls check_step while it converts, so it can stop at that point.
 [[nodiscard]] Infeasibility check_kinematics(const VehicleParameters& vehicle, double dt,
                                              const KinematicView& t);
 

@@ -206,8 +206,37 @@ void Evaluator::evaluate_one(std::size_t c) {
     std::array<double, kMaxSteps> d_scratch;
     std::array<double, kMaxSteps> heading_scratch;
     Infeasibility reason = Infeasibility::none;
+    // High-velocity mode inline (the common case): both polynomials up to T, the state at T
+    // evaluated once for the constant-speed tail. frenet_at() is the same computation for one
+    // point and is what the tests compare this loop against.
+    const double dt = sampling_.dt;
+    const double T = lon_T_[pairs_[c].lon];
+    const double d1 = lat_d1_[pairs_[c].lat];
+    const auto& lon = lon_poly_[pairs_[c].lon];
+    const auto& lat = lat_poly_[pairs_[c].lat];
+    double sT = 0.0, vT = 0.0, aT = 0.0;
+    lon.eval2(T, sT, vT, aT);
     for (std::size_t i = 0; i < n; ++i) {
-        const FrenetStateArc f = frenet_at(c, i);
+        FrenetStateArc f{};
+        if (low_velocity_) {
+            f = frenet_at(c, i);
+        } else {
+            const double t = static_cast<double>(i) * dt;
+            double d = d1, d_dot = 0.0, d_ddot = 0.0;
+            if (t <= T) {
+                lon.eval2(t, f.s, f.s_dot, f.s_ddot);
+                lat.eval2(t, d, d_dot, d_ddot);
+            } else {
+                f.s = sT + vT * (t - T);
+                f.s_dot = vT;
+                f.s_ddot = 0.0;
+            }
+            f.d = d;
+            if (f.s_dot > kMinSpeed) {
+                f.d_prime = d_dot / f.s_dot;
+                f.d_pprime = (d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
+            }
+        }
         if (f.s_dot < -1e-5) {
             reason = Infeasibility::negative_speed;
             break;
@@ -225,6 +254,16 @@ void Evaluator::evaluate_one(std::size_t c) {
         a_[base + i] = out.a;
         kappa_[base + i] = out.kappa;
         d_scratch[i] = f.d;
+        // Check as we go: an infeasible candidate stops at its first violating point.
+        reason = checks::check_step(vehicle_, dt,
+                                    {{theta_.data() + base, i + 1},
+                                     {v_.data() + base, i + 1},
+                                     {a_.data() + base, i + 1},
+                                     {kappa_.data() + base, i + 1}},
+                                    i);
+        if (reason != Infeasibility::none) {
+            break;
+        }
         if (weights_.orientation_offset > 0.0) {
             heading_scratch[i] = out.theta - frame_.at(f.s).theta;
         } else {
@@ -232,7 +271,7 @@ void Evaluator::evaluate_one(std::size_t c) {
         }
     }
     if (reason == Infeasibility::none) {
-        const double inv_dt = 1.0 / sampling_.dt;
+        const double inv_dt = 1.0 / dt;
         kappa_dot_[base] = 0.0;
         for (std::size_t i = 1; i < n; ++i) {
             kappa_dot_[base + i] = (kappa_[base + i] - kappa_[base + i - 1]) * inv_dt;
@@ -249,7 +288,6 @@ void Evaluator::evaluate_one(std::size_t c) {
         return;
     }
     // Costs only for feasible candidates.
-    const double T = lon_T_[pairs_[c].lon];
     costs::CostInputs in;
     in.longitudinal_jerk_integral = lon_poly_[pairs_[c].lon].squared_jerk_integral(T);
     in.lateral_jerk_integral =

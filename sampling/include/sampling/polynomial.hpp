@@ -10,7 +10,8 @@ struct PolyEval {
     double x = 0.0, dx = 0.0, ddx = 0.0, dddx = 0.0;
 };
 
-/// x(t) = sum c[k] t^k, fixed degree, evaluated with Horner's rule and fused multiply-adds.
+/// x(t) = sum c[k] t^k, fixed degree, evaluated with Horner's rule. Plain multiply-adds, not
+/// std::fma: in the portable build (no -mfma) std::fma is a library call per operation.
 template <int Degree>
 struct Polynomial {
     static_assert(Degree >= 3 && Degree <= 5, "quartic or quintic (cubic allowed for tests)");
@@ -23,7 +24,7 @@ struct Polynomial {
         e.ddx = Degree * (Degree - 1) * c[Degree];
         e.dddx = Degree * (Degree - 1) * (Degree - 2) * c[Degree];
         for (int k = Degree - 1; k >= 0; --k) {
-            e.x = std::fma(e.x, t, c[k]);
+            e.x = e.x * t + c[k];
             if (k >= 1)
                 e.dx = std::fma(e.dx, t, k * c[k]);
             if (k >= 2)
@@ -32,6 +33,20 @@ struct Polynomial {
                 e.dddx = std::fma(e.dddx, t, k * (k - 1) * (k - 2) * c[k]);
         }
         return e;
+    }
+
+    /// Value, first and second derivative only (the evaluator's inner loop needs no jerk).
+    void eval2(double t, double& x, double& dx, double& ddx) const {
+        x = c[Degree];
+        dx = Degree * c[Degree];
+        ddx = Degree * (Degree - 1) * c[Degree];
+        for (int k = Degree - 1; k >= 0; --k) {
+            x = x * t + c[k];
+            if (k >= 1)
+                dx = dx * t + k * c[k];
+            if (k >= 2)
+                ddx = ddx * t + k * (k - 1) * c[k];
+        }
     }
 
     /// Integral of the squared third derivative over [0, T], in closed form:
