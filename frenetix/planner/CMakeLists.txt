@@ -1,6 +1,7 @@
 # One planning cycle: the evaluator (and, later, selection, fallback and the receding horizon).
 add_library(frenetix_planner
-  src/evaluator.cpp)
+  src/evaluator.cpp
+  src/settings.cpp)
 add_library(frenetix::planner ALIAS frenetix_planner)
 target_include_directories(frenetix_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frenetix_planner

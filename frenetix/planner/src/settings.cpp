@@ -1,0 +1,15 @@
+#include <planner/settings.hpp>
+
+namespace frenetix::planner {
+
+PlannerSettings load_planner_settings(const std::filesystem::path& file) {
+    ConfigNode root = ConfigNode::load_file(file);
+    PlannerSettings s;
+    s.sampling = sampling::SamplingConfig::from_config(root.child("sampling"));
+    s.evaluator = EvaluatorConfig::from_config(root.child("evaluator"));
+    s.costs = costs::CostWeights::from_config(root.child("costs"));
+    root.finish();
+    return s;
+}
+
+}  // namespace frenetix::planner

@@ -1,0 +1,41 @@
+#include <gtest/gtest.h>
+#include <planner/settings.hpp>
+
+#include <frenetix/common/vehicle.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::planner {
+namespace {
+
+TEST(PlannerSettings, ShippedFileLoadsAndGivesTheDocumentedLevels) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_DOUBLE_EQ(s.sampling.horizon, 3.0);
+    EXPECT_EQ(s.sampling.horizon_steps(), 30);
+    EXPECT_EQ(s.evaluator.threads, 2);
+    EXPECT_DOUBLE_EQ(s.costs.distance_to_reference_path, 5.0);
+    const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", s.evaluator.vehicle_type);
+    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_min, 10.123, 0.37, v).size(), 800u);
+    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_max, 10.123, 0.37, v).size(),
+              87120u);
+}
+
+TEST(PlannerSettings, UnknownAndMissingKeysFail) {
+    test::TempDir dir;
+    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    const auto typo =
+        dir.write("typo.yaml", test::replace_once(good, "  block_size: 64", "  blocksize: 64"));
+    try {
+        (void)load_planner_settings(typo);
+        FAIL();
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("evaluator.block_size: missing required key"),
+                  std::string::npos)
+            << e.what();
+    }
+    const auto extra = dir.write("extra.yaml", good + "surprise: 1\n");
+    EXPECT_THROW((void)load_planner_settings(extra), ConfigError);
+}
+
+}  // namespace
+}  // namespace frenetix::planner
