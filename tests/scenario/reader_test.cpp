@@ -190,33 +190,7 @@ TEST(ReaderPlanningProblem, InitialStateAndGoals) {
 }
 
 TEST(ReaderVersion2018b, ObstacleRoleTagsAttributeAndSpeedLimit) {
-    const std::string xml = R"(<?xml version="1.0"?>
-<commonRoad commonRoadVersion="2018b" benchmarkID="USA_Test-1_1_T-1" timeStepSize="0.1" tags="highway multi_lane" date="2019-01-01" author="a" affiliation="b" source="c">
-  <lanelet id="1">
-    <leftBound><point><x>0</x><y>2</y></point><point><x>10</x><y>2</y></point></leftBound>
-    <rightBound><point><x>0</x><y>-2</y></point><point><x>10</x><y>-2</y></point></rightBound>
-    <speedLimit>13.4112</speedLimit>
-  </lanelet>
-  <obstacle id="5">
-    <role>static</role>
-    <type>parkedVehicle</type>
-    <shape><rectangle><length>4</length><width>2</width></rectangle></shape>
-    <initialState><position><point><x>5</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time></initialState>
-  </obstacle>
-  <obstacle id="6">
-    <role>dynamic</role>
-    <type>car</type>
-    <shape><rectangle><length>4</length><width>2</width></rectangle></shape>
-    <initialState><position><point><x>0</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>1</exact></velocity></initialState>
-    <occupancySet>
-      <occupancy><shape><polygon><point><x>0</x><y>0</y></point><point><x>1</x><y>0</y></point><point><x>1</x><y>1</y></point><point><x>0</x><y>0</y></point></polygon></shape><time><exact>1</exact></time></occupancy>
-    </occupancySet>
-  </obstacle>
-  <planningProblem id="9">
-    <initialState><position><point><x>0</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>5</exact></velocity><yawRate><exact>0</exact></yawRate><slipAngle><exact>0</exact></slipAngle></initialState>
-    <goalState><time><intervalStart>1</intervalStart><intervalEnd>2</intervalEnd></time></goalState>
-  </planningProblem>
-</commonRoad>)";
+    const std::string xml = test::small_2018b_xml();
     const Scenario s = read_scenario_from_string(xml, "2018b.xml");
     EXPECT_EQ(s.meta().format_version, FormatVersion::v2018b);
     EXPECT_EQ(s.meta().tags, (std::vector<std::string>{"highway", "multi_lane"}));

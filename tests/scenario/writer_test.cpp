@@ -38,30 +38,7 @@ TEST(Writer, FormatRealRoundTripsRandomDoubles) {
 }
 
 TEST(Writer, Converts2018bTo2020a) {
-    const std::string xml = R"(<?xml version="1.0"?>
-<commonRoad commonRoadVersion="2018b" benchmarkID="USA_Test-1_1_T-1" timeStepSize="0.1" tags="highway" date="2019-01-01" author="a" affiliation="b" source="c">
-  <lanelet id="1">
-    <leftBound><point><x>0</x><y>2</y></point><point><x>10</x><y>2</y></point></leftBound>
-    <rightBound><point><x>0</x><y>-2</y></point><point><x>10</x><y>-2</y></point></rightBound>
-    <speedLimit>13.4112</speedLimit>
-  </lanelet>
-  <obstacle id="6">
-    <role>dynamic</role>
-    <type>car</type>
-    <shape><rectangle><length>4</length><width>2</width></rectangle></shape>
-    <initialState><position><point><x>0</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time></initialState>
-  </obstacle>
-  <obstacle id="5">
-    <role>static</role>
-    <type>parkedVehicle</type>
-    <shape><rectangle><length>4</length><width>2</width></rectangle></shape>
-    <initialState><position><point><x>5</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time></initialState>
-  </obstacle>
-  <planningProblem id="9">
-    <initialState><position><point><x>0</x><y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>5</exact></velocity><yawRate><exact>0</exact></yawRate><slipAngle><exact>0</exact></slipAngle></initialState>
-    <goalState><time><intervalStart>1</intervalStart><intervalEnd>2</intervalEnd></time></goalState>
-  </planningProblem>
-</commonRoad>)";
+    const std::string xml = test::small_2018b_xml();
     const Scenario old = read_scenario_from_string(xml);
     const Scenario now = read_scenario_from_string(to_xml_string(old));
     EXPECT_EQ(now.meta().format_version, FormatVersion::v2020a);

@@ -46,6 +46,11 @@ struct CommandResult {
 /// replace_once to make malformed variants.
 [[nodiscard]] std::string small_scenario_xml();
 
+/// A small 2018b scenario: one lanelet with a <speedLimit> (13.4112 m/s), a dynamic obstacle
+/// (id 6, an occupancy set with a closed polygon) listed before a static one (id 5), and a
+/// time-only goal; tags "highway multi_lane".
+[[nodiscard]] std::string small_2018b_xml();
+
 /// Replaces the single occurrence of `from` in `text`; fails the test (throws) when `from` does
 /// not occur exactly once, so a fixture edit can never silently test nothing.
 [[nodiscard]] std::string replace_once(std::string text, std::string_view from,

@@ -2,6 +2,7 @@
 #include <cstring>
 #include <set>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 #include <spdlog/spdlog.h>
@@ -464,41 +465,34 @@ class ScenarioReader {
         return g;
     }
 
-    RealRange real_range(const XMLElement* e) {
+    /// `<exact>` or `<intervalStart>`/`<intervalEnd>` of reals or of integer time steps.
+    template <class T>
+    Range<T> range(const XMLElement* e) {
+        auto value = [&](const XMLElement* v) {
+            if constexpr (std::is_integral_v<T>) {
+                return x_.integer(v);
+            } else {
+                return x_.real(v);
+            }
+        };
         if (const auto* ex = x_.opt_child(e, "exact")) {
-            return RealRange::of(x_.real(ex));
+            return Range<T>::of(value(ex));
         }
         const auto* a = x_.opt_child(e, "intervalStart");
         const auto* b = x_.opt_child(e, "intervalEnd");
         if (!a || !b) {
             x_.fail(e, "expected <exact> or <intervalStart> and <intervalEnd>");
         }
-        const double lo = x_.real(a);
-        const double hi = x_.real(b);
+        const T lo = value(a);
+        const T hi = value(b);
         if (lo > hi) {
             x_.fail(e, "intervalStart " + std::to_string(lo) + " is greater than intervalEnd " +
                            std::to_string(hi));
         }
-        return RealRange::between(lo, hi);
+        return Range<T>::between(lo, hi);
     }
-
-    StepRange step_range(const XMLElement* e) {
-        if (const auto* ex = x_.opt_child(e, "exact")) {
-            return StepRange::of(x_.integer(ex));
-        }
-        const auto* a = x_.opt_child(e, "intervalStart");
-        const auto* b = x_.opt_child(e, "intervalEnd");
-        if (!a || !b) {
-            x_.fail(e, "expected <exact> or <intervalStart> and <intervalEnd>");
-        }
-        const int lo = x_.integer(a);
-        const int hi = x_.integer(b);
-        if (lo > hi) {
-            x_.fail(e, "intervalStart " + std::to_string(lo) + " is greater than intervalEnd " +
-                           std::to_string(hi));
-        }
-        return StepRange::between(lo, hi);
-    }
+    RealRange real_range(const XMLElement* e) { return range<double>(e); }
+    StepRange step_range(const XMLElement* e) { return range<int>(e); }
 
     std::optional<RealRange> opt_real_range(const XMLElement* e, const char* name) {
         const auto* c = x_.opt_child(e, name);
