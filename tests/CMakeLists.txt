@@ -57,3 +57,7 @@ target_link_libraries(costs_tests PRIVATE frenetix::costs)
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp)
 target_link_libraries(planner_tests PRIVATE frenetix::planner)
 target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+# FCL is the reference the fast 2-D predicates are tested against (its headers stay in tests).
+frenetix_add_test(collision_reference_tests common/oriented_box_test.cpp)
+target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
