@@ -1,6 +1,7 @@
 # KS feasibility, collision, road compliance, goal checks, solution-checker rules. May use the
 # curvilinear frame and the prediction, never costs or the planner.
 add_library(frenetix_checks
+  src/collision.cpp
   src/goal.cpp
   src/kinematic.cpp)
 add_library(frenetix::checks ALIAS frenetix_checks)

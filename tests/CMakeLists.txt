@@ -61,3 +61,6 @@ target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PRO
 # FCL is the reference the fast 2-D predicates are tested against (its headers stay in tests).
 frenetix_add_test(collision_reference_tests common/oriented_box_test.cpp)
 target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
+
+frenetix_add_test(prediction_tests prediction/occupancy_test.cpp)
+target_link_libraries(prediction_tests PRIVATE frenetix::prediction frenetix::checks)

@@ -15,8 +15,10 @@ if(FRENETIX_BUILD_BENCHMARKS)
     bench/bench_main.cpp
     bench/bench_parse.cpp
     bench/bench_frame.cpp
-    bench/bench_evaluate.cpp)
-  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner TBB::tbb
+    bench/bench_evaluate.cpp
+    bench/bench_collision.cpp)
+  target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner frenetix::checks
+                                             frenetix::prediction TBB::tbb
                                              benchmark::benchmark)
   target_compile_definitions(frenetix-bench PRIVATE
     FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios"

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include <prediction/occupancy.hpp>
+
+namespace frenetix::checks {
+
+/// The first contact of a trajectory with an obstacle.
+struct CollisionHit {
+    int step = 0;  ///< absolute time step
+    int obstacle_id = 0;
+};
+
+/// The ego's footprint: a length x width box centred on the state position and turned by the
+/// state orientation (the CommonRoad checker's convention; the rear-axle reference of the KS
+/// model is shifted to the centre before a state is written or checked).
+struct EgoFootprint {
+    double length = 0.0;
+    double width = 0.0;
+};
+
+/// Checks a trajectory (x, y, theta per step, the first at absolute step `first_step`) against
+/// the occupancy, step by step (discrete, as the checker does): AABB reject, then the exact
+/// box/box, box/circle or box/polygon test. Touching counts as a collision. Returns the first hit
+/// in time (lowest obstacle ID among simultaneous hits), nullopt when collision-free.
+[[nodiscard]] std::optional<CollisionHit> first_collision(const prediction::Occupancy& world,
+                                                          int first_step, std::span<const double> x,
+                                                          std::span<const double> y,
+                                                          std::span<const double> theta,
+                                                          const EgoFootprint& ego);
+
+}  // namespace frenetix::checks

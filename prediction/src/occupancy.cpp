@@ -1,0 +1,206 @@
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include <prediction/occupancy.hpp>
+
+namespace frenetix::prediction {
+
+using scenario::Obstacle;
+using scenario::ObstacleRole;
+
+PredictionConfig PredictionConfig::from_config(ConfigNode n) {
+    PredictionConfig c;
+    c.inflation_per_s = n.real_in("inflation_per_s_m", 0.0, 100.0);
+    c.use_turn_rate = n.boolean("use_turn_rate");
+    n.finish();
+    return c;
+}
+
+std::span<const OccupancyShape> Occupancy::at(int step) const {
+    const int k = step - first_step_;
+    if (k < 0 || k >= steps())
+        return {};
+    const auto i = static_cast<std::size_t>(k);
+    return {shapes_.data() + offsets_[i], offsets_[i + 1] - offsets_[i]};
+}
+
+const scenario::State* state_at(const Obstacle& o, int step) {
+    if (!o.initial_state)
+        return nullptr;
+    // The trajectory overrides a repeated initial step (see the reader's note on ZAM_Zip).
+    const auto it =
+        std::lower_bound(o.trajectory.begin(), o.trajectory.end(), step,
+                         [](const scenario::State& s, int k) { return s.time.start < k; });
+    if (it != o.trajectory.end() && it->time.start == step)
+        return &*it;
+    if (o.initial_state->time.start == step)
+        return &*o.initial_state;
+    return nullptr;
+}
+
+namespace {
+
+struct Pose {
+    Vec2 position;
+    double theta;
+};
+
+Vec2 transform(Vec2 local, const Pose& p) {
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    return p.position + Vec2{c * local.x - s * local.y, s * local.x + c * local.y};
+}
+
+class Builder {
+  public:
+    Builder(int first, int steps) : first_(first), per_step_(static_cast<std::size_t>(steps)) {}
+
+    void add_shape(int step, int id, const scenario::Shape& shape, const Pose& pose, double grow) {
+        const int k = step - first_;
+        if (k < 0 || k >= static_cast<int>(per_step_.size()))
+            return;
+        OccupancyShape o;
+        o.obstacle_id = id;
+        if (const auto* r = std::get_if<scenario::Rectangle>(&shape)) {
+            o.kind = OccupancyShape::Kind::box;
+            o.box = OrientedBox(transform(r->center, pose), pose.theta + r->orientation,
+                                r->length + grow, r->width + grow);
+            o.aabb = o.box.aabb();
+        } else if (const auto* c = std::get_if<scenario::Circle>(&shape)) {
+            o.kind = OccupancyShape::Kind::circle;
+            o.center = transform(c->center, pose);
+            o.radius = c->radius + 0.5 * grow;
+            o.aabb = {o.center.x - o.radius, o.center.y - o.radius, o.center.x + o.radius,
+                      o.center.y + o.radius};
+        } else {
+            o.kind = OccupancyShape::Kind::polygon;
+            o.polygon_begin = static_cast<std::uint32_t>(vertices_.size());
+            for (const Vec2 v : std::get<scenario::Polygon>(shape).vertices) {
+                vertices_.push_back(transform(v, pose));
+            }
+            o.polygon_end = static_cast<std::uint32_t>(vertices_.size());
+            o.aabb = aabb_of(std::span<const Vec2>(vertices_.data() + o.polygon_begin,
+                                                   o.polygon_end - o.polygon_begin));
+        }
+        per_step_[static_cast<std::size_t>(k)].push_back(o);
+    }
+
+    /// Adds a shape already in world coordinates at step index k (relative to the window).
+    void add_existing(int k, const OccupancyShape& shape) {
+        per_step_[static_cast<std::size_t>(k)].push_back(shape);
+    }
+
+    std::vector<std::vector<OccupancyShape>> per_step_shapes() && { return std::move(per_step_); }
+    std::vector<Vec2>& vertices() { return vertices_; }
+
+  private:
+    int first_;
+    std::vector<std::vector<OccupancyShape>> per_step_;
+    std::vector<Vec2> vertices_;
+};
+
+/// Constant velocity and turn rate from a state: pose after t seconds.
+Pose ctrv(const scenario::State& s, double t, bool use_turn_rate) {
+    const double v = s.velocity ? s.velocity->value() : 0.0;
+    const double w = use_turn_rate && s.yaw_rate ? s.yaw_rate->value() : 0.0;
+    const double th0 = s.orientation.value();
+    if (std::abs(w) < 1e-9) {
+        return {s.position + (v * t) * Vec2{std::cos(th0), std::sin(th0)}, th0};
+    }
+    const double th = th0 + w * t;
+    return {s.position + (v / w) * Vec2{std::sin(th) - std::sin(th0), std::cos(th0) - std::cos(th)},
+            th};
+}
+
+bool reachable(const Aabb& b, const ReachFilter& f) {
+    const double dx = std::max({b.min_x - f.center.x, 0.0, f.center.x - b.max_x});
+    const double dy = std::max({b.min_y - f.center.y, 0.0, f.center.y - b.max_y});
+    return dx * dx + dy * dy <= f.radius * f.radius;
+}
+
+}  // namespace
+
+Occupancy Occupancy::build(const scenario::Scenario& s, int first_step, int steps,
+                           const PredictionConfig& config, std::optional<ReachFilter> filter) {
+    Occupancy out;
+    out.first_step_ = first_step;
+    Builder b(first_step, steps);
+    const double dt = s.dt();
+    for (const Obstacle& o : s.obstacles()) {
+        if (o.role != ObstacleRole::static_obstacle && o.role != ObstacleRole::dynamic_obstacle) {
+            continue;
+        }
+        // Build this obstacle into a scratch builder first so that the reach filter can drop it.
+        Builder one(first_step, steps);
+        if (o.role == ObstacleRole::static_obstacle) {
+            const Pose pose{o.initial_state->position, o.initial_state->orientation.value()};
+            for (int k = first_step; k < first_step + steps; ++k) {
+                for (const auto& shape : o.shape)
+                    one.add_shape(k, o.id, shape, pose, 0.0);
+            }
+        } else if (!o.occupancy_set.empty()) {
+            // Set-based prediction: the given regions, in world coordinates, over their times.
+            const Pose identity{{0.0, 0.0}, 0.0};
+            for (const auto& occ : o.occupancy_set) {
+                for (int k = std::max(first_step, occ.time.start);
+                     k <= std::min(first_step + steps - 1, occ.time.end); ++k) {
+                    for (const auto& shape : occ.shape)
+                        one.add_shape(k, o.id, shape, identity, 0.0);
+                }
+            }
+        } else if (!o.trajectory.empty()) {
+            for (int k = first_step; k < first_step + steps; ++k) {
+                if (const scenario::State* st = state_at(o, k)) {
+                    const Pose pose{st->position, st->orientation.value()};
+                    for (const auto& shape : o.shape)
+                        one.add_shape(k, o.id, shape, pose, 0.0);
+                }
+            }
+        } else {
+            // Known only by its current state: predict from it, inflating with time.
+            const auto& st = *o.initial_state;
+            for (int k = std::max(first_step, st.time.start); k < first_step + steps; ++k) {
+                const double t = (k - st.time.start) * dt;
+                const Pose pose = ctrv(st, t, config.use_turn_rate);
+                for (const auto& shape : o.shape) {
+                    one.add_shape(k, o.id, shape, pose, config.inflation_per_s * t);
+                }
+            }
+        }
+        auto parts = std::move(one).per_step_shapes();
+        bool keep = !filter;
+        for (const auto& step_shapes : parts) {
+            for (const auto& sh : step_shapes)
+                keep = keep || reachable(sh.aabb, *filter);
+        }
+        if (!keep) {
+            ++out.filtered_;
+            continue;
+        }
+        ++out.obstacles_;
+        // Move the obstacle's shapes (re-basing polygon vertex ranges) into the result.
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+            for (auto sh : parts[k]) {
+                if (sh.kind == OccupancyShape::Kind::polygon) {
+                    const auto base = static_cast<std::uint32_t>(b.vertices().size());
+                    const auto& src = one.vertices();
+                    b.vertices().insert(b.vertices().end(), src.begin() + sh.polygon_begin,
+                                        src.begin() + sh.polygon_end);
+                    sh.polygon_end = base + (sh.polygon_end - sh.polygon_begin);
+                    sh.polygon_begin = base;
+                }
+                b.add_existing(static_cast<int>(k), sh);
+            }
+        }
+    }
+    auto per_step = std::move(b).per_step_shapes();
+    out.offsets_.assign(per_step.size() + 1, 0);
+    for (std::size_t k = 0; k < per_step.size(); ++k) {
+        out.offsets_[k + 1] = out.offsets_[k] + static_cast<std::uint32_t>(per_step[k].size());
+        out.shapes_.insert(out.shapes_.end(), per_step[k].begin(), per_step[k].end());
+    }
+    out.vertices_ = std::move(b.vertices());
+    return out;
+}
+
+}  // namespace frenetix::prediction

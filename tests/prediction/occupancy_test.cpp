@@ -1,0 +1,141 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <checks/collision.hpp>
+#include <frenetix/scenario/default_scenario.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
+#include <prediction/occupancy.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::prediction {
+namespace {
+
+using checks::EgoFootprint;
+using checks::first_collision;
+
+const scenario::Scenario& fixture() {
+    static const auto s = scenario::read_scenario_from_string(test::small_scenario_xml());
+    return s;
+}
+
+TEST(Occupancy, GroundTruthExistsOnlyBetweenFirstAndLastState) {
+    // Fixture: static obstacle 30 (box + circle) and car 31 with states at steps 0, 1, 2.
+    const Occupancy w = Occupancy::build(fixture(), 0, 5, PredictionConfig{});
+    EXPECT_EQ(w.obstacle_count(), 2u);
+    auto count = [&](int step, int id) {
+        int n = 0;
+        for (const auto& s : w.at(step))
+            n += s.obstacle_id == id;
+        return n;
+    };
+    for (int k = 0; k < 5; ++k)
+        EXPECT_EQ(count(k, 30), 2) << k;  // static: every step, 2 parts
+    EXPECT_EQ(count(0, 31), 1);
+    EXPECT_EQ(count(2, 31), 1);
+    EXPECT_EQ(count(3, 31), 0);  // after its last state the car no longer exists
+    EXPECT_TRUE(w.at(5).empty());
+    EXPECT_TRUE(w.at(-1).empty());
+    // Car 31 at step 2: centre (12, 0), heading 0, 4 x 1.8.
+    for (const auto& s : w.at(2)) {
+        if (s.obstacle_id != 31)
+            continue;
+        EXPECT_EQ(s.kind, OccupancyShape::Kind::box);
+        EXPECT_NEAR(s.box.center().x, 12.0, 1e-12);
+        EXPECT_NEAR(s.aabb.max_x, 14.0, 1e-12);
+        EXPECT_NEAR(s.aabb.max_y, 0.9, 1e-12);
+    }
+    // Static 30: rectangle centre (1, 0.5) relative to the state at (80, 0), rotated 0.1 rad on
+    // its own; the circle sits at the state position.
+    for (const auto& s : w.at(0)) {
+        if (s.obstacle_id != 30)
+            continue;
+        if (s.kind == OccupancyShape::Kind::box) {
+            EXPECT_NEAR(s.box.center().x, 81.0, 1e-12);
+            EXPECT_NEAR(s.box.center().y, 0.5, 1e-12);
+        } else {
+            EXPECT_EQ(s.kind, OccupancyShape::Kind::circle);
+            EXPECT_NEAR(s.center.x, 80.0, 1e-12);
+        }
+    }
+}
+
+TEST(Occupancy, ConstantVelocityAndTurnRateWithInflation) {
+    std::string xml = test::small_scenario_xml();
+    const auto begin = xml.find("    <trajectory>");
+    const auto end = xml.find("</signalSeries>") + std::string("</signalSeries>").size();
+    xml.erase(begin, end - begin);  // car 31 now has its initial state only (interactive form)
+    const auto s = scenario::read_scenario_from_string(xml);
+    PredictionConfig cfg;
+    cfg.inflation_per_s = 1.0;
+    const Occupancy w = Occupancy::build(s, 0, 31, cfg);
+    // 10 m/s along x from (10, 0): at step 30 (3 s) the centre is at (40, 0), the box grown by 3 m.
+    for (const auto& sh : w.at(30)) {
+        if (sh.obstacle_id != 31)
+            continue;
+        EXPECT_NEAR(sh.box.center().x, 40.0, 1e-9);
+        EXPECT_NEAR(sh.box.half_length(), 0.5 * (4.0 + 3.0), 1e-12);
+        EXPECT_NEAR(sh.box.half_width(), 0.5 * (1.8 + 3.0), 1e-12);
+    }
+    // Turning at 0.1 rad/s: after 3 s the heading is 0.3 and the centre on the circle of radius
+    // v / w = 100 m.
+    xml = test::replace_once(xml, "<acceleration><exact>0.5</exact></acceleration>",
+                             "<acceleration><exact>0.5</exact></acceleration>\n      "
+                             "<yawRate><exact>0.1</exact></yawRate>");
+    const auto turning = scenario::read_scenario_from_string(xml);
+    const Occupancy wt = Occupancy::build(turning, 0, 31, PredictionConfig{});
+    for (const auto& sh : wt.at(30)) {
+        if (sh.obstacle_id != 31)
+            continue;
+        EXPECT_NEAR(sh.box.center().x, 10.0 + 100.0 * std::sin(0.3), 1e-9);
+        EXPECT_NEAR(sh.box.center().y, 100.0 * (1.0 - std::cos(0.3)), 1e-9);
+        EXPECT_NEAR(std::atan2(sh.box.axis_u().y, sh.box.axis_u().x), 0.3, 1e-12);
+    }
+}
+
+TEST(Occupancy, ReachFilterDropsOnlyUnreachableObstacles) {
+    const auto s = scenario::make_default_scenario();
+    const Occupancy all = Occupancy::build(s, 0, 31, PredictionConfig{});
+    EXPECT_EQ(all.obstacle_count(), 4u);
+    // From the ego start (10 m along the road), 60 m of reach: the parked car at 185 m and the
+    // truck starting at 90 m (123 m after 3 s) are out of reach; the two cars are not.
+    const Vec2 ego = s.planning_problems()[0].initial_state.position;
+    const Occupancy near = Occupancy::build(s, 0, 31, PredictionConfig{}, ReachFilter{ego, 60.0});
+    EXPECT_EQ(near.obstacle_count(), 2u);
+    EXPECT_EQ(near.filtered_out(), 2u);
+}
+
+TEST(Collision, HitsReportStepAndObstacleAndRespectTouching) {
+    const Occupancy w = Occupancy::build(fixture(), 0, 5, PredictionConfig{});
+    const EgoFootprint ego{4.0, 1.8};
+    // Driving along y = 0 from x = 0 at 1 m per step: the car 31 occupies x in [8 + k, 12 + k].
+    std::vector<double> x, y, th;
+    for (int k = 0; k < 5; ++k) {
+        x.push_back(3.0 + 1.5 * k);  // 3, 4.5, 6, 7.5, 9
+        y.push_back(0.0);
+        th.push_back(0.0);
+    }
+    // Ego front at 5 + 1.5k vs car rear at 8 + k: touching at k = 6 (beyond), but car 31 only
+    // exists until step 2: no hit; then against a car that stays: move the ego up to it.
+    EXPECT_FALSE(first_collision(w, 0, x, y, th, ego).has_value());
+    x = {6.0, 6.5, 7.0, 7.5, 8.0};  // front 8, 8.5, 9 vs car rear 8, 9, 10: touching at step 0
+    const auto hit = first_collision(w, 0, x, y, th, ego);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_EQ(hit->step, 0);
+    EXPECT_EQ(hit->obstacle_id, 31);
+    x = {5.99, 6.5, 7.0, 20.0, 20.0};  // 1 cm gap at step 0, 0.5 m gap at steps 1 and 2
+    EXPECT_FALSE(first_collision(w, 0, x, y, th, ego).has_value());
+    // Static obstacle 30 (circle at (80, 0), box centred at (81, 0.5) reaching y ~ 1.7) from the
+    // side, at a step inside the window but after the car has gone.
+    x = {80.0};
+    y = {1.4};
+    th = {0.0};
+    const auto side = first_collision(w, 3, x, y, th, ego);
+    ASSERT_TRUE(side.has_value());
+    EXPECT_EQ(side->obstacle_id, 30);
+    EXPECT_EQ(side->step, 3);
+}
+
+}  // namespace
+}  // namespace frenetix::prediction
