@@ -3,8 +3,9 @@
 add_library(frenetix_checks
   src/collision.cpp
   src/goal.cpp
-  src/kinematic.cpp)
+  src/kinematic.cpp
+  src/road.cpp)
 add_library(frenetix::checks ALIAS frenetix_checks)
 target_include_directories(frenetix_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(frenetix_checks PUBLIC frenetix::curvilinear frenetix::prediction)
+target_link_libraries(frenetix_checks PUBLIC frenetix::curvilinear frenetix::prediction PRIVATE Boost::headers)
 frenetix_target_defaults(frenetix_checks)
