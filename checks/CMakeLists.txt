@@ -4,6 +4,7 @@ add_library(frenetix_checks
   src/collision.cpp
   src/goal.cpp
   src/kinematic.cpp
+  src/ks_feasibility.cpp
   src/road.cpp)
 add_library(frenetix::checks ALIAS frenetix_checks)
 target_include_directories(frenetix_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 add_library(frenetix_common
   src/angle.cpp
   src/config.cpp
+  src/ks_model.cpp
   src/oriented_box.cpp
   src/polygon.cpp
   src/vehicle.cpp
