@@ -1,7 +1,8 @@
 # Planner cost terms and the TR1 partial costs shared by planner and solution checker.
 add_library(frenetix_costs
   src/planner_costs.cpp
-  src/tr1.cpp)
+  src/tr1.cpp
+  src/tr1_cost.cpp)
 add_library(frenetix::costs ALIAS frenetix_costs)
 target_include_directories(frenetix_costs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frenetix_costs PUBLIC frenetix::curvilinear frenetix::prediction)

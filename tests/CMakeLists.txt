@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_library(frenetix_test_support STATIC support/test_support.cpp)
 target_include_directories(frenetix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(frenetix_test_support PUBLIC frenetix::scenario)
 target_compile_definitions(frenetix_test_support PRIVATE
   FRENETIX_TEST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
 frenetix_target_defaults(frenetix_test_support)
@@ -44,8 +45,9 @@ target_compile_definitions(curvilinear_tests PRIVATE
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 frenetix_add_test(checks_tests checks/goal_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
-  checks/ks_feasibility_test.cpp)
-target_link_libraries(checks_tests PRIVATE frenetix::checks)
+  checks/ks_feasibility_test.cpp
+  checks/solution_checker_test.cpp)
+target_link_libraries(checks_tests PRIVATE frenetix::checks frenetix::costs)
 target_compile_definitions(checks_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 frenetix_add_test(sampling_tests sampling/polynomial_test.cpp sampling/grid_test.cpp)
@@ -56,7 +58,7 @@ frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/tr1_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
 
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp)
-target_link_libraries(planner_tests PRIVATE frenetix::planner)
+target_link_libraries(planner_tests PRIVATE frenetix::planner frenetix_test_support)
 target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 # FCL is the reference the fast 2-D predicates are tested against (its headers stay in tests).

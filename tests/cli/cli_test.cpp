@@ -142,3 +142,67 @@ TEST(CliRoute, BadConfigExitsTwoNamingTheKey) {
 
 }  // namespace
 }  // namespace frenetix
+
+#include <frenetix/scenario/solution.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
+
+namespace frenetix {
+namespace {
+
+/// Constant 10 m/s along the lane centre from the straight road's start: exactly KS-feasible.
+scenario::Solution straight_solution(int states) {
+    scenario::Solution sol;
+    sol.scenario_id = "ZAM_CheckTest-1_1_T-1";
+    scenario::PlanningProblemSolution pp;
+    pp.planning_problem_id = 7;
+    for (int k = 0; k < states; ++k) {
+        scenario::SolutionState st;
+        st.time = k;
+        st.x = 10.0 + k;
+        st.velocity = 10.0;
+        pp.states.push_back(st);
+    }
+    sol.problems.push_back(pp);
+    return sol;
+}
+
+TEST(CliCheck, ValidInvalidAndInputErrors) {
+    test::TempDir dir;
+    const auto clear = dir.path() / "clear.xml";
+    const auto blocked = dir.path() / "blocked.xml";
+    scenario::write_scenario(test::straight_road_scenario(false), clear);
+    scenario::write_scenario(test::straight_road_scenario(true), blocked);
+    const auto sol = dir.path() / straight_solution(100).file_name();
+    scenario::write_solution(straight_solution(100), sol);
+
+    const auto ok = test::run_command(kExe + " check " + quote(clear) + " " + quote(sol));
+    EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
+    EXPECT_EQ(
+        ok.out.rfind("{\"valid\": true, \"reasons\": [], \"checks\": {\"all_problems_solved\": "
+                     "true, \"initial_state\": true, \"goal_reached\": true, \"collision_free\": "
+                     "true, \"on_road\": true, \"feasible\": true}, \"cost\": {\"TR1\": ",
+                     0),
+        0u)
+        << ok.out;
+
+    const auto hit = test::run_command(kExe + " check " + quote(blocked) + " " + quote(sol));
+    EXPECT_EQ(hit.exit_code, 1) << hit.err;
+    EXPECT_NE(hit.out.find("\"valid\": false"), std::string::npos);
+    EXPECT_NE(hit.out.find("collision with obstacle 50 at time step 46"), std::string::npos)
+        << hit.out;
+    EXPECT_NE(hit.out.find("\"collision_free\": false"), std::string::npos);
+
+    auto other = straight_solution(100);
+    other.scenario_id = "ZAM_Other-1_1_T-1";
+    const auto wrong = dir.path() / "wrong.xml";
+    scenario::write_solution(other, wrong);
+    const auto bad = test::run_command(kExe + " check " + quote(clear) + " " + quote(wrong));
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("ZAM_Other-1_1_T-1"), std::string::npos) << bad.err;
+    const auto missing =
+        test::run_command(kExe + " check " + quote(clear) + " " + quote(dir.path() / "none.xml"));
+    EXPECT_EQ(missing.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace frenetix

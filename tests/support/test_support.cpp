@@ -290,4 +290,60 @@ std::string small_2018b_xml() {
 </commonRoad>)";
 }
 
+namespace {
+scenario::Lanelet lane(int id, double y) {
+    scenario::Lanelet l;
+    l.id = id;
+    for (int i = 0; i <= 40; ++i) {
+        l.left.points.push_back({5.0 * i, y + 1.75});
+        l.right.points.push_back({5.0 * i, y - 1.75});
+    }
+    l.types = {scenario::LaneletType::urban};
+    return l;
+}
+
+}  // namespace
+
+/// Right lane 1 (y = 0) and left lane 2 (y = 3.5), x from 0 to 200; start (10, 0) at 10 m/s;
+/// goal x in [100, 120] across both lanes, any time up to step 120. Optionally a car standing at
+/// (60, 0) from step 0 to 120 (id 50).
+scenario::Scenario straight_road_scenario(bool with_car) {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_CheckTest-1_1_T-1";
+    d.lanelets = {lane(1, 0.0), lane(2, 3.5)};
+    d.lanelets[0].adjacent_left = scenario::Adjacent{2, scenario::DrivingDirection::same};
+    d.lanelets[1].adjacent_right = scenario::Adjacent{1, scenario::DrivingDirection::same};
+    if (with_car) {
+        scenario::Obstacle o;
+        o.id = 50;
+        o.role = scenario::ObstacleRole::dynamic_obstacle;
+        o.type = scenario::ObstacleType::car;
+        o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
+        scenario::State st;
+        st.position = {60.0, 0.0};
+        st.orientation = scenario::RealRange::of(0.0);
+        st.velocity = scenario::RealRange::of(0.0);
+        st.time = scenario::StepRange::of(0);
+        o.initial_state = st;
+        for (int k = 1; k <= 120; ++k) {
+            st.time = scenario::StepRange::of(k);
+            o.trajectory.push_back(st);
+        }
+        d.obstacles.push_back(o);
+    }
+    scenario::PlanningProblem p;
+    p.id = 7;
+    p.initial_state.position = {10.0, 0.0};
+    p.initial_state.orientation = scenario::RealRange::of(0.0);
+    p.initial_state.velocity = scenario::RealRange::of(10.0);
+    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
+    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 120);
+    g.position = scenario::GoalRegion{{}, {scenario::Rectangle{20.0, 7.0, {110.0, 1.75}, 0.0}}, {}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d));
+}
+
 }  // namespace frenetix::test

@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include <frenetix/scenario/scenario.hpp>
+
 namespace frenetix::test {
 
 /// A fresh folder under the system temp dir, removed with everything in it on destruction.
@@ -50,6 +52,11 @@ struct CommandResult {
 /// (id 6, an occupancy set with a closed polygon) listed before a static one (id 5), and a
 /// time-only goal; tags "highway multi_lane".
 [[nodiscard]] std::string small_2018b_xml();
+
+/// A straight two-lane road (lanelets 1 at y = 0 and 2 at y = 3.5, x 0..200), benchmark ID
+/// ZAM_CheckTest-1_1_T-1, planning problem 7 starting at (10, 0) with 10 m/s, goal x in
+/// [100, 120] until step 120; with_car adds car 50 standing at (60, 0) for steps 0..120.
+[[nodiscard]] scenario::Scenario straight_road_scenario(bool with_car);
 
 /// Replaces the single occurrence of `from` in `text`; fails the test (throws) when `from` does
 /// not occur exactly once, so a fixture edit can never silently test nothing.

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     add_info_command(app, action);
     add_default_scenario_command(app, action);
     add_route_command(app, action);
+    add_check_command(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <checks/road.hpp>
+#include <frenetix/scenario/scenario.hpp>
+#include <frenetix/scenario/solution.hpp>
+
+namespace frenetix::checks {
+
+/// The verdict of the public checker's rules on a solution; every rule runs, none stops another.
+struct SolutionVerdict {
+    bool all_problems_solved = false;
+    bool initial_state = false;
+    bool goal_reached = false;
+    bool collision_free = false;
+    bool on_road = false;
+    bool feasible = false;
+    std::vector<std::string> reasons;  ///< one per failed rule and problem, naming the step
+    [[nodiscard]] bool valid() const {
+        return all_problems_solved && initial_state && goal_reached && collision_free && on_road &&
+               feasible;
+    }
+};
+
+/// Judges `solution` against `scenario` as CommonRoad's valid_solution does: every planning
+/// problem solved; first state equal to the initial state (np.allclose: atol 0.1, velocity 2.0,
+/// rtol 1e-5); some state in some goal; no collision with obstacles (l x w box centred on each
+/// state, discrete per step) nor between ego vehicles; on the road; KS-feasible per state pair.
+/// Throws frenetix::ScenarioError when the solution's scenario ID is not the scenario's, and
+/// std::invalid_argument for vehicle models other than KS (the only one checked here).
+[[nodiscard]] SolutionVerdict check_solution(const scenario::Scenario& scenario,
+                                             const scenario::Solution& solution,
+                                             const std::filesystem::path& vehicles_dir,
+                                             const RoadConfig& road);
+
+}  // namespace frenetix::checks

@@ -1,0 +1,237 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <variant>
+
+#include <costs/tr1.hpp>
+#include <costs/tr1_cost.hpp>
+#include <curvilinear/frame.hpp>
+#include <curvilinear/lanelet_geometry.hpp>
+#include <frenetix/common/angle.hpp>
+#include <frenetix/common/polygon.hpp>
+#include <frenetix/common/polyline.hpp>
+
+namespace frenetix::costs {
+
+Tr1Weights Tr1Weights::from_config(ConfigNode n) {
+    Tr1Weights w;
+    w.jerk_lon = n.real_in("jerk_lon", 0.0, 1e6);
+    w.steering_rate = n.real_in("steering_rate", 0.0, 1e6);
+    w.distance_obstacles = n.real_in("distance_obstacles", 0.0, 1e6);
+    w.lane_center = n.real_in("lane_center", 0.0, 1e6);
+    w.w_dist = n.real_in("w_dist", 0.0, 100.0);
+    n.finish();
+    return w;
+}
+
+namespace {
+
+using curvilinear::CurvilinearFrame;
+using curvilinear::FrameStatus;
+
+/// Chaikin corner cutting as CommonRoad's CLCS implements it: ends kept, new points at 1/4, 3/4.
+std::vector<Vec2> chaikin(const std::vector<Vec2>& p) {
+    std::vector<Vec2> out{p.front()};
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+        out.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
+        out.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
+    }
+    out.push_back(p.back());
+    return out;
+}
+
+std::vector<Vec2> resample(const std::vector<Vec2>& p, int n) {
+    std::vector<double> s(p.size(), 0.0);
+    for (std::size_t i = 1; i < p.size(); ++i)
+        s[i] = s[i - 1] + distance(p[i - 1], p[i]);
+    std::vector<Vec2> out;
+    std::size_t j = 0;
+    for (int k = 0; k < n; ++k) {
+        const double t = s.back() * k / (n - 1);
+        while (j + 2 < s.size() && s[j + 1] < t)
+            ++j;
+        const double u = std::clamp((t - s[j]) / std::max(s[j + 1] - s[j], 1e-12), 0.0, 1.0);
+        out.push_back(p[j] + u * (p[j + 1] - p[j]));
+    }
+    return out;
+}
+
+std::optional<CurvilinearFrame> clcs_for(const scenario::Scenario& s,
+                                         const std::vector<int>& lanes) {
+    std::vector<Vec2> line;
+    for (int id : lanes) {
+        for (const Vec2 p : s.find_lanelet(id)->center) {
+            if (line.empty() || distance(line.back(), p) > 1e-6)
+                line.push_back(p);
+        }
+    }
+    if (line.size() < 2)
+        return std::nullopt;
+    const Vec2 d0 = (1.0 / distance(line[0], line[1])) * (line[0] - line[1]);
+    const Vec2 d1 = (1.0 / distance(line[line.size() - 2], line.back())) *
+                    (line.back() - line[line.size() - 2]);
+    line.insert(line.begin(), line.front() + 10.0 * d0);
+    line.push_back(line.back() + 10.0 * d1);
+    for (int i = 0; i < 3; ++i)
+        line = chaikin(line);
+    const int n = static_cast<int>(std::ceil(polyline_length(line) / 2.5 + 1.0));
+    try {
+        return CurvilinearFrame(resample(line, std::max(n, 3)),
+                                curvilinear::FrameConfig{20.0, 0.01});
+    } catch (const std::invalid_argument&) {
+        return std::nullopt;
+    }
+}
+
+}  // namespace
+
+Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::SolutionState> states,
+                    double width, const Tr1Weights& w) {
+    Tr1Cost out;
+    const double dt = s.dt();
+    const std::size_t n = states.size();
+    if (n < 2) {
+        out.reason = "a trajectory needs at least two states";
+        return out;
+    }
+    // 1. Route matching: lanelets touching the disc around each state, chained in order.
+    const double r = width / 2.5;
+    std::vector<int> sequence;
+    for (const auto& st : states) {
+        std::vector<int> touching;
+        for (const auto& l : s.lanelets()) {
+            if (circle_intersects_polygon({st.x, st.y}, r, curvilinear::lanelet_polygon(l))) {
+                touching.push_back(l.id);
+            }
+        }
+        if (touching.empty())
+            continue;
+        if (!sequence.empty() &&
+            std::find(touching.begin(), touching.end(), sequence.back()) != touching.end()) {
+            continue;  // still on the current lanelet
+        }
+        // Prefer a successor of the current lanelet, else the lowest ID (deterministic).
+        int next = touching.front();
+        if (!sequence.empty()) {
+            const auto& succ = s.find_lanelet(sequence.back())->successors;
+            for (int id : touching) {
+                if (std::find(succ.begin(), succ.end(), id) != succ.end()) {
+                    next = id;
+                    break;
+                }
+            }
+        }
+        if (std::find(sequence.begin(), sequence.end(), next) == sequence.end())
+            sequence.push_back(next);
+    }
+    if (sequence.empty()) {
+        out.reason = "no state touches a lanelet: the route cannot be matched";
+        return out;
+    }
+    // 2. Runs of successors merged, one frame per run.
+    std::vector<CurvilinearFrame> frames;
+    std::vector<int> run{sequence.front()};
+    auto flush = [&] {
+        if (auto f = clcs_for(s, run))
+            frames.push_back(std::move(*f));
+        run.clear();
+    };
+    for (std::size_t i = 1; i < sequence.size(); ++i) {
+        const auto& succ = s.find_lanelet(run.back())->successors;
+        if (std::find(succ.begin(), succ.end(), sequence[i]) == succ.end())
+            flush();
+        run.push_back(sequence[i]);
+    }
+    flush();
+    if (frames.empty()) {
+        out.reason = "no curvilinear frame could be built for the matched route";
+        return out;
+    }
+    // 3. Project every state, switching frames as the checker does.
+    std::vector<double> sv(n), dv(n);
+    std::vector<std::size_t> frame_of(n);
+    std::vector<double> offset_of(n);
+    std::size_t cur = 0;
+    double offset = 0.0;
+    auto heading_error = [&](std::size_t f, const curvilinear::FrenetPoint& p, double psi) {
+        return std::abs(wrap_to_pi(psi - frames[f].at(p.s).theta));
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 p{states[k].x, states[k].y};
+        curvilinear::FrenetPoint fp = frames[cur].to_frenet(p);
+        if (cur + 1 < frames.size()) {
+            const auto np = frames[cur + 1].to_frenet(p);
+            const bool next_ok = np.status == FrameStatus::ok;
+            const bool switch_now =
+                next_ok && (fp.status != FrameStatus::ok ||
+                            (std::abs(np.d) < std::abs(fp.d) &&
+                             heading_error(cur + 1, np, states[k].orientation) -
+                                     heading_error(cur, fp, states[k].orientation) <
+                                 0.1));
+            if (switch_now) {
+                // Keep s continuous: the new frame's s at this state continues the old one's.
+                const double s_old = fp.status == FrameStatus::ok
+                                         ? fp.s + offset
+                                         : (k > 0 ? sv[k - 1] + states[k - 1].velocity * dt : 0.0);
+                offset = s_old - np.s;
+                ++cur;
+                fp = np;
+            }
+        }
+        if (fp.status != FrameStatus::ok) {
+            out.reason = "the state at time step " + std::to_string(states[k].time) +
+                         " cannot be projected onto the matched route (" +
+                         std::string(curvilinear::to_string(fp.status)) + ")";
+            return out;
+        }
+        sv[k] = fp.s + offset;
+        dv[k] = fp.d;
+        frame_of[k] = cur;
+        offset_of[k] = offset;
+    }
+    // 4. Partial costs.
+    out.jerk_lon = longitudinal_jerk_cost(sv, states[0].velocity, dt);
+    std::vector<double> steering(n);
+    for (std::size_t k = 0; k < n; ++k)
+        steering[k] = states[k].steering_angle;
+    out.steering_rate = steering_rate_cost(steering, dt);
+    out.lane_center = lane_center_cost(dv, dt);
+    const auto world = prediction::Occupancy::build(s, states.front().time, static_cast<int>(n),
+                                                    prediction::PredictionConfig{0.0, true});
+    std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto& f = frames[frame_of[k]];
+        for (const auto& sh : world.at(states[k].time)) {
+            Vec2 c;
+            if (sh.kind == prediction::OccupancyShape::Kind::box) {
+                // Axis-aligned boxes (orientation exactly 0) carry no centre in the checker's
+                // window query and are skipped, as there.
+                if (sh.box.axis_u().x == 1.0 && sh.box.axis_u().y == 0.0)
+                    continue;
+                c = sh.box.center();
+            } else if (sh.kind == prediction::OccupancyShape::Kind::circle) {
+                c = sh.center;
+            } else {
+                continue;  // polygons are skipped by the checker's window query
+            }
+            if (std::abs(c.x - states[k].x) > 100.0 || std::abs(c.y - states[k].y) > 100.0)
+                continue;
+            const auto op = f.to_frenet(c);
+            if (op.status != FrameStatus::ok)
+                continue;
+            const double so = op.s + offset_of[k];
+            if (std::abs(dv[k] - op.d) < 2.8 && so - sv[k] > 0.0) {
+                nearest[k] = std::min(nearest[k], so - sv[k] - r);
+            }
+        }
+    }
+    out.distance_obstacles = distance_to_obstacles_cost(nearest, dt, w.w_dist);
+    out.total = w.jerk_lon * out.jerk_lon + w.steering_rate * out.steering_rate +
+                w.distance_obstacles * out.distance_obstacles + w.lane_center * out.lane_center;
+    out.computed = true;
+    return out;
+}
+
+}  // namespace frenetix::costs

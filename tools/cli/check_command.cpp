@@ -1,0 +1,90 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <checks/solution_checker.hpp>
+#include <costs/tr1_cost.hpp>
+#include <frenetix/common/config.hpp>
+#include <frenetix/common/vehicle.hpp>
+#include <frenetix/scenario/solution.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
+
+#include "commands.hpp"
+#include "json.hpp"
+
+namespace frenetix::cli {
+
+void add_check_command(CLI::App& app, Action& action) {
+    auto scenario_file = std::make_shared<std::string>();
+    auto solution_file = std::make_shared<std::string>();
+    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/checker.yaml");
+    CLI::App* cmd = app.add_subcommand(
+        "check",
+        "Judge a CommonRoad solution file against a scenario by the public checker's rules and "
+        "compute its TR1 cost. Every check runs. Prints one JSON object:\n"
+        "  {\"valid\", \"reasons\": [...], \"checks\": {\"all_problems_solved\", "
+        "\"initial_state\", "
+        "\"goal_reached\", \"collision_free\", \"on_road\", \"feasible\"}, \"cost\": {\"TR1\", "
+        "\"jerk_lon\", \"steering_rate\", \"distance_obstacles\", \"lane_center\"}}\n"
+        "Partial costs are unweighted, TR1 weighted (configs/checker.yaml); null when not "
+        "computable. Exit 0 valid, 1 invalid, 2 input error (unreadable file, benchmark ID not "
+        "matching the scenario, vehicle model other than KS).");
+    cmd->add_option("SCENARIO", *scenario_file, "CommonRoad scenario XML")->required();
+    cmd->add_option("SOLUTION", *solution_file, "CommonRoad solution XML")->required();
+    cmd->add_option("--config", *config, "YAML with tr1 and road sections")->capture_default_str();
+    cmd->callback([&action, scenario_file, solution_file, config] {
+        action = [scenario_file, solution_file, config] {
+            ConfigNode root = ConfigNode::load_file(*config);
+            const costs::Tr1Weights weights = costs::Tr1Weights::from_config(root.child("tr1"));
+            const checks::RoadConfig road = checks::RoadConfig::from_config(root.child("road"));
+            root.finish();
+            const auto s = scenario::read_scenario(*scenario_file);
+            for (const auto& w : s.warnings())
+                std::cerr << "warning: " << w << "\n";
+            const auto sol = scenario::read_solution(*solution_file);
+            const std::filesystem::path vehicles = FRENETIX_CONFIG_DIR "/vehicles";
+            const checks::SolutionVerdict v = checks::check_solution(s, sol, vehicles, road);
+            // TR1: summed over planning problems; null when any problem's cost is uncomputable.
+            bool computed = true;
+            costs::Tr1Cost sum;
+            std::vector<std::string> reasons = v.reasons;
+            for (const auto& pp : sol.problems) {
+                const auto veh = load_vehicle(vehicles, pp.vehicle_type);
+                const costs::Tr1Cost c = costs::compute_tr1(s, pp.states, veh.width, weights);
+                if (!c.computed) {
+                    computed = false;
+                    reasons.push_back("planning problem " + std::to_string(pp.planning_problem_id) +
+                                      ": TR1 not computable: " + c.reason);
+                    continue;
+                }
+                sum.jerk_lon += c.jerk_lon;
+                sum.steering_rate += c.steering_rate;
+                sum.distance_obstacles += c.distance_obstacles;
+                sum.lane_center += c.lane_center;
+                sum.total += c.total;
+            }
+            auto b = [](bool x) { return x ? "true" : "false"; };
+            auto num = [&](double x) { return computed ? json_number(x) : std::string("null"); };
+            std::ostringstream os;
+            os << "{\"valid\": " << b(v.valid()) << ", \"reasons\": [";
+            for (std::size_t i = 0; i < reasons.size(); ++i)
+                os << (i ? ", " : "") << json_string(reasons[i]);
+            os << "], \"checks\": {\"all_problems_solved\": " << b(v.all_problems_solved)
+               << ", \"initial_state\": " << b(v.initial_state)
+               << ", \"goal_reached\": " << b(v.goal_reached)
+               << ", \"collision_free\": " << b(v.collision_free)
+               << ", \"on_road\": " << b(v.on_road) << ", \"feasible\": " << b(v.feasible)
+               << "}, \"cost\": {\"TR1\": " << num(sum.total)
+               << ", \"jerk_lon\": " << num(sum.jerk_lon)
+               << ", \"steering_rate\": " << num(sum.steering_rate)
+               << ", \"distance_obstacles\": " << num(sum.distance_obstacles)
+               << ", \"lane_center\": " << num(sum.lane_center) << "}}";
+            std::cout << os.str() << "\n";
+            return v.valid() ? kExitOk : kExitFailure;
+        };
+    });
+}
+
+}  // namespace frenetix::cli
