@@ -4,10 +4,11 @@ add_executable(frenetix
   cli/info_command.cpp
   cli/default_scenario_command.cpp
   cli/route_command.cpp
-  cli/check_command.cpp)
+  cli/check_command.cpp
+  cli/render_command.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
-                               frenetix::costs CLI11::CLI11 spdlog::spdlog)
+                               frenetix::costs frenetix::prediction CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(frenetix PRIVATE FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 frenetix_target_defaults(frenetix)
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds Release and runs the embedded default scenario end to end. Until the planner lands it
-# writes the scenario to out/ and prints its `frenetix info`.
+# Builds Release and runs the embedded default scenario: writes it to out/, prints its `info` and
+# its route, and draws it (out/<id>.svg). The planner that writes the solution file follows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh release
@@ -8,3 +8,6 @@ mkdir -p out
 scenario=$(build/bin/frenetix default-scenario out)
 echo "scenario: $scenario"
 build/bin/frenetix info "$scenario"
+build/bin/frenetix route "$scenario"
+picture=$(build/bin/frenetix render "$scenario" --out "out/$(basename "$scenario" .xml).svg" --step 30)
+echo "picture: $picture"

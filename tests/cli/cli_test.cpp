@@ -206,3 +206,46 @@ TEST(CliCheck, ValidInvalidAndInputErrors) {
 
 }  // namespace
 }  // namespace frenetix
+
+namespace frenetix {
+namespace {
+
+TEST(CliRender, DrawsLaneletsGoalObstaclesAndTheSolution) {
+    test::TempDir dir;
+    const auto scen = dir.path() / "road.xml";
+    scenario::write_scenario(test::straight_road_scenario(true), scen);
+    const auto sol = dir.path() / "sol.xml";
+    scenario::write_solution(straight_solution(40), sol);
+    const auto svg = dir.path() / "pic.svg";
+    const auto r = test::run_command(kExe + " render " + quote(scen) + " " + quote(sol) +
+                                     " --out " + quote(svg) + " --step 20");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string text = test::read_text(svg);
+    EXPECT_EQ(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 5, true);
+    auto count = [&](const std::string& needle) {
+        std::size_t n = 0;
+        for (auto pos = text.find(needle); pos != std::string::npos;
+             pos = text.find(needle, pos + 1))
+            ++n;
+        return n;
+    };
+    EXPECT_EQ(count("class=\"drivable\""), 2u);  // both lanelets
+    EXPECT_EQ(count("class=\"goal\""), 1u);
+    EXPECT_EQ(count("class=\"obstacle\" data-id=\"50\""), 1u);  // the car at step 20
+    EXPECT_EQ(count("class=\"ego-trajectory\""), 1u);
+    EXPECT_EQ(count("class=\"ego\""), 1u);  // the ego box at step 20
+    EXPECT_NE(text.find("time step 20"), std::string::npos);
+    // Bad input: exit 2.
+    EXPECT_EQ(test::run_command(kExe + " render " + quote(dir.path() / "none.xml") + " --out " +
+                                quote(svg))
+                  .exit_code,
+              2);
+    EXPECT_EQ(
+        test::run_command(kExe + " render " + quote(scen) + " --out " + quote(svg) + " --step -3")
+            .exit_code,
+        2);
+}
+
+}  // namespace
+}  // namespace frenetix

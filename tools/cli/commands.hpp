@@ -17,5 +17,6 @@ void add_info_command(CLI::App& app, Action& action);
 void add_default_scenario_command(CLI::App& app, Action& action);
 void add_route_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
+void add_render_command(CLI::App& app, Action& action);
 
 }  // namespace frenetix::cli
