@@ -25,3 +25,17 @@ costs:
   distance_to_reference_path: 5.0
   orientation_offset: 0.0
   acceleration: 0.0
+loop:
+  replan_every_steps: 1             # replan from the executed state after every step
+  safety_margin_m: 0.2              # added to the ego box's length and width for collision checks
+  emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
+  default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
+  goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval
+  goal_position_margin_m: 2.0       # aim this far inside the goal region
+  max_extra_steps: 0                # stop at the goal's last time step
+  wall_time_limit_s: 300.0          # per planning problem
+prediction:
+  inflation_per_s_m: 0.5            # obstacles known only by their state: box growth per second
+  use_turn_rate: true
+road:
+  excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker

@@ -57,7 +57,8 @@ target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PR
 frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/tr1_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
 
-frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp)
+frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp
+  planner/loop_test.cpp)
 target_link_libraries(planner_tests PRIVATE frenetix::planner frenetix_test_support)
 target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 

@@ -5,10 +5,14 @@ add_executable(frenetix
   cli/default_scenario_command.cpp
   cli/route_command.cpp
   cli/check_command.cpp
-  cli/render_command.cpp)
+  cli/render_command.cpp
+  cli/svg_render.cpp
+  cli/judge.cpp
+  cli/plan_setup.cpp
+  cli/plan_command.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
-                               frenetix::costs frenetix::prediction CLI11::CLI11 spdlog::spdlog)
+                               frenetix::costs frenetix::prediction frenetix::planner CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(frenetix PRIVATE FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 frenetix_target_defaults(frenetix)
 

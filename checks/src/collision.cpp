@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <checks/collision.hpp>
 
 namespace frenetix::checks {
@@ -13,7 +15,9 @@ std::optional<CollisionHit> first_collision(const prediction::Occupancy& world, 
         const auto shapes = world.at(step);
         if (shapes.empty())
             continue;
-        const OrientedBox box({x[i], y[i]}, theta[i], ego.length, ego.width);
+        const Vec2 c{x[i] + ego.center_offset * std::cos(theta[i]),
+                     y[i] + ego.center_offset * std::sin(theta[i])};
+        const OrientedBox box(c, theta[i], ego.length, ego.width);
         std::optional<CollisionHit> hit;
         for (const OccupancyShape& s : shapes) {
             if (hit && s.obstacle_id >= hit->obstacle_id)

@@ -72,8 +72,14 @@ DrivableArea::~DrivableArea() = default;
 DrivableArea::DrivableArea(DrivableArea&&) noexcept = default;
 DrivableArea& DrivableArea::operator=(DrivableArea&&) noexcept = default;
 
+namespace {
+constexpr double kSide = 1e-4;  // m: how far beside a boundary segment its sides are probed
+}  // namespace
+
 DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& config) {
     std::vector<BgMulti> parts;
+    std::vector<BgPolygon> lanelet_polys;
+    std::vector<Aabb> lanelet_boxes;
     for (const auto& l : s.lanelets()) {
         if (std::any_of(config.excluded_types.begin(), config.excluded_types.end(),
                         [&](scenario::LaneletType t) { return l.has_type(t); })) {
@@ -86,6 +92,15 @@ DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& 
             bg::append(poly.outer(), BgPoint(it->x, it->y));
         }
         bg::correct(poly);  // orientation and closure as the library expects
+        if (bg::area(poly) > 1e-9) {
+            Aabb b{1e300, 1e300, -1e300, -1e300};
+            for (const auto& q : poly.outer()) {
+                b.min_x = std::min(b.min_x, q.x()), b.max_x = std::max(b.max_x, q.x());
+                b.min_y = std::min(b.min_y, q.y()), b.max_y = std::max(b.max_y, q.y());
+            }
+            lanelet_polys.push_back(poly);
+            lanelet_boxes.push_back(b);
+        }
         if (bg::area(poly) <= 1e-9)
             continue;
         BgMulti m;
@@ -127,6 +142,36 @@ DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& 
         for (const auto& hole : poly.inners())
             add_ring(hole);
     }
+    // Boost.Geometry's union does not always dissolve an edge two lanelets share exactly (seen
+    // where a curved lanelet meets a straight successor): such an edge stays a boundary inside
+    // the road, and every box across it would count as off road. A real boundary has road on one
+    // side only, so segments with a lanelet on both sides (probed kSide away) are dropped.
+    std::vector<std::vector<Vec2>> rings;
+    for (const auto& poly : lanelet_polys) {
+        std::vector<Vec2> ring;
+        for (const auto& q : poly.outer())
+            ring.push_back({q.x(), q.y()});
+        rings.push_back(std::move(ring));
+    }
+    auto on_road = [&](Vec2 p) {
+        for (std::size_t i = 0; i < rings.size(); ++i) {
+            const Aabb& b = lanelet_boxes[i];
+            if (p.x < b.min_x || p.x > b.max_x || p.y < b.min_y || p.y > b.max_y)
+                continue;
+            if (point_in_polygon(p, rings[i], 0.0))
+                return true;
+        }
+        return false;
+    };
+    std::erase_if(impl->segments, [&](const Impl::Segment& sg) {
+        const Vec2 d = sg.b - sg.a;
+        const double n = std::hypot(d.x, d.y);
+        if (n <= 0.0)
+            return true;
+        const Vec2 mid = 0.5 * (sg.a + sg.b);
+        const Vec2 side{-d.y * kSide / n, d.x * kSide / n};
+        return on_road(mid + side) && on_road(mid - side);
+    });
     if (!impl->segments.empty()) {
         Aabb all{1e300, 1e300, -1e300, -1e300};
         for (const auto& sg : impl->segments) {

@@ -4,15 +4,13 @@
 #include <sstream>
 #include <string>
 
-#include <checks/solution_checker.hpp>
-#include <costs/tr1_cost.hpp>
 #include <frenetix/common/config.hpp>
-#include <frenetix/common/vehicle.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
 #include "json.hpp"
+#include "judge.hpp"
 
 namespace frenetix::cli {
 
@@ -45,42 +43,19 @@ void add_check_command(CLI::App& app, Action& action) {
                 std::cerr << "warning: " << w << "\n";
             const auto sol = scenario::read_solution(*solution_file);
             const std::filesystem::path vehicles = FRENETIX_CONFIG_DIR "/vehicles";
-            const checks::SolutionVerdict v = checks::check_solution(s, sol, vehicles, road);
-            // TR1: summed over planning problems; null when any problem's cost is uncomputable.
-            bool computed = true;
-            costs::Tr1Cost sum;
-            std::vector<std::string> reasons = v.reasons;
-            for (const auto& pp : sol.problems) {
-                const auto veh = load_vehicle(vehicles, pp.vehicle_type);
-                const costs::Tr1Cost c = costs::compute_tr1(s, pp.states, veh.width, weights);
-                if (!c.computed) {
-                    computed = false;
-                    reasons.push_back("planning problem " + std::to_string(pp.planning_problem_id) +
-                                      ": TR1 not computable: " + c.reason);
-                    continue;
-                }
-                sum.jerk_lon += c.jerk_lon;
-                sum.steering_rate += c.steering_rate;
-                sum.distance_obstacles += c.distance_obstacles;
-                sum.lane_center += c.lane_center;
-                sum.total += c.total;
-            }
+            const Judgement j = judge(s, sol, vehicles, road, weights);
+            const checks::SolutionVerdict& v = j.verdict;
             auto b = [](bool x) { return x ? "true" : "false"; };
-            auto num = [&](double x) { return computed ? json_number(x) : std::string("null"); };
             std::ostringstream os;
             os << "{\"valid\": " << b(v.valid()) << ", \"reasons\": [";
-            for (std::size_t i = 0; i < reasons.size(); ++i)
-                os << (i ? ", " : "") << json_string(reasons[i]);
+            for (std::size_t i = 0; i < j.reasons.size(); ++i)
+                os << (i ? ", " : "") << json_string(j.reasons[i]);
             os << "], \"checks\": {\"all_problems_solved\": " << b(v.all_problems_solved)
                << ", \"initial_state\": " << b(v.initial_state)
                << ", \"goal_reached\": " << b(v.goal_reached)
                << ", \"collision_free\": " << b(v.collision_free)
                << ", \"on_road\": " << b(v.on_road) << ", \"feasible\": " << b(v.feasible)
-               << "}, \"cost\": {\"TR1\": " << num(sum.total)
-               << ", \"jerk_lon\": " << num(sum.jerk_lon)
-               << ", \"steering_rate\": " << num(sum.steering_rate)
-               << ", \"distance_obstacles\": " << num(sum.distance_obstacles)
-               << ", \"lane_center\": " << num(sum.lane_center) << "}}";
+               << "}, \"cost\": " << cost_json(j) << "}";
             std::cout << os.str() << "\n";
             return v.valid() ? kExitOk : kExitFailure;
         };

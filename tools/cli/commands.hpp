@@ -18,5 +18,6 @@ void add_default_scenario_command(CLI::App& app, Action& action);
 void add_route_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
+void add_plan_command(CLI::App& app, Action& action);
 
 }  // namespace frenetix::cli

@@ -1,186 +1,17 @@
 // `frenetix render`: an SVG of a scenario at one time step, optionally with a solution.
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
-#include <variant>
 
-#include <checks/road.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
-#include <frenetix/common/polygon.hpp>
-#include <frenetix/common/vehicle.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 #include "commands.hpp"
+#include "svg_render.hpp"
 
 namespace frenetix::cli {
-namespace {
-
-/// World -> SVG coordinates (y up in the world, down in SVG), fitted to the drawing's bounds.
-class Canvas {
-  public:
-    Canvas(Aabb world, double width_px) : w_(world) {
-        const double margin = 5.0;
-        w_.min_x -= margin;
-        w_.min_y -= margin;
-        w_.max_x += margin;
-        w_.max_y += margin;
-        scale_ = width_px / std::max(w_.max_x - w_.min_x, 1.0);
-        height_ = (w_.max_y - w_.min_y) * scale_;
-    }
-    [[nodiscard]] std::string pt(Vec2 p) const {
-        std::ostringstream os;
-        os.precision(2);
-        os << std::fixed << (p.x - w_.min_x) * scale_ << "," << (w_.max_y - p.y) * scale_;
-        return os.str();
-    }
-    [[nodiscard]] std::string points(std::span<const Vec2> ring) const {
-        std::string s;
-        for (const Vec2 p : ring)
-            s += pt(p) + " ";
-        return s;
-    }
-    [[nodiscard]] double scale() const { return scale_; }
-    [[nodiscard]] double height() const { return height_; }
-
-  private:
-    Aabb w_;
-    double scale_ = 1.0, height_ = 0.0;
-};
-
-std::string render(const scenario::Scenario& s, const scenario::Solution* sol, int step,
-                   const std::filesystem::path& vehicles) {
-    // Bounds: every lanelet.
-    Aabb b{1e300, 1e300, -1e300, -1e300};
-    for (const auto& l : s.lanelets()) {
-        for (const auto* bound : {&l.left.points, &l.right.points}) {
-            for (const Vec2 p : *bound) {
-                b.min_x = std::min(b.min_x, p.x), b.max_x = std::max(b.max_x, p.x);
-                b.min_y = std::min(b.min_y, p.y), b.max_y = std::max(b.max_y, p.y);
-            }
-        }
-    }
-    const Canvas c(b, 1600.0);
-    std::ostringstream svg;
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1600\" height=\""
-        << static_cast<int>(c.height()) << "\" viewBox=\"0 0 1600 " << static_cast<int>(c.height())
-        << "\">\n"
-        << "<title>" << s.meta().benchmark_id << " at time step " << step << "</title>\n"
-        << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f0\"/>\n<g id=\"lanelets\">\n";
-    const auto strict = checks::RoadConfig::competition();
-    for (const auto& l : s.lanelets()) {
-        const bool drivable =
-            std::none_of(strict.excluded_types.begin(), strict.excluded_types.end(),
-                         [&](auto t) { return l.has_type(t); });
-        svg << "<polygon class=\"" << (drivable ? "drivable" : "not-drivable") << "\" data-id=\""
-            << l.id << "\" points=\"" << c.points(curvilinear::lanelet_polygon(l)) << "\" fill=\""
-            << (drivable ? "#d9d9d9" : "#e8d6b0") << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
-    }
-    svg << "</g>\n<g id=\"goals\">\n";
-    for (const auto& p : s.planning_problems()) {
-        for (const auto& g : p.goal_states) {
-            if (!g.position)
-                continue;
-            for (const auto& shape : g.position->shapes) {
-                std::vector<Vec2> ring;
-                if (const auto* r = std::get_if<scenario::Rectangle>(&shape)) {
-                    const auto cs =
-                        rectangle_corners(r->center, r->length, r->width, r->orientation);
-                    ring.assign(cs.begin(), cs.end());
-                } else if (const auto* ci = std::get_if<scenario::Circle>(&shape)) {
-                    for (int k = 0; k < 24; ++k) {
-                        const double a = 6.283185307179586 * k / 24;
-                        ring.push_back(ci->center + ci->radius * Vec2{std::cos(a), std::sin(a)});
-                    }
-                } else {
-                    ring = std::get<scenario::Polygon>(shape).vertices;
-                }
-                svg << "<polygon class=\"goal\" points=\"" << c.points(ring)
-                    << "\" fill=\"#f2c94c\" fill-opacity=\"0.5\" stroke=\"#c9a227\"/>\n";
-            }
-            for (int id : g.position->lanelets) {
-                if (const auto* l = s.find_lanelet(id)) {
-                    svg << "<polygon class=\"goal\" points=\""
-                        << c.points(curvilinear::lanelet_polygon(*l))
-                        << "\" fill=\"#f2c94c\" fill-opacity=\"0.5\" stroke=\"#c9a227\"/>\n";
-                }
-            }
-        }
-    }
-    svg << "</g>\n<g id=\"obstacles\">\n";
-    // Paths of the dynamic obstacles from `step` on, then their occupancy at `step`.
-    for (const auto& o : s.obstacles()) {
-        if (o.trajectory.empty())
-            continue;
-        std::vector<Vec2> path;
-        for (const auto& st : o.trajectory) {
-            if (st.time.start >= step)
-                path.push_back(st.position);
-        }
-        if (path.size() >= 2) {
-            svg << "<polyline class=\"obstacle-path\" points=\"" << c.points(path)
-                << "\" fill=\"none\" stroke=\"#2f80ed\" stroke-width=\"1\" stroke-dasharray=\"4 "
-                   "3\"/>\n";
-        }
-    }
-    const auto world =
-        prediction::Occupancy::build(s, step, 1, prediction::PredictionConfig{0.0, true});
-    for (const auto& sh : world.at(step)) {
-        std::vector<Vec2> ring;
-        if (sh.kind == prediction::OccupancyShape::Kind::box) {
-            ring.assign(sh.box.corners().begin(), sh.box.corners().end());
-        } else if (sh.kind == prediction::OccupancyShape::Kind::polygon) {
-            const auto poly = world.polygon(sh);
-            ring.assign(poly.begin(), poly.end());
-        } else {
-            svg << "<circle class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" cx=\""
-                << c.pt(sh.center).substr(0, c.pt(sh.center).find(',')) << "\" cy=\""
-                << c.pt(sh.center).substr(c.pt(sh.center).find(',') + 1) << "\" r=\""
-                << sh.radius * c.scale() << "\" fill=\"#2f80ed\"/>\n";
-            continue;
-        }
-        svg << "<polygon class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" points=\""
-            << c.points(ring) << "\" fill=\"#2f80ed\" stroke=\"#1b4f91\"/>\n";
-    }
-    svg << "</g>\n<g id=\"ego\">\n";
-    for (const auto& p : s.planning_problems()) {
-        svg << "<circle class=\"initial-state\" cx=\""
-            << c.pt(p.initial_state.position).substr(0, c.pt(p.initial_state.position).find(','))
-            << "\" cy=\""
-            << c.pt(p.initial_state.position).substr(c.pt(p.initial_state.position).find(',') + 1)
-            << "\" r=\"4\" fill=\"#eb5757\"/>\n";
-    }
-    if (sol) {
-        for (const auto& pp : sol->problems) {
-            std::vector<Vec2> path;
-            const scenario::SolutionState* now = nullptr;
-            for (const auto& st : pp.states) {
-                path.push_back({st.x, st.y});
-                if (st.time == step)
-                    now = &st;
-            }
-            svg << "<polyline class=\"ego-trajectory\" points=\"" << c.points(path)
-                << "\" fill=\"none\" stroke=\"#eb5757\" stroke-width=\"2\"/>\n";
-            if (now) {
-                const auto v = load_vehicle(vehicles, pp.vehicle_type);
-                const auto cs =
-                    rectangle_corners({now->x, now->y}, v.length, v.width, now->orientation);
-                svg << "<polygon class=\"ego\" points=\""
-                    << c.points(std::vector<Vec2>(cs.begin(), cs.end()))
-                    << "\" fill=\"#eb5757\" stroke=\"#9b2c2c\"/>\n";
-            }
-        }
-    }
-    svg << "</g>\n</svg>\n";
-    return svg.str();
-}
-
-}  // namespace
 
 void add_render_command(CLI::App& app, Action& action) {
     auto scenario_file = std::make_shared<std::string>();
@@ -207,7 +38,7 @@ void add_render_command(CLI::App& app, Action& action) {
             if (!solution_file->empty())
                 sol = scenario::read_solution(*solution_file);
             write_file_atomically(
-                *out, render(s, sol ? &*sol : nullptr, *step, FRENETIX_CONFIG_DIR "/vehicles"));
+                *out, render_svg(s, sol ? &*sol : nullptr, *step, FRENETIX_CONFIG_DIR "/vehicles"));
             std::cout << *out << "\n";
             return kExitOk;
         };

@@ -19,6 +19,9 @@ struct CollisionHit {
 struct EgoFootprint {
     double length = 0.0;
     double width = 0.0;
+    /// Distance from the state position to the box centre along the heading: 0 for centre
+    /// states (solutions), b_r for rear-axle states (the planner's KS reference point).
+    double center_offset = 0.0;
 };
 
 /// Checks a trajectory (x, y, theta per step, the first at absolute step `first_step`) against

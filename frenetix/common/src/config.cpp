@@ -110,6 +110,20 @@ std::vector<std::string> ConfigNode::texts(const std::string& key) {
     return out;
 }
 
+std::vector<double> ConfigNode::reals(const std::string& key) {
+    const YAML::Node v = impl_->get(key);
+    if (!v.IsSequence())
+        impl_->fail(key, "expected a list");
+    std::vector<double> out;
+    for (const auto& item : v) {
+        double x = 0.0;
+        if (!item.IsScalar() || !YAML::convert<double>::decode(item, x) || !std::isfinite(x))
+            impl_->fail(key, "expected a list of finite numbers");
+        out.push_back(x);
+    }
+    return out;
+}
+
 ConfigNode ConfigNode::child(const std::string& key) {
     YAML::Node v = impl_->get(key);
     const std::string path = impl_->path.empty() ? key : impl_->path + "." + key;

@@ -8,6 +8,9 @@ PlannerSettings load_planner_settings(const std::filesystem::path& file) {
     s.sampling = sampling::SamplingConfig::from_config(root.child("sampling"));
     s.evaluator = EvaluatorConfig::from_config(root.child("evaluator"));
     s.costs = costs::CostWeights::from_config(root.child("costs"));
+    s.loop = LoopConfig::from_config(root.child("loop"));
+    s.prediction = prediction::PredictionConfig::from_config(root.child("prediction"));
+    s.road = checks::RoadConfig::from_config(root.child("road"));
     root.finish();
     return s;
 }

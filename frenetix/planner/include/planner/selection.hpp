@@ -6,6 +6,7 @@
 #include <planner/evaluator.hpp>
 
 #include <checks/collision.hpp>
+#include <checks/road.hpp>
 #include <prediction/occupancy.hpp>
 
 namespace frenetix::planner {
@@ -15,15 +16,39 @@ struct Selection {
     std::size_t rank = 0;                  ///< its position in the ranking
     std::size_t checked = 0;               ///< candidates collision-checked
     std::size_t colliding = 0;             ///< of those, how many collided
+    std::size_t off_road = 0;              ///< of those, how many left the road (collision-free)
 };
 
-/// Walks the feasible candidates in cost order, collision-checking them in parallel batches of
-/// `batch` (TBB's default arena), and returns the cheapest collision-free one. Within a
-/// batch the lowest rank wins, so the choice is the same for any thread count. The trajectory's
-/// first point is at absolute time step `first_step`.
+/// What a candidate must also pass after the kinematic checks.
+struct SelectionChecks {
+    checks::EgoFootprint ego;                      ///< box for the collision check
+    const checks::DrivableArea* road = nullptr;    ///< road compliance when set
+    checks::EgoFootprint road_box;                 ///< box that must stay on the road
+    std::size_t batch = 64;                        ///< candidates checked per parallel batch
+};
+
+/// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
+/// arena) for collisions and (when a drivable area is given) road compliance, and returns the
+/// cheapest candidate passing both. Within a batch the lowest rank wins, so the choice is the same
+/// for any thread count. The trajectory's first point is at absolute time step `first_step`.
 [[nodiscard]] Selection select_collision_free(const Evaluator& evaluator,
                                               const prediction::Occupancy& world, int first_step,
-                                              const checks::EgoFootprint& ego,
-                                              std::size_t batch = 64);
+                                              const SelectionChecks& checks);
+
+/// The old form: collision only.
+[[nodiscard]] inline Selection select_collision_free(const Evaluator& evaluator,
+                                                     const prediction::Occupancy& world,
+                                                     int first_step,
+                                                     const checks::EgoFootprint& ego,
+                                                     std::size_t batch = 64) {
+    return select_collision_free(evaluator, world, first_step,
+                                 SelectionChecks{ego, nullptr, {}, batch});
+}
+
+/// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies
+/// on the road.
+[[nodiscard]] bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
+                                 std::span<const double> y, std::span<const double> theta,
+                                 const checks::EgoFootprint& box);
 
 }  // namespace frenetix::planner

@@ -4,16 +4,24 @@
 
 #include <planner/evaluator.hpp>
 
+#include <checks/road.hpp>
 #include <costs/planner_costs.hpp>
+#include <planner/loop_config.hpp>
+#include <prediction/occupancy.hpp>
 #include <sampling/grid.hpp>
 
 namespace frenetix::planner {
 
-/// The `sampling`, `evaluator` and `costs` sections of configs/planner.yaml.
+/// The sections of configs/planner.yaml: `sampling`, `evaluator`, `costs` (one cycle), `loop`
+/// (receding horizon), `prediction` (obstacles known only by their state) and `road` (what the
+/// planner treats as drivable).
 struct PlannerSettings {
     sampling::SamplingConfig sampling;
     EvaluatorConfig evaluator;
     costs::CostWeights costs;
+    LoopConfig loop;
+    prediction::PredictionConfig prediction;
+    checks::RoadConfig road;
 };
 
 /// Throws ConfigError naming the file and key on a missing or unknown key.

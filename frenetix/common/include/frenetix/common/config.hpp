@@ -31,6 +31,7 @@ class ConfigNode {
     [[nodiscard]] bool boolean(const std::string& key);
     [[nodiscard]] std::string text(const std::string& key);
     [[nodiscard]] std::vector<std::string> texts(const std::string& key);
+    [[nodiscard]] std::vector<double> reals(const std::string& key);
     [[nodiscard]] ConfigNode child(const std::string& key);
     [[nodiscard]] bool has(const std::string& key) const;
 

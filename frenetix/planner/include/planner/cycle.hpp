@@ -1,0 +1,82 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <checks/road.hpp>
+#include <curvilinear/frame.hpp>
+#include <frenetix/common/ks_model.hpp>
+#include <planner/evaluator.hpp>
+#include <planner/loop_config.hpp>
+#include <planner/selection.hpp>
+#include <prediction/occupancy.hpp>
+
+namespace frenetix::planner {
+
+/// A chosen trajectory of the KS reference point (rear axle), one value per step from the cycle's
+/// start state (index 0) on.
+struct Plan {
+    std::vector<double> x, y, theta, v, a, kappa;
+    [[nodiscard]] std::size_t size() const { return x.size(); }
+    [[nodiscard]] bool empty() const { return x.empty(); }
+};
+
+/// Which rung of the fallback ladder produced the plan.
+enum class Rung { sampling, densified, emergency, previous_plan, brake };
+[[nodiscard]] const char* to_string(Rung r);
+
+/// One rung tried: what it sampled and why its candidates were rejected.
+struct RungLog {
+    std::string name;  ///< "level 2", "emergency 0.8", ...
+    std::size_t sampled = 0, feasible = 0, colliding = 0, off_road = 0;
+    checks::RejectionCounts rejections{};
+    bool chosen = false;
+};
+
+struct CycleResult {
+    Rung rung = Rung::brake;
+    Plan plan;                    ///< empty for Rung::brake and Rung::previous_plan
+    std::vector<RungLog> rungs;   ///< in the order tried
+    bool start_in_frame = true;   ///< false: the ego's state has no Frenet form (out of domain)
+};
+
+/// The one-step inputs of a planning cycle besides the world.
+struct CycleRequest {
+    KsState ego;                 ///< executed state (rear axle)
+    double acceleration = 0.0;   ///< the ego's current longitudinal acceleration
+    int step = 0;                ///< absolute time step of `ego`
+    double desired_speed = 0.0;
+};
+
+/// One planning cycle on a fixed reference: sampling from the configured level, densification up
+/// to level_max, then the emergency stopping profiles; every candidate kinematically checked,
+/// the cheapest collision-free and on-road one chosen. Owns its evaluator (arena allocated once).
+class PlanningCycle {
+  public:
+    PlanningCycle(const curvilinear::CurvilinearFrame& frame, const VehicleParameters& vehicle,
+                  const sampling::SamplingConfig& sampling, const costs::CostWeights& weights,
+                  const EvaluatorConfig& evaluator, const LoopConfig& loop,
+                  const checks::DrivableArea* road);
+
+    [[nodiscard]] CycleResult plan(const CycleRequest& request, const prediction::Occupancy& world);
+
+    /// The evaluator of the last rung tried (for drawing the candidate bundle).
+    [[nodiscard]] const Evaluator& evaluator() const { return evaluator_; }
+    [[nodiscard]] const SelectionChecks& checks() const { return checks_; }
+    /// The Frenet start of the last cycle (valid when start_in_frame).
+    [[nodiscard]] const StartState& start() const { return start_; }
+
+  private:
+    bool try_rung(const EvaluationRequest& req, const prediction::Occupancy& world, int step,
+                  std::string name, CycleResult& out);
+
+    const curvilinear::CurvilinearFrame& frame_;
+    VehicleParameters vehicle_;
+    sampling::SamplingConfig sampling_;
+    LoopConfig loop_;
+    Evaluator evaluator_;
+    SelectionChecks checks_;
+    StartState start_;
+};
+
+}  // namespace frenetix::planner

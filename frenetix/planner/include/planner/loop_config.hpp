@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include <frenetix/common/config.hpp>
+
+namespace frenetix::planner {
+
+/// The receding-horizon loop around the planning cycle (`loop` section of planner.yaml).
+struct LoopConfig {
+    int replan_every_steps = 1;      ///< replan after this many executed steps
+    double safety_margin_m = 0.2;    ///< added to the ego box's length and width when planning
+    /// Emergency rung: stopping profiles braking at these fractions of a_max, tried in order.
+    std::vector<double> emergency_decelerations = {0.5, 0.8, 1.0};
+    double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
+    /// Goal timing: arrive no later than this long before the goal's last time step and leave the
+    /// region no earlier than this long after its first (seconds).
+    double goal_time_margin_s = 1.0;
+    /// Goal position: aim this far inside the region along the reference (metres, capped at a
+    /// quarter of the region's length).
+    double goal_position_margin_m = 2.0;
+    /// Steps beyond the goal's last time step the loop may run before giving up (the solution is
+    /// then invalid; 0 stops exactly at the deadline).
+    int max_extra_steps = 0;
+    /// Wall-clock limit per planning problem, seconds (status time_limit beyond it).
+    double wall_time_limit_s = 300.0;
+
+    [[nodiscard]] static LoopConfig from_config(ConfigNode node);
+};
+
+}  // namespace frenetix::planner

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <checks/road.hpp>
+#include <curvilinear/settings.hpp>
+#include <frenetix/common/vehicle.hpp>
+#include <frenetix/scenario/scenario.hpp>
+#include <frenetix/scenario/solution.hpp>
+#include <planner/cycle.hpp>
+#include <planner/settings.hpp>
+#include <prediction/occupancy.hpp>
+
+namespace frenetix::planner {
+
+/// Everything the loop needs besides the scenario.
+struct PlannerSetup {
+    PlannerSettings planner;
+    curvilinear::RouteSettings route;
+    VehicleParameters vehicle;
+};
+
+/// How a planning problem's run ended.
+enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, stuck };
+[[nodiscard]] const char* to_string(RunStatus s);
+
+struct ProblemRun {
+    int planning_problem_id = 0;
+    RunStatus status = RunStatus::goal_not_reached;
+    std::string message;                         ///< details of the status
+    std::vector<scenario::SolutionState> states;  ///< executed, vehicle centre, from the start
+    std::vector<double> cycle_ms;                 ///< wall time of every planning cycle
+    std::size_t cycles = 0;
+    std::size_t fallbacks = 0;  ///< cycles that needed a rung beyond the first sampling level
+    std::size_t emergencies = 0, previous_plans = 0, brakes = 0;
+};
+
+/// The world of a cycle: the obstacles' occupancy for the absolute steps [step, step + steps).
+using WorldSource = std::function<prediction::Occupancy(int step, int steps,
+                                                        const prediction::ReachFilter& reach)>;
+
+/// Called after every planning cycle (for drawing candidates or logging); return false to stop.
+using CycleObserver =
+    std::function<bool(int step, const PlanningCycle& cycle, const CycleResult& result)>;
+
+/// Drives one planning problem to its goal: route and reference once, then every
+/// replan_every_steps a planning cycle from the executed state; the ego follows the plan through
+/// the KS model (tracking input, clamped to the limits, integrated), so the executed states are
+/// KS-feasible by construction. Stops at the goal, at a collision of the executed state with the
+/// world, at the goal's last time step, or at the wall-time limit.
+[[nodiscard]] ProblemRun run_problem(const scenario::Scenario& scenario,
+                                     const scenario::PlanningProblem& problem,
+                                     const PlannerSetup& setup, const checks::DrivableArea& road,
+                                     const WorldSource& world, const CycleObserver& observer = {});
+
+/// The ground-truth world of a non-interactive scenario (trajectories, occupancy sets, static
+/// obstacles) with the configured prediction for obstacles known only by their state.
+[[nodiscard]] WorldSource ground_truth_world(const scenario::Scenario& scenario,
+                                             const prediction::PredictionConfig& config);
+
+struct ScenarioRun {
+    scenario::Solution solution;
+    std::vector<ProblemRun> problems;
+};
+
+/// Every planning problem in turn; each later problem sees the executed trajectories of the earlier
+/// ones as dynamic obstacles (cooperative scenarios), so the egos do not collide with each other.
+[[nodiscard]] ScenarioRun plan_scenario(const scenario::Scenario& scenario,
+                                        const PlannerSetup& setup,
+                                        const CycleObserver& observer = {});
+
+}  // namespace frenetix::planner

@@ -1,0 +1,115 @@
+#include <algorithm>
+#include <cmath>
+
+#include <curvilinear/frenet_state.hpp>
+#include <planner/cycle.hpp>
+#include <spdlog/spdlog.h>
+
+namespace frenetix::planner {
+
+const char* to_string(Rung r) {
+    switch (r) {
+        case Rung::sampling:
+            return "sampling";
+        case Rung::densified:
+            return "densified";
+        case Rung::emergency:
+            return "emergency";
+        case Rung::previous_plan:
+            return "previous_plan";
+        case Rung::brake:
+            return "brake";
+    }
+    return "?";
+}
+
+PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
+                             const VehicleParameters& vehicle,
+                             const sampling::SamplingConfig& sampling,
+                             const costs::CostWeights& weights, const EvaluatorConfig& evaluator,
+                             const LoopConfig& loop, const checks::DrivableArea* road)
+    : frame_(frame),
+      vehicle_(vehicle),
+      sampling_(sampling),
+      loop_(loop),
+      evaluator_(frame, vehicle, sampling, weights, evaluator) {
+    // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
+    // collision box carries a safety margin for the tracking error between plan and execution;
+    // the road box does not (lanes are narrow and the checker uses the bare box).
+    checks_.ego = {vehicle.length + loop.safety_margin_m, vehicle.width + loop.safety_margin_m,
+                   vehicle.b_r};
+    checks_.road = road;
+    checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
+    checks_.batch = 64;
+}
+
+bool PlanningCycle::try_rung(const EvaluationRequest& req, const prediction::Occupancy& world,
+                             int step, std::string name, CycleResult& out) {
+    const EvaluationResult& r = evaluator_.evaluate(req);
+    const Selection sel = select_collision_free(evaluator_, world, step, checks_);
+    RungLog log{std::move(name), r.sampled, r.feasible, sel.colliding, sel.off_road,
+                r.rejections, sel.candidate.has_value()};
+    spdlog::debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {}{}", step,
+                  log.name, log.sampled, log.feasible, log.colliding, log.off_road,
+                  log.chosen ? " -> chosen" : "");
+    out.rungs.push_back(std::move(log));
+    if (!sel.candidate)
+        return false;
+    const std::size_t c = *sel.candidate;
+    auto copy = [](std::span<const double> from, std::vector<double>& to) {
+        to.assign(from.begin(), from.end());
+    };
+    copy(evaluator_.x(c), out.plan.x);
+    copy(evaluator_.y(c), out.plan.y);
+    copy(evaluator_.theta(c), out.plan.theta);
+    copy(evaluator_.v(c), out.plan.v);
+    copy(evaluator_.a(c), out.plan.a);
+    copy(evaluator_.kappa(c), out.plan.kappa);
+    return true;
+}
+
+CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
+    CycleResult out;
+    const curvilinear::CartesianState cs{q.ego.x,
+                                         q.ego.y,
+                                         q.ego.psi,
+                                         q.ego.v,
+                                         q.acceleration,
+                                         std::tan(q.ego.delta) / vehicle_.wheelbase()};
+    curvilinear::FrenetStateArc arc{};
+    const auto status = curvilinear::cartesian_to_frenet(frame_, cs, arc);
+    if (status != curvilinear::StateStatus::ok && status != curvilinear::StateStatus::low_speed) {
+        out.start_in_frame = false;
+        return out;
+    }
+    start_.frenet = curvilinear::to_time_form(arc);
+    start_.d_prime = arc.d_prime;
+    start_.d_pprime = arc.d_pprime;
+
+    EvaluationRequest req;
+    req.start = start_;
+    req.desired_speed = q.desired_speed;
+    for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {
+        req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
+        if (try_rung(req, world, q.step, "level " + std::to_string(level), out)) {
+            out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
+            return out;
+        }
+    }
+    // Emergency: stopping profiles at the configured decelerations across the lateral bundle.
+    req.grid = sampling::level_grid(sampling_, sampling_.level_min, arc.s_dot, arc.d, vehicle_);
+    req.mode = LongitudinalMode::stopping;
+    req.desired_speed = 0.0;
+    for (double f : loop_.emergency_decelerations) {
+        const double v0 = std::max(arc.s_dot, 0.0);
+        req.stop_position = arc.s + v0 * v0 / (2.0 * f * vehicle_.a_max) + 1e-3;
+        if (try_rung(req, world, q.step, "emergency " + std::to_string(f), out)) {
+            out.rung = Rung::emergency;
+            return out;
+        }
+    }
+    out.rung = Rung::previous_plan;  // the loop decides whether a previous plan exists
+    return out;
+}
+
+}  // namespace frenetix::planner

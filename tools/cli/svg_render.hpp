@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <frenetix/common/vec2.hpp>
+#include <frenetix/scenario/scenario.hpp>
+#include <frenetix/scenario/solution.hpp>
+
+namespace frenetix::cli {
+
+/// One sampled trajectory of a planning cycle, drawn by its fate.
+struct BundleLine {
+    enum class Kind { feasible, infeasible, collision, chosen };
+    std::vector<Vec2> points;
+    Kind kind = Kind::feasible;
+};
+
+/// The scenario at time step `step` as SVG: lanelets (drivable grey, sidewalks and bicycle lanes
+/// sand), goal regions, obstacles at `step` with the paths they still drive, initial states, the
+/// solution's trajectories and ego boxes at `step`, and the candidate bundle (feasible green,
+/// infeasible grey, colliding purple, chosen black).
+[[nodiscard]] std::string render_svg(const scenario::Scenario& s, const scenario::Solution* sol,
+                                     int step, const std::filesystem::path& vehicles,
+                                     std::span<const BundleLine> bundle = {});
+
+}  // namespace frenetix::cli
