@@ -13,6 +13,8 @@ const char* to_string(Rung r) {
             return "sampling";
         case Rung::densified:
             return "densified";
+        case Rung::relaxed:
+            return "relaxed";
         case Rung::emergency:
             return "emergency";
         case Rung::previous_plan:
@@ -33,6 +35,12 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
       sampling_(sampling),
       loop_(loop),
       evaluator_(frame, vehicle, sampling, weights, evaluator) {
+    if (loop.relaxed_steering_rate_factor > 0.0) {
+        VehicleParameters relaxed = vehicle;
+        relaxed.v_delta_min *= loop.relaxed_steering_rate_factor;
+        relaxed.v_delta_max *= loop.relaxed_steering_rate_factor;
+        relaxed_ = std::make_unique<Evaluator>(frame, relaxed, sampling, weights, evaluator);
+    }
     // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
     // collision box carries a safety margin for the tracking error between plan and execution;
     // the road box does not (lanes are narrow and the checker uses the bare box).
@@ -43,15 +51,26 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     checks_.batch = 64;
 }
 
-bool PlanningCycle::try_rung(const EvaluationRequest& req, const prediction::Occupancy& world,
-                             int step, std::string name, CycleResult& out) {
-    const EvaluationResult& r = evaluator_.evaluate(req);
-    const Selection sel = select_collision_free(evaluator_, world, step, checks_);
+bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
+                             const prediction::Occupancy& world, int step, std::string name,
+                             CycleResult& out) {
+    last_ = &ev;
+    const EvaluationResult& r = ev.evaluate(req);
+    const Selection sel = select_collision_free(ev, world, step, checks_);
     RungLog log{std::move(name), r.sampled, r.feasible, sel.colliding, sel.off_road,
                 r.rejections, sel.candidate.has_value()};
-    spdlog::debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {}{}", step,
-                  log.name, log.sampled, log.feasible, log.colliding, log.off_road,
-                  log.chosen ? " -> chosen" : "");
+    if (spdlog::should_log(spdlog::level::debug)) {
+        std::string why;
+        for (std::size_t k = 1; k < log.rejections.size(); ++k) {
+            if (log.rejections[k] > 0) {
+                why += " " + std::string(checks::to_string(static_cast<checks::Infeasibility>(k))) +
+                       "=" + std::to_string(log.rejections[k]);
+            }
+        }
+        spdlog::debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {};{}{}", step,
+                      log.name, log.sampled, log.feasible, log.colliding, log.off_road, why,
+                      log.chosen ? " -> chosen" : "");
+    }
     out.rungs.push_back(std::move(log));
     if (!sel.candidate)
         return false;
@@ -59,12 +78,12 @@ bool PlanningCycle::try_rung(const EvaluationRequest& req, const prediction::Occ
     auto copy = [](std::span<const double> from, std::vector<double>& to) {
         to.assign(from.begin(), from.end());
     };
-    copy(evaluator_.x(c), out.plan.x);
-    copy(evaluator_.y(c), out.plan.y);
-    copy(evaluator_.theta(c), out.plan.theta);
-    copy(evaluator_.v(c), out.plan.v);
-    copy(evaluator_.a(c), out.plan.a);
-    copy(evaluator_.kappa(c), out.plan.kappa);
+    copy(ev.x(c), out.plan.x);
+    copy(ev.y(c), out.plan.y);
+    copy(ev.theta(c), out.plan.theta);
+    copy(ev.v(c), out.plan.v);
+    copy(ev.a(c), out.plan.a);
+    copy(ev.kappa(c), out.plan.kappa);
     return true;
 }
 
@@ -89,10 +108,19 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     EvaluationRequest req;
     req.start = start_;
     req.desired_speed = q.desired_speed;
+    req.goal = q.goal;
     for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
-        if (try_rung(req, world, q.step, "level " + std::to_string(level), out)) {
+        if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
+            return out;
+        }
+    }
+    if (relaxed_) {
+        req.grid = sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d,
+                                        vehicle_);
+        if (try_rung(*relaxed_, req, world, q.step, "relaxed", out)) {
+            out.rung = Rung::relaxed;
             return out;
         }
     }
@@ -100,10 +128,12 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     req.grid = sampling::level_grid(sampling_, sampling_.level_min, arc.s_dot, arc.d, vehicle_);
     req.mode = LongitudinalMode::stopping;
     req.desired_speed = 0.0;
+    req.goal = GoalWindow{};
     for (double f : loop_.emergency_decelerations) {
         const double v0 = std::max(arc.s_dot, 0.0);
         req.stop_position = arc.s + v0 * v0 / (2.0 * f * vehicle_.a_max) + 1e-3;
-        if (try_rung(req, world, q.step, "emergency " + std::to_string(f), out)) {
+        if (try_rung(relaxed_ ? *relaxed_ : evaluator_, req, world, q.step,
+                     "emergency " + std::to_string(f), out)) {
             out.rung = Rung::emergency;
             return out;
         }

@@ -298,7 +298,25 @@ void Evaluator::evaluate_one(std::size_t c) {
     in.heading_offset = {heading_scratch.data(), n};
     in.desired_speed = request_.desired_speed;
     in.dt = sampling_.dt;
-    cost_[c] = costs::evaluate_costs(weights_, in).total;
+    double total = costs::evaluate_costs(weights_, in).total;
+    const GoalWindow& g = request_.goal;
+    if (g.weight > 0.0) {
+        auto s_at = [&](double t) {
+            if (t <= T)
+                return lon.eval(t).x;
+            return sT + vT * (t - T);
+        };
+        const double horizon = static_cast<double>(n - 1) * dt;
+        if (g.t_late >= 0.0 && g.t_late <= horizon) {
+            const double short_by = std::max(0.0, g.s_lo - s_at(g.t_late));
+            total += g.weight * short_by * short_by;
+        }
+        if (g.t_early >= 0.0 && g.t_early <= horizon) {
+            const double past_by = std::max(0.0, s_at(g.t_early) - g.s_hi);
+            total += g.weight * past_by * past_by;
+        }
+    }
+    cost_[c] = total;
 }
 
 void Evaluator::evaluate_candidates() {

@@ -77,31 +77,58 @@ GoalAim make_goal_aim(const scenario::Scenario& s, const scenario::PlanningProbl
     return aim;
 }
 
+namespace {
+double time_margin(const GoalAim& aim, double dt, const LoopConfig& c) {
+    return std::min(c.goal_time_margin_s, 0.25 * (aim.t_hi - aim.t_lo) * dt);
+}
+double position_margin(const GoalAim& aim, const LoopConfig& c) {
+    return std::min(c.goal_position_margin_m, 0.25 * (aim.s_hi - aim.s_lo));
+}
+}  // namespace
+
+GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r, const LoopConfig& c) {
+    GoalWindow w;
+    if (!aim.has_position)
+        return w;
+    const double tm = time_margin(aim, dt, c);
+    const double sm = position_margin(aim, c);
+    w.weight = c.goal_miss_weight;
+    w.s_lo = aim.s_lo + sm - b_r;
+    w.s_hi = aim.s_hi - sm - b_r;
+    w.t_early = (aim.t_lo - step) * dt + tm;
+    w.t_late = (aim.t_hi - step) * dt - tm;
+    return w;
+}
+
 double desired_speed(const GoalAim& aim, double s, double v, int step, double dt, double v_cap,
                      double horizon_s, const LoopConfig& c) {
-    double lo = 0.0, hi = v_cap;
+    constexpr double kUnbounded = 1e3;
+    double lo = 0.0, hi = kUnbounded;
     bool near_goal = true;
     if (aim.has_position) {
-        const double margin = std::min(c.goal_position_margin_m, 0.25 * (aim.s_hi - aim.s_lo));
-        const double enter = aim.s_lo + margin - s;  // distance to be covered by t_hi
-        const double leave = aim.s_hi - margin - s;  // distance not to exceed before t_lo
-        const double t_late = (aim.t_hi - step) * dt - c.goal_time_margin_s;
-        const double t_early = (aim.t_lo - step) * dt + c.goal_time_margin_s;
+        // Margins shrink with short intervals and small regions (a quarter of each at most).
+        const double tm = time_margin(aim, dt, c);
+        const double sm = position_margin(aim, c);
+        const double enter = aim.s_lo + sm - s;  // to be covered by t_hi - tm
+        const double leave = aim.s_hi - sm - s;  // not to be exceeded before t_lo + tm
+        const double t_late = (aim.t_hi - step) * dt - tm;
+        const double t_early = (aim.t_lo - step) * dt + tm;
         if (enter > 0.0)
-            lo = t_late > 0.0 ? enter / t_late : v_cap;
+            lo = t_late > 0.0 ? enter / t_late : kUnbounded;
         if (t_early > 0.0)
-            hi = std::min(hi, std::max(0.0, leave) / t_early);
+            hi = std::max(0.0, leave) / t_early;
         near_goal = enter < std::max(v, 1.0) * horizon_s + 10.0;
     }
-    double target = std::clamp(v, std::min(lo, hi), hi);
-    if (lo > hi)
-        target = 0.5 * (lo + hi);  // no speed satisfies both: split the difference
-    target = std::min(target, std::max(v_cap, lo));  // timing before the speed limit
+    // The speed closest to the current one that meets both deadlines (the planner cannot change
+    // speed instantly; replanning every cycle corrects the lag), the speed limit unless the
+    // deadline needs more.
+    double target = lo <= hi ? std::clamp(v, lo, hi) : 0.5 * (lo + hi);
+    target = std::min(target, std::max(v_cap, lo));
     if (aim.velocity && near_goal) {
         const double w = aim.velocity->end - aim.velocity->start;
         target = std::clamp(target, aim.velocity->start + 0.1 * w, aim.velocity->end - 0.1 * w);
     }
-    return std::max(0.0, target);
+    return std::clamp(target, 0.0, kUnbounded);
 }
 
 }  // namespace frenetix::planner

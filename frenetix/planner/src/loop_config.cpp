@@ -6,6 +6,7 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     LoopConfig c;
     c.replan_every_steps = n.integer("replan_every_steps");
     c.safety_margin_m = n.real_in("safety_margin_m", 0.0, 5.0);
+    c.relaxed_steering_rate_factor = n.real_in("relaxed_steering_rate_factor", 0.0, 100.0);
     c.emergency_decelerations = n.reals("emergency_decelerations");
     for (double v : c.emergency_decelerations) {
         if (!(v > 0.0 && v <= 1.0))
@@ -14,6 +15,7 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.default_speed_mps = n.real_in("default_speed_mps", 0.0, 100.0);
     c.goal_time_margin_s = n.real_in("goal_time_margin_s", 0.0, 100.0);
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
+    c.goal_miss_weight = n.real_in("goal_miss_weight", 0.0, 1e6);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);
     n.finish();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct Plan {
 };
 
 /// Which rung of the fallback ladder produced the plan.
-enum class Rung { sampling, densified, emergency, previous_plan, brake };
+enum class Rung { sampling, densified, relaxed, emergency, previous_plan, brake };
 [[nodiscard]] const char* to_string(Rung r);
 
 /// One rung tried: what it sampled and why its candidates were rejected.
@@ -46,6 +47,7 @@ struct CycleRequest {
     double acceleration = 0.0;   ///< the ego's current longitudinal acceleration
     int step = 0;                ///< absolute time step of `ego`
     double desired_speed = 0.0;
+    GoalWindow goal;             ///< the goal's window (not used by the emergency rung)
 };
 
 /// One planning cycle on a fixed reference: sampling from the configured level, densification up
@@ -61,20 +63,23 @@ class PlanningCycle {
     [[nodiscard]] CycleResult plan(const CycleRequest& request, const prediction::Occupancy& world);
 
     /// The evaluator of the last rung tried (for drawing the candidate bundle).
-    [[nodiscard]] const Evaluator& evaluator() const { return evaluator_; }
+    [[nodiscard]] const Evaluator& evaluator() const { return *last_; }
     [[nodiscard]] const SelectionChecks& checks() const { return checks_; }
     /// The Frenet start of the last cycle (valid when start_in_frame).
     [[nodiscard]] const StartState& start() const { return start_; }
 
   private:
-    bool try_rung(const EvaluationRequest& req, const prediction::Occupancy& world, int step,
-                  std::string name, CycleResult& out);
+    bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
+                  const prediction::Occupancy& world, int step, std::string name,
+                  CycleResult& out);
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;
     sampling::SamplingConfig sampling_;
     LoopConfig loop_;
     Evaluator evaluator_;
+    std::unique_ptr<Evaluator> relaxed_;  ///< checks with relaxed steering-rate bounds
+    const Evaluator* last_ = &evaluator_;
     SelectionChecks checks_;
     StartState start_;
 };

@@ -37,8 +37,19 @@ enum class LongitudinalMode {
     stopping,          ///< quintic to standstill at stop_position
 };
 
+/// The goal's arc-length interval and time interval relative to the plan's start, as the planner
+/// aims for them: a candidate short of s_lo at t_late, or past s_hi at t_early, pays
+/// weight * (metres missed)^2. Inactive (weight 0) when neither time lies within the horizon.
+struct GoalWindow {
+    double weight = 0.0;
+    double s_lo = 0.0, s_hi = 0.0;  ///< of the plan's reference point (rear axle)
+    double t_early = -1.0;          ///< s, relative; < 0: already open
+    double t_late = -1.0;           ///< s, relative; beyond the horizon: not checked
+};
+
 struct EvaluationRequest {
     StartState start;
+    GoalWindow goal;
     sampling::SamplingGrid grid;
     double desired_speed = 0.0;
     LongitudinalMode mode = LongitudinalMode::velocity_keeping;

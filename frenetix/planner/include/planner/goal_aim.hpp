@@ -4,6 +4,7 @@
 
 #include <curvilinear/frame.hpp>
 #include <frenetix/scenario/scenario.hpp>
+#include <planner/evaluator.hpp>
 #include <planner/loop_config.hpp>
 
 namespace frenetix::planner {
@@ -29,5 +30,11 @@ struct GoalAim {
 /// `v_cap` (speed limit); near the goal, inside the goal's velocity interval.
 [[nodiscard]] double desired_speed(const GoalAim& aim, double s, double v, int step, double dt,
                                    double v_cap, double horizon_s, const LoopConfig& config);
+
+/// The goal window for a cycle starting at `step`: the region's interval (shrunk by the position
+/// margin) shifted from the vehicle centre to the rear axle (`b_r` behind it), the interval's
+/// ends (with the time margin) relative to the cycle start. Weight 0 without a goal position.
+[[nodiscard]] GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r,
+                                     const LoopConfig& config);
 
 }  // namespace frenetix::planner

@@ -10,6 +10,10 @@ namespace frenetix::planner {
 struct LoopConfig {
     int replan_every_steps = 1;      ///< replan after this many executed steps
     double safety_margin_m = 0.2;    ///< added to the ego box's length and width when planning
+    /// Relaxed rung (after the densest level): the steering-rate bounds the candidates are
+    /// checked against are multiplied by this; execution still clamps to the real bounds, and
+    /// replanning from the executed state absorbs the difference (0 disables the rung).
+    double relaxed_steering_rate_factor = 4.0;
     /// Emergency rung: stopping profiles braking at these fractions of a_max, tried in order.
     std::vector<double> emergency_decelerations = {0.5, 0.8, 1.0};
     double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
@@ -19,6 +23,9 @@ struct LoopConfig {
     /// Goal position: aim this far inside the region along the reference (metres, capped at a
     /// quarter of the region's length).
     double goal_position_margin_m = 2.0;
+    /// Cost per squared metre a candidate is short of the goal region at its deadline (or past
+    /// it before it opens), when that time lies within the horizon.
+    double goal_miss_weight = 5.0;
     /// Steps beyond the goal's last time step the loop may run before giving up (the solution is
     /// then invalid; 0 stops exactly at the deadline).
     int max_extra_steps = 0;
