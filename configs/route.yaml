@@ -13,7 +13,7 @@ reference_path:
   # Final vertex spacing (see ReferencePathConfig for the trade-off).
   spacing_m: 0.5
   # Control-point spacing of the smoothing cubic B-spline.
-  control_spacing_m: 2.0
+  control_spacing_m: 4.0
   # Distance over which a lane change blends from one centre line into the next.
   lane_change_length_m: 40.0
   # Straight extension beyond both ends, so start and goal lie well inside.

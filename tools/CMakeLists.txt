@@ -9,7 +9,9 @@ add_executable(frenetix
   cli/svg_render.cpp
   cli/judge.cpp
   cli/plan_setup.cpp
-  cli/plan_command.cpp)
+  cli/plan_command.cpp
+  cli/batch_util.cpp
+  cli/batch_command.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
                                frenetix::costs frenetix::prediction frenetix::planner CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,198 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <set>
+#include <stdexcept>
+
+#include "batch_util.hpp"
+
+namespace frenetix::cli {
+
+namespace fs = std::filesystem;
+
+std::string json_field(std::string_view json, std::string_view key) {
+    const std::string pattern = "\"" + std::string(key) + "\": ";
+    const auto at = json.find(pattern);
+    if (at == std::string_view::npos)
+        return {};
+    std::size_t i = at + pattern.size();
+    std::string out;
+    if (i < json.size() && json[i] == '"') {
+        for (++i; i < json.size() && json[i] != '"'; ++i) {
+            if (json[i] == '\\' && i + 1 < json.size()) {
+                const char e = json[++i];
+                switch (e) {
+                    case 'n':
+                        out += '\n';
+                        break;
+                    case 't':
+                        out += '\t';
+                        break;
+                    case 'r':
+                        out += '\r';
+                        break;
+                    case 'u':
+                        out += '?';
+                        i += 4;
+                        break;
+                    default:
+                        out += e;
+                }
+            } else {
+                out += json[i];
+            }
+        }
+        return out;
+    }
+    while (i < json.size() && json[i] != ',' && json[i] != '}')
+        out += json[i++];
+    return out;
+}
+
+std::string last_json_line(std::string_view text) {
+    std::string last;
+    std::size_t begin = 0;
+    while (begin < text.size()) {
+        auto end = text.find('\n', begin);
+        if (end == std::string_view::npos)
+            end = text.size();
+        const auto line = text.substr(begin, end - begin);
+        if (!line.empty() && line.front() == '{')
+            last = std::string(line);
+        begin = end + 1;
+    }
+    return last;
+}
+
+std::string csv_field(std::string_view v) {
+    if (v.find_first_of(",\"\n\r") == std::string_view::npos)
+        return std::string(v);
+    std::string out = "\"";
+    for (char c : v) {
+        if (c == '"')
+            out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string csv_first_field(std::string_view row) {
+    if (row.empty() || row.front() != '"')
+        return std::string(row.substr(0, row.find(',')));
+    std::string out;
+    for (std::size_t i = 1; i < row.size(); ++i) {
+        if (row[i] == '"') {
+            if (i + 1 < row.size() && row[i + 1] == '"') {
+                out += '"';
+                ++i;
+                continue;
+            }
+            break;
+        }
+        out += row[i];
+    }
+    return out;
+}
+
+namespace {
+bool ends_with(const std::string& s, std::string_view suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+bool is_scenario_file(const fs::path& p) {
+    const std::string name = p.filename().string();
+    if (!ends_with(name, ".xml") || name.starts_with("solution_"))
+        return false;
+    for (const char* sumo : {".net.xml", ".rou.xml", ".add.xml", ".sumocfg.xml"}) {
+        if (ends_with(name, sumo))
+            return false;
+    }
+    return true;
+}
+bool is_interactive_folder(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (ends_with(e.path().filename().string(), ".sumo.cfg"))
+            return true;
+    }
+    return false;
+}
+void collect(const fs::path& dir, std::set<fs::path>& out) {
+    if (is_interactive_folder(dir))
+        return;
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(dir))
+        entries.push_back(e.path());
+    for (const auto& p : entries) {
+        if (fs::is_directory(p))
+            collect(p, out);
+        else if (fs::is_regular_file(p) && is_scenario_file(p))
+            out.insert(p);
+    }
+}
+}  // namespace
+
+std::vector<fs::path> find_scenarios(const std::vector<std::string>& paths) {
+    std::set<fs::path> out;
+    for (const auto& p : paths) {
+        const fs::path path(p);
+        if (fs::is_directory(path)) {
+            collect(path, out);
+        } else if (fs::exists(path)) {
+            out.insert(path);
+        } else {
+            throw std::invalid_argument(p + ": no such file or folder");
+        }
+    }
+    return {out.begin(), out.end()};
+}
+
+pid_t spawn_child(const std::vector<std::string>& args, const fs::path& log, int& out_fd) {
+    int pipe_fd[2];
+    if (::pipe2(pipe_fd, O_CLOEXEC) != 0)
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0) {
+        ::close(pipe_fd[0]);
+        ::close(pipe_fd[1]);
+        throw std::runtime_error(log.string() + ": " + std::strerror(errno));
+    }
+    std::vector<char*> argv;
+    for (const auto& a : args)
+        argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0)
+        throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+        ::setpgid(0, 0);
+        ::dup2(pipe_fd[1], STDOUT_FILENO);
+        ::dup2(log_fd, STDERR_FILENO);
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    ::setpgid(pid, pid);  // also here, so that a kill right after the fork finds the group
+    ::close(pipe_fd[1]);
+    ::close(log_fd);
+    ::fcntl(pipe_fd[0], F_SETFL, ::fcntl(pipe_fd[0], F_GETFL) | O_NONBLOCK);
+    out_fd = pipe_fd[0];
+    return pid;
+}
+
+void drain(int fd, std::string& into) {
+    char buf[4096];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n > 0) {
+            into.append(buf, static_cast<std::size_t>(n));
+            continue;
+        }
+        if (n < 0 && errno == EINTR)
+            continue;
+        return;
+    }
+}
+
+}  // namespace frenetix::cli

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace frenetix::cli {
+
+/// The value of `"key": value` in a one-line JSON object as text: strings unescaped without their
+/// quotes, numbers/true/false/null as written; empty when the key is absent. Enough for the
+/// flat lines `frenetix plan` prints (keys are unique there).
+[[nodiscard]] std::string json_field(std::string_view json, std::string_view key);
+
+/// The last line of `text` that starts with '{'.
+[[nodiscard]] std::string last_json_line(std::string_view text);
+
+/// RFC 4180 field: quoted when it holds a comma, quote or line break.
+[[nodiscard]] std::string csv_field(std::string_view v);
+/// The first field of a CSV row (unquoted).
+[[nodiscard]] std::string csv_first_field(std::string_view row);
+
+/// Scenario files under the given paths: files as given; folders recursively, every *.xml that
+/// is not a SUMO file (.net/.rou/.add/.sumocfg) nor a solution, skipping folders with a .sumo.cfg
+/// (interactive scenarios). Sorted, without duplicates. Throws std::invalid_argument for a path
+/// that does not exist.
+[[nodiscard]] std::vector<std::filesystem::path> find_scenarios(
+    const std::vector<std::string>& paths);
+
+/// Starts `args` in its own process group with stdout into a pipe (returned in out_fd,
+/// non-blocking) and stderr into `log`. Returns the pid; throws std::runtime_error on failure.
+[[nodiscard]] pid_t spawn_child(const std::vector<std::string>& args,
+                                const std::filesystem::path& log, int& out_fd);
+
+/// Reads whatever the non-blocking descriptor has into `into`.
+void drain(int fd, std::string& into);
+
+}  // namespace frenetix::cli
