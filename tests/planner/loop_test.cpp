@@ -1,17 +1,186 @@
-// The receding-horizon loop: tracking, goal aim, the fallback ladder, whole runs.
+// The receding-horizon loop: tracking inputs, goal aim, whole runs judged by the checker.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
+#include <checks/ks_feasibility.hpp>
 #include <checks/road.hpp>
+#include <checks/solution_checker.hpp>
 #include <curvilinear/route_report.hpp>
 #include <curvilinear/settings.hpp>
+#include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
+#include <planner/goal_aim.hpp>
+#include <planner/receding_horizon.hpp>
+#include <planner/tracking.hpp>
+
+#include "../support/test_support.hpp"
 
 namespace frenetix::planner {
 namespace {
 
 const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
+
+VehicleParameters ford() {
+    return load_vehicle(kConfigs + "/vehicles", 1);
+}
+
+PlannerSetup setup() {
+    PlannerSetup s;
+    s.planner = load_planner_settings(kConfigs + "/planner.yaml");
+    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
+    s.vehicle = ford();
+    return s;
+}
+
+checks::SolutionVerdict judge(const scenario::Scenario& s, const ScenarioRun& run) {
+    return checks::check_solution(s, run.solution, kConfigs + "/vehicles", checks::RoadConfig{});
+}
+
+std::string reasons(const checks::SolutionVerdict& v) {
+    std::string all;
+    for (const auto& r : v.reasons)
+        all += "\n  " + r;
+    return all;
+}
+
+TEST(Tracking, ClampsSteeringRateAndAngleWithMargin) {
+    const auto p = ford();
+    const KsState s{0, 0, 0.0, 10.0, 0};
+    const KsInput u = clamp_input(p, s, {5.0, 0.0}, 0.1, 0.01);
+    EXPECT_NEAR(u.v_delta, 0.99 * p.v_delta_max, 1e-12);
+    // Near the steering limit the rate may only take it up to 99 % of the limit (at walking
+    // speed, where the friction circle allows full lock).
+    const KsState edge{0, 0, 0.99 * p.delta_max - 0.01, 1.0, 0};
+    EXPECT_NEAR(clamp_input(p, edge, {p.v_delta_max, 0.0}, 0.1, 0.01).v_delta, 0.1, 1e-9);
+    const KsState at_limit{0, 0, 0.99 * p.delta_max, 1.0, 0};
+    EXPECT_EQ(clamp_input(p, at_limit, {p.v_delta_max, 0.0}, 0.1, 0.01).v_delta, 0.0);
+}
+
+TEST(Tracking, SteeringStaysInsideTheFrictionCircleOfTheNextState) {
+    const auto p = ford();
+    // At 20 m/s the circle allows tan(delta) <= 0.99 a_max l / v^2; steering further is cut.
+    const KsState s{0, 0, 0.0, 20.0, 0};
+    const double room = std::atan(0.99 * p.a_max * p.wheelbase() / 400.0);
+    const KsInput u = clamp_input(p, {0, 0, room - 0.01, 20.0, 0}, {p.v_delta_max, 0.0}, 0.1);
+    EXPECT_NEAR(u.v_delta, 0.1, 1e-9);  // exactly up to the room
+    EXPECT_NEAR(clamp_input(p, s, {0.0, 0.0}, 0.1).v_delta, 0.0, 1e-12);
+}
+
+TEST(Tracking, AccelerationRespectsFrictionCircleVSwitchAndNoReversing) {
+    const auto p = ford();
+    // Lateral acceleration v^2 tan(delta) / l = 0.8 a_max leaves sqrt(0.99^2 - 0.8^2) a_max.
+    const double v = 10.0;
+    const double delta = std::atan(0.8 * p.a_max * p.wheelbase() / (v * v));
+    const KsState turning{0, 0, delta, v, 0};
+    const double room = std::sqrt(0.99 * 0.99 - 0.8 * 0.8) * p.a_max;
+    EXPECT_NEAR(clamp_input(p, turning, {0.0, -50.0}, 0.1).a, -room, 1e-9);
+    EXPECT_NEAR(clamp_input(p, turning, {0.0, 50.0}, 0.1).a, std::min(room, 0.99 * p.max_acceleration(v)),
+                1e-9);
+    // Above v_switch the positive limit shrinks (a_max v_switch / v).
+    const KsState fast{0, 0, 0.0, 2.0 * p.v_switch, 0};
+    EXPECT_NEAR(clamp_input(p, fast, {0.0, 50.0}, 0.1).a, 0.99 * 0.5 * p.a_max, 1e-9);
+    // Braking never makes the speed negative within the step.
+    const KsState slow{0, 0, 0.0, 0.3, 0};
+    EXPECT_NEAR(clamp_input(p, slow, {0.0, -50.0}, 0.1).a, -3.0, 1e-9);
+}
+
+TEST(Tracking, InputReachesTheTargetSteeringAngleAndSpeed) {
+    const auto p = ford();
+    const KsState s{0, 0, 0.01, 10.0, 0};
+    const TrackingTarget t{1.0, 0.0, 0.0, 10.5, std::tan(0.02) / p.wheelbase()};
+    const KsInput u = tracking_input(p, s, t, 0.1);
+    EXPECT_NEAR(u.v_delta, 0.1, 1e-9);  // (0.02 - 0.01) / 0.1
+    EXPECT_NEAR(u.a, 5.0, 1e-9);        // (10.5 - 10) / 0.1
+}
+
+// Property: whatever the targets, states driven by clamped tracking inputs through the model pass
+// the checker's per-pair KS test (the loop's solutions are feasible by construction).
+TEST(Tracking, ExecutedStatesAreKsFeasibleForRandomTargets) {
+    const auto p = ford();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> kappa(-0.6, 0.6), speed(0.0, 30.0);
+    KsState s{0, 0, 0.0, 8.0, 0.3};
+    std::vector<scenario::SolutionState> states;
+    auto push = [&](int t) {
+        scenario::SolutionState st;
+        st.time = t;
+        rear_to_centre(p, s, st.x, st.y);
+        st.orientation = s.psi;
+        st.velocity = s.v;
+        st.steering_angle = s.delta;
+        states.push_back(st);
+    };
+    push(0);
+    for (int k = 1; k <= 300; ++k) {
+        const TrackingTarget t{0, 0, 0, speed(rng), kappa(rng)};
+        s = ks_integrate(p, s, tracking_input(p, s, t, 0.1), 0.1);
+        push(k);
+    }
+    const auto v = checks::check_ks_trajectory(p, states, 0.1);
+    EXPECT_TRUE(v.feasible) << v.reason << " at " << v.first_infeasible_time;
+}
+
+TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
+    GoalAim aim;
+    aim.has_position = true;
+    aim.s_lo = 100.0;
+    aim.s_hi = 120.0;
+    aim.t_lo = 50;
+    aim.t_hi = 100;
+    LoopConfig c;  // margins 1 s and 2 m
+    // Enter 102 m by 9 s (11.33 m/s); do not pass 118 m before 6 s (19.67 m/s).
+    EXPECT_NEAR(desired_speed(aim, 0.0, 10.0, 0, 0.1, 30.0, 3.0, c), 102.0 / 9.0, 1e-9);
+    EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 30.0, 3.0, c), 15.0, 1e-9);
+    EXPECT_NEAR(desired_speed(aim, 0.0, 25.0, 0, 0.1, 30.0, 3.0, c), 118.0 / 6.0, 1e-9);
+    // The speed limit caps, unless the deadline needs more.
+    EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 12.0, 3.0, c), 12.0, 1e-9);
+    EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 10.0, 3.0, c), 102.0 / 9.0, 1e-9);
+    // Short intervals shrink the margins to a quarter: window 0.4 s -> 0.1 s.
+    aim.t_lo = 6;
+    aim.t_hi = 10;
+    EXPECT_NEAR(desired_speed(aim, 90.0, 5.0, 0, 0.1, 30.0, 3.0, c), 12.0 / 0.9, 1e-9);
+    // The goal's velocity interval applies near the goal (inner 80 %).
+    aim.velocity = scenario::RealRange::between(20.0, 30.0);
+    EXPECT_NEAR(desired_speed(aim, 90.0, 5.0, 0, 0.1, 40.0, 3.0, c), 21.0, 1e-9);
+}
+
+TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
+    GoalAim aim;
+    aim.has_position = true;
+    aim.s_lo = 100.0;
+    aim.s_hi = 120.0;
+    aim.t_lo = 50;
+    aim.t_hi = 100;
+    LoopConfig c;
+    const GoalWindow w = goal_window(aim, 20, 0.1, 1.5, c);
+    EXPECT_EQ(w.weight, c.goal_miss_weight);
+    EXPECT_NEAR(w.s_lo, 100.5, 1e-12);  // + 2 m margin - 1.5 m
+    EXPECT_NEAR(w.s_hi, 116.5, 1e-12);
+    EXPECT_NEAR(w.t_early, 4.0, 1e-12);  // (50 - 20) * 0.1 + 1
+    EXPECT_NEAR(w.t_late, 7.0, 1e-12);   // (100 - 20) * 0.1 - 1
+    aim.has_position = false;
+    EXPECT_EQ(goal_window(aim, 20, 0.1, 1.5, c).weight, 0.0);
+}
+
+TEST(GoalAim, RegionIntervalIsWhereTheReferenceRunsInsideTheGoal) {
+    const auto s = test::straight_road_scenario(false);
+    const auto rs = curvilinear::load_route_settings(kConfigs + "/route.yaml");
+    const auto& p = s.planning_problems()[0];
+    const auto r = curvilinear::analyze_route(s, p, rs.route, rs.reference_path, rs.frame);
+    ASSERT_TRUE(r.frame);
+    const GoalAim aim = make_goal_aim(s, p, *r.frame);
+    ASSERT_TRUE(aim.has_position);
+    // The goal spans x in [100, 120]; the reference starts at x = 0 (no lead-in on this road)
+    // extended by 50 m, so s = x + 50 within the 0.5 m vertex spacing.
+    const double s0 = r.frame->to_frenet({0.0, 0.0}).s;
+    EXPECT_NEAR(aim.s_lo - s0, 100.0, 0.5);
+    EXPECT_NEAR(aim.s_hi - s0, 120.0, 0.5);
+    EXPECT_EQ(aim.t_lo, 0);
+    EXPECT_EQ(aim.t_hi, 120);
+}
 
 TEST(DefaultScenario, ReferenceLineBoxesLieOnTheRoad) {
     const auto s = scenario::make_default_scenario();
@@ -20,16 +189,78 @@ TEST(DefaultScenario, ReferenceLineBoxesLieOnTheRoad) {
     const auto r = curvilinear::analyze_route(s, p, rs.route, rs.reference_path, rs.frame);
     ASSERT_TRUE(r.frame);
     const auto road = checks::DrivableArea::build(s, checks::RoadConfig::competition());
-    int off = 0;
     for (double sv = 70.0; sv < 300.0; sv += 1.0) {
         const auto ref = r.frame->at(sv);
-        if (!road.contains(OrientedBox(ref.position, ref.theta, 4.3, 1.7))) {
-            ++off;
-            ADD_FAILURE() << "off road at s = " << sv << " (" << ref.position.x << ", "
-                          << ref.position.y << ")";
-        }
+        EXPECT_TRUE(road.contains(OrientedBox(ref.position, ref.theta, 4.3, 1.7)))
+            << "off road at s = " << sv << " (" << ref.position.x << ", " << ref.position.y << ")";
     }
-    EXPECT_EQ(off, 0);
+}
+
+TEST(Planner, SolvesTheDefaultScenario) {
+    const auto s = scenario::make_default_scenario();
+    const ScenarioRun run = plan_scenario(s, setup());
+    ASSERT_EQ(run.problems.size(), 1u);
+    EXPECT_EQ(run.problems[0].status, RunStatus::goal_reached) << run.problems[0].message;
+    const auto v = judge(s, run);
+    EXPECT_TRUE(v.valid()) << reasons(v);
+    EXPECT_EQ(run.problems[0].cycles, run.problems[0].states.size() - 1);  // replans every step
+    EXPECT_EQ(run.problems[0].cycle_ms.size(), run.problems[0].cycles);
+}
+
+TEST(Planner, OvertakesOrStopsForAStandingCar) {
+    const auto s = test::straight_road_scenario(true);
+    const ScenarioRun run = plan_scenario(s, setup());
+    EXPECT_EQ(run.problems[0].status, RunStatus::goal_reached) << run.problems[0].message;
+    const auto v = judge(s, run);
+    EXPECT_TRUE(v.valid()) << reasons(v);
+}
+
+// Non-interactive traffic does not react: a faster follower in the ego's lane drives into an ego
+// that keeps its slow speed. The planner checks obstacles behind as well as ahead and must get
+// out of the way (accelerate or change lanes).
+TEST(Planner, AvoidsARearEndCollisionWithAFasterFollower) {
+    auto d = test::straight_road_scenario(false).data();
+    d.planning_problems[0].initial_state.position = {40.0, 0.0};
+    d.planning_problems[0].initial_state.velocity = scenario::RealRange::of(5.0);
+    scenario::Obstacle f;
+    f.id = 60;
+    f.role = scenario::ObstacleRole::dynamic_obstacle;
+    f.type = scenario::ObstacleType::car;
+    f.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
+    for (int k = 0; k <= 120; ++k) {
+        scenario::State st;
+        st.position = {15.0 + 14.0 * 0.1 * k, 0.0};
+        st.orientation = scenario::RealRange::of(0.0);
+        st.velocity = scenario::RealRange::of(14.0);
+        st.time = scenario::StepRange::of(k);
+        if (k == 0)
+            f.initial_state = st;
+        else
+            f.trajectory.push_back(st);
+    }
+    d.obstacles.push_back(f);
+    const auto s = scenario::Scenario::create(std::move(d));
+    const ScenarioRun run = plan_scenario(s, setup());
+    const auto v = judge(s, run);
+    EXPECT_TRUE(v.collision_free) << reasons(v);
+    EXPECT_TRUE(v.valid()) << reasons(v);
+}
+
+// A few corpus scenarios of different kinds (urban junction, highway, cooperative); each solution
+// must be valid by the checker. Skipped without the corpus.
+TEST(Planner, SolvesCorpusScenarios) {
+    const auto dir = test::corpus_dir();
+    if (!dir) {
+        GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
+                        "../shared/scenarios";
+    }
+    for (const char* id : {"DEU_Flensburg-56_1_T-1", "USA_US101-13_2_T-1", "C-DEU_B471-1_3_T-1",
+                           "ZAM_Tjunction-1_277_T-1"}) {
+        const auto s = scenario::read_scenario(*dir / "noninteractive" / (std::string(id) + ".xml"));
+        const ScenarioRun run = plan_scenario(s, setup());
+        const auto v = judge(s, run);
+        EXPECT_TRUE(v.valid()) << id << reasons(v);
+    }
 }
 
 }  // namespace

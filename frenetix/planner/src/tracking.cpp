@@ -27,6 +27,25 @@ KsInput clamp_input(const VehicleParameters& p, const KsState& s, KsInput u, dou
     double a = u.a;
     a = std::min(a, std::max(up, 0.0));
     a = std::max(a, std::min(down, 0.0));
+    // The next state's lateral acceleration v'^2 tan(delta') / l must stay inside the friction
+    // circle too, or the following step has no feasible input: steer no further than that
+    // allows, and where the steering rate cannot back off fast enough, slow down within the
+    // braking room left.
+    auto delta_room = [&](double v_next) {
+        return v_next > 1e-6 ? std::atan(a_cap * p.wheelbase() / (v_next * v_next)) : p.delta_max;
+    };
+    const double room = delta_room(s.v + a * dt);
+    const double next = s.delta + vd * dt;
+    if (std::abs(next) > room) {
+        const double wanted = (std::copysign(room, next) - s.delta) / dt;
+        vd = std::clamp(wanted, p.v_delta_min * keep, p.v_delta_max * keep);
+        const double reached = std::abs(s.delta + vd * dt);
+        if (reached > room) {
+            // Slow to the speed at which the reachable angle is inside the circle.
+            const double v_ok = std::sqrt(a_cap * p.wheelbase() / std::tan(reached));
+            a = std::max((v_ok - s.v) / dt, std::min(down, 0.0));
+        }
+    }
     return {vd, a};
 }
 
