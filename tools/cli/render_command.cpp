@@ -1,4 +1,6 @@
 // `frenetix render`: an SVG of a scenario at one time step, optionally with a solution.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,28 +9,107 @@
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <checks/collision.hpp>
+#include <prediction/occupancy.hpp>
 
 #include "commands.hpp"
+#include "plan_setup.hpp"
 #include "svg_render.hpp"
 
 namespace frenetix::cli {
+
+namespace {
+
+/// Replans the scenario (deterministic for a given configuration) up to the cycle at `step` of
+/// the first planning problem and returns that cycle's candidates by fate.
+std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s, const PlanConfig& cfg,
+                                         int step) {
+    std::vector<BundleLine> bundle;
+    bool found = false;
+    const planner::CycleObserver observer = [&](int k, const planner::PlanningCycle& cycle,
+                                                const planner::CycleResult& result) {
+        if (k < step)
+            return true;
+        found = true;
+        const planner::Evaluator& e = cycle.evaluator();
+        const auto& ranking = e.result().ranking;
+        const prediction::Occupancy world = prediction::Occupancy::build(
+            s, k, static_cast<int>(e.steps()), cfg.setup.planner.prediction);
+        // At most ~600 lines, evenly over the ranking, the cheapest always included.
+        const std::size_t stride = std::max<std::size_t>(1, ranking.size() / 600);
+        for (std::size_t r = 0; r < ranking.size(); r += stride) {
+            const std::size_t c = ranking[r];
+            BundleLine line;
+            line.kind = BundleLine::Kind::infeasible;
+            if (e.reason(c) == checks::Infeasibility::none) {
+                line.kind = checks::first_collision(world, k, e.x(c), e.y(c), e.theta(c),
+                                                    cycle.checks().ego)
+                                ? BundleLine::Kind::collision
+                                : BundleLine::Kind::feasible;
+            }
+            for (std::size_t i = 0; i < e.steps(); ++i) {
+                if (line.kind != BundleLine::Kind::infeasible) {
+                    line.points.push_back({e.x(c)[i], e.y(c)[i]});
+                    continue;
+                }
+                // Infeasible candidates were not converted past their failing point: convert
+                // their Frenet states here.
+                const auto f = e.frenet_at(c, i);
+                Vec2 q{};
+                if (cycle.frame().to_cartesian(f.s, f.d, q) != curvilinear::FrameStatus::ok)
+                    break;
+                line.points.push_back(q);
+            }
+            bundle.push_back(std::move(line));
+        }
+        if (!result.plan.empty()) {
+            BundleLine chosen;
+            chosen.kind = BundleLine::Kind::chosen;
+            for (std::size_t i = 0; i < result.plan.size(); ++i)
+                chosen.points.push_back({result.plan.x[i], result.plan.y[i]});
+            bundle.push_back(std::move(chosen));
+        }
+        return false;
+    };
+    if (s.planning_problems().empty())
+        throw std::invalid_argument(s.origin() + ": no planning problem to draw candidates for");
+    const auto& p = s.planning_problems().front();
+    const auto road = checks::DrivableArea::build(s, cfg.setup.planner.road);
+    (void)planner::run_problem(s, p, cfg.setup, road,
+                               planner::ground_truth_world(s, cfg.setup.planner.prediction),
+                               observer);
+    if (!found) {
+        throw std::invalid_argument("no planning cycle at time step " + std::to_string(step) +
+                                    " (the run ended before it, or the problem starts later)");
+    }
+    return bundle;
+}
+
+}  // namespace
 
 void add_render_command(CLI::App& app, Action& action) {
     auto scenario_file = std::make_shared<std::string>();
     auto solution_file = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto step = std::make_shared<int>(0);
+    auto candidates = std::make_shared<bool>(false);
+    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/planner.yaml");
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Draw a scenario as SVG at time step K: lanelets (drivable grey, sidewalks and bicycle "
         "lanes sand), the goal regions, every obstacle at K with the path it still drives, the "
-        "initial state, and, with a solution, the ego trajectory and the ego box at K.");
+        "initial state, and, with a solution, the ego trajectory and the ego box at K. With "
+        "--candidates, the planner is run (deterministically, with --config) up to its cycle at "
+        "K and that cycle's sampled trajectories are drawn: feasible green, kinematically "
+        "infeasible grey, colliding purple, chosen black.");
     cmd->add_option("SCENARIO", *scenario_file, "CommonRoad scenario XML")->required();
     cmd->add_option("SOLUTION", *solution_file, "CommonRoad solution XML (optional)");
     cmd->add_option("--out", *out, "output SVG file")->required();
     cmd->add_option("--step", *step, "time step to draw")->capture_default_str();
-    cmd->callback([&action, scenario_file, solution_file, out, step] {
-        action = [scenario_file, solution_file, out, step] {
+    cmd->add_flag("--candidates", *candidates, "draw the candidate bundle of the cycle at K");
+    cmd->add_option("--config", *config, "planner YAML for --candidates")->capture_default_str();
+    cmd->callback([&action, scenario_file, solution_file, out, step, candidates, config] {
+        action = [scenario_file, solution_file, out, step, candidates, config] {
             if (*step < 0)
                 throw std::invalid_argument("--step must not be negative");
             const auto s = scenario::read_scenario(*scenario_file);
@@ -37,8 +118,11 @@ void add_render_command(CLI::App& app, Action& action) {
             std::optional<scenario::Solution> sol;
             if (!solution_file->empty())
                 sol = scenario::read_solution(*solution_file);
-            write_file_atomically(
-                *out, render_svg(s, sol ? &*sol : nullptr, *step, FRENETIX_CONFIG_DIR "/vehicles"));
+            std::vector<BundleLine> bundle;
+            if (*candidates)
+                bundle = candidate_bundle(s, load_plan_config(*config, 0), *step);
+            write_file_atomically(*out, render_svg(s, sol ? &*sol : nullptr, *step,
+                                                   FRENETIX_CONFIG_DIR "/vehicles", bundle));
             std::cout << *out << "\n";
             return kExitOk;
         };

@@ -65,6 +65,7 @@ class PlanningCycle {
     /// The evaluator of the last rung tried (for drawing the candidate bundle).
     [[nodiscard]] const Evaluator& evaluator() const { return *last_; }
     [[nodiscard]] const SelectionChecks& checks() const { return checks_; }
+    [[nodiscard]] const curvilinear::CurvilinearFrame& frame() const { return frame_; }
     /// The Frenet start of the last cycle (valid when start_in_frame).
     [[nodiscard]] const StartState& start() const { return start_; }
 
