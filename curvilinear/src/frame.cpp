@@ -162,6 +162,45 @@ void CurvilinearFrame::build_domain() {
             }
         }
     }
+    // Where the path crosses (or nearly touches) another part of itself, the probes above, taken
+    // every ~2 m and from 1 m out, can miss the crossing. Every vertex therefore also keeps
+    // within half its clearance: the distance to the nearest part of the path that is not its own
+    // neighbourhood (an arc length more than twice the distance plus 2 m away, which a path can
+    // only reach by leaving and coming back). Inside half the clearance the nearest preimage is
+    // the vertex's own part.
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p{x_[i], y_[i]};
+        const auto cx = static_cast<std::int64_t>((p.x - grid_x0_) / cell_);
+        const auto cy = static_cast<std::int64_t>((p.y - grid_y0_) / cell_);
+        if (cx < 0 || cy < 0 || cx >= grid_nx_ || cy >= grid_ny_)
+            continue;
+        const auto c = static_cast<std::size_t>(cy * grid_nx_ + cx);
+        // Per side: a part of the path on one side of the tangent limits that side; one that
+        // passes through (endpoints on both sides) limits both.
+        double clear_left = 2.0 * config_.lateral_limit, clear_right = clear_left;
+        const Vec2 tangent{std::cos(theta_[i]), std::sin(theta_[i])};
+        auto side_of = [&](Vec2 v) { return tangent.x * (v.y - p.y) - tangent.y * (v.x - p.x); };
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            const std::size_t j = cell_segments_[k];
+            const Vec2 a{x_[j], y_[j]}, b{x_[j + 1], y_[j + 1]};
+            const Vec2 ab = b - a;
+            const double len2 = ab.x * ab.x + ab.y * ab.y;
+            const double t =
+                len2 > 0.0 ? std::clamp(((p - a).x * ab.x + (p - a).y * ab.y) / len2, 0.0, 1.0) : 0.0;
+            const Vec2 q = a + t * ab;
+            const double dist = std::hypot(p.x - q.x, p.y - q.y);
+            const double s_q = s_[j] + t * (s_[j + 1] - s_[j]);
+            if (std::abs(s_q - s_[i]) <= 2.0 * dist + 2.0)
+                continue;
+            const double sa = side_of(a), sb = side_of(b);
+            if (sa >= 0.0 || sb >= 0.0)
+                clear_left = std::min(clear_left, dist);
+            if (sa <= 0.0 || sb <= 0.0)
+                clear_right = std::min(clear_right, dist);
+        }
+        extent_left_[i] = std::min(extent_left_[i], 0.5 * clear_left);
+        extent_right_[i] = std::min(extent_right_[i], 0.5 * clear_right);
+    }
 }
 
 double CurvilinearFrame::lateral_extent(double s, bool left) const {

@@ -47,8 +47,10 @@ TEST(CorpusRoutes, EveryPlanningProblemHasARouteAndADomainCoveringStartAndGoal) 
                 const FrenetPoint back = f.to_frenet(xy);
                 ASSERT_EQ(back.status, FrameStatus::ok)
                     << row.benchmark_id << " s=" << sv << " d=" << dv;
-                worst_round_trip =
-                    std::max(worst_round_trip, std::abs(back.s - sv) + std::abs(back.d - dv));
+                const double err = std::abs(back.s - sv) + std::abs(back.d - dv);
+                EXPECT_LT(err, 1e-6) << row.benchmark_id << " problem " << p.id << " s=" << sv
+                                     << " d=" << dv << " -> s=" << back.s << " d=" << back.d;
+                worst_round_trip = std::max(worst_round_trip, err);
             }
         }
     }
