@@ -25,6 +25,14 @@ const char* to_string(Rung r) {
     return "?";
 }
 
+namespace {
+VehicleParameters scaled_steering_rate(VehicleParameters v, double factor) {
+    v.v_delta_min *= factor;
+    v.v_delta_max *= factor;
+    return v;
+}
+}  // namespace
+
 PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
                              const VehicleParameters& vehicle,
                              const sampling::SamplingConfig& sampling,
@@ -34,12 +42,12 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
       vehicle_(vehicle),
       sampling_(sampling),
       loop_(loop),
-      evaluator_(frame, vehicle, sampling, weights, evaluator) {
+      evaluator_(frame, scaled_steering_rate(vehicle, loop.steering_rate_factor), sampling,
+                 weights, evaluator) {
     if (loop.relaxed_steering_rate_factor > 0.0) {
-        VehicleParameters relaxed = vehicle;
-        relaxed.v_delta_min *= loop.relaxed_steering_rate_factor;
-        relaxed.v_delta_max *= loop.relaxed_steering_rate_factor;
-        relaxed_ = std::make_unique<Evaluator>(frame, relaxed, sampling, weights, evaluator);
+        relaxed_ = std::make_unique<Evaluator>(
+            frame, scaled_steering_rate(vehicle, loop.relaxed_steering_rate_factor), sampling,
+            weights, evaluator);
     }
     // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
     // collision box carries a safety margin for the tracking error between plan and execution;

@@ -117,7 +117,14 @@ double desired_speed(const GoalAim& aim, double s, double v, int step, double dt
             lo = t_late > 0.0 ? enter / t_late : kUnbounded;
         if (t_early > 0.0)
             hi = std::max(0.0, leave) / t_early;
-        near_goal = enter < std::max(v, 1.0) * horizon_s + 10.0;
+        // Near enough to start matching the goal's velocity interval: within a horizon's
+        // driving plus the distance a comfortable 1.5 m/s^2 needs for the speed change.
+        double change = 0.0;
+        if (aim.velocity) {
+            const double dv = std::max({0.0, aim.velocity->start - v, v - aim.velocity->end});
+            change = dv * (v + 0.5 * dv) / 1.5;
+        }
+        near_goal = enter < std::max(v, 1.0) * horizon_s + 10.0 + change;
     }
     // The speed closest to the current one that meets both deadlines (the planner cannot change
     // speed instantly; replanning every cycle corrects the lag), the speed limit unless the

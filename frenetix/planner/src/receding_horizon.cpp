@@ -135,6 +135,10 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
                         &road);
     const checks::EgoFootprint bare{veh.length, veh.width, veh.b_r};
+    cycle.set_goal_test([&s, &p, &veh](int step, double x, double y, double theta, double v) {
+        const Vec2 centre{x + veh.b_r * std::cos(theta), y + veh.b_r * std::sin(theta)};
+        return checks::is_goal_reached({centre, theta, v, step}, p, s);
+    });
 
     Plan plan;
     std::size_t plan_index = 0;  // index into plan of the executed state

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,11 @@ class PlanningCycle {
                   const checks::DrivableArea* road);
 
     [[nodiscard]] CycleResult plan(const CycleRequest& request, const prediction::Occupancy& world);
+
+    /// See SelectionChecks::reaches_goal (the loop sets it once per problem).
+    void set_goal_test(std::function<bool(int, double, double, double, double)> test) {
+        checks_.reaches_goal = std::move(test);
+    }
 
     /// The evaluator of the last rung tried (for drawing the candidate bundle).
     [[nodiscard]] const Evaluator& evaluator() const { return *last_; }

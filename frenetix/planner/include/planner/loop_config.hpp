@@ -10,6 +10,9 @@ namespace frenetix::planner {
 struct LoopConfig {
     int replan_every_steps = 1;      ///< replan after this many executed steps
     double safety_margin_m = 0.2;    ///< added to the ego box's length and width when planning
+    /// The steering-rate bounds the sampling levels check candidates against, as a multiple of the
+    /// vehicle's (1: the real bounds).
+    double steering_rate_factor = 1.0;
     /// Relaxed rung (after the densest level): the steering-rate bounds the candidates are
     /// checked against are multiplied by this; execution still clamps to the real bounds, and
     /// replanning from the executed state absorbs the difference (0 disables the rung).

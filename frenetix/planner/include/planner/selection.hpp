@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 
 #include <planner/evaluator.hpp>
@@ -25,6 +26,10 @@ struct SelectionChecks {
     const checks::DrivableArea* road = nullptr;    ///< road compliance when set
     checks::EgoFootprint road_box;                 ///< box that must stay on the road
     std::size_t batch = 64;                        ///< candidates checked per parallel batch
+    /// Whether a state (absolute step, position, heading, speed of the planned point) reaches the
+    /// goal. When set, a candidate is checked only up to its first such state: the solution ends
+    /// there, so what would follow (e.g. the end of the road just past the goal) does not count.
+    std::function<bool(int step, double x, double y, double theta, double v)> reaches_goal;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
@@ -42,7 +47,7 @@ struct SelectionChecks {
                                                      const checks::EgoFootprint& ego,
                                                      std::size_t batch = 64) {
     return select_collision_free(evaluator, world, first_step,
-                                 SelectionChecks{ego, nullptr, {}, batch});
+                                 SelectionChecks{ego, nullptr, {}, batch, {}});
 }
 
 /// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies
