@@ -28,8 +28,8 @@ costs:
 loop:
   replan_every_steps: 1             # replan from the executed state after every step
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks
-  steering_rate_factor: 1.0         # sampling levels check against the steering-rate bounds x this
-  relaxed_steering_rate_factor: 4.0 # rung after the densest level: steering-rate bounds x this
+  steering_rate_factor: 4.0         # sampling levels check against the steering-rate bounds x this
+  relaxed_steering_rate_factor: 16.0 # rung after the densest level: steering-rate bounds x this
   emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval

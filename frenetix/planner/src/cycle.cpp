@@ -109,6 +109,9 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
         out.start_in_frame = false;
         return out;
     }
+    checks_.tracking = &vehicle_;
+    checks_.start = q.ego;
+    checks_.dt = sampling_.dt;
     start_.frenet = curvilinear::to_time_form(arc);
     start_.d_prime = arc.d_prime;
     start_.d_pprime = arc.d_pprime;

@@ -2,7 +2,10 @@
 #include <cmath>
 #include <vector>
 
+#include <array>
+
 #include <planner/selection.hpp>
+#include <planner/tracking.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -24,24 +27,42 @@ namespace {
 
 enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2 };
 
-/// The index of candidate c's first goal state, if it has one.
-std::optional<std::size_t> first_goal_state(const Evaluator& e, std::size_t c, int first_step,
+constexpr std::size_t kMaxSteps = 1024;
+
+/// The states a candidate is judged by: its own, or the simulated tracking of it.
+struct Path {
+    std::span<const double> x, y, theta, v;
+    std::array<double, kMaxSteps> sx, sy, st, sv;
+};
+
+void path_of(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& p) {
+    if (checks.tracking == nullptr || e.steps() > kMaxSteps) {
+        p.x = e.x(c);
+        p.y = e.y(c);
+        p.theta = e.theta(c);
+        p.v = e.v(c);
+        return;
+    }
+    const std::size_t n = e.steps();
+    simulate_tracking(*checks.tracking, checks.start, e.v(c), e.kappa(c), checks.dt,
+                      {p.sx.data(), n}, {p.sy.data(), n}, {p.st.data(), n}, {p.sv.data(), n});
+    p.x = {p.sx.data(), n};
+    p.y = {p.sy.data(), n};
+    p.theta = {p.st.data(), n};
+    p.v = {p.sv.data(), n};
+}
+
+/// The index of the path's first goal state, if it has one.
+std::optional<std::size_t> first_goal_state(const Path& p, int first_step,
                                             const SelectionChecks& checks) {
     if (!checks.reaches_goal)
         return std::nullopt;
-    for (std::size_t i = 0; i < e.steps(); ++i) {
-        if (checks.reaches_goal(first_step + static_cast<int>(i), e.x(c)[i], e.y(c)[i],
-                                e.theta(c)[i], e.v(c)[i]))
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+        if (checks.reaches_goal(first_step + static_cast<int>(i), p.x[i], p.y[i], p.theta[i],
+                                p.v[i]))
             return i;
     }
     return std::nullopt;
-}
-
-/// Steps of candidate c that count: up to its first goal state, else all.
-std::size_t counted_steps(const Evaluator& e, std::size_t c, int first_step,
-                          const SelectionChecks& checks) {
-    const auto g = first_goal_state(e, c, first_step, checks);
-    return g ? *g + 1 : e.steps();
 }
 
 /// Checks `order` (ranking positions) in batches and records the first candidate passing.
@@ -57,9 +78,12 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t k = r.begin(); k != r.end(); ++k) {
                                   const std::size_t c = ranking[order[k]];
-                                  const std::size_t n = counted_steps(e, c, first_step, checks);
-                                  const auto x = e.x(c).first(n), y = e.y(c).first(n),
-                                             th = e.theta(c).first(n);
+                                  Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+                                  path_of(e, c, checks, path);
+                                  const auto g = first_goal_state(path, first_step, checks);
+                                  const std::size_t n = g ? *g + 1 : path.x.size();
+                                  const auto x = path.x.first(n), y = path.y.first(n),
+                                             th = path.theta.first(n);
                                   std::uint8_t v = pass;
                                   if (checks::first_collision(world, first_step, x, y, th,
                                                               checks.ego)) {
@@ -103,9 +127,10 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, feasible, 64),
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                                  Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+                                  path_of(e, ranking[k], checks, path);
                                   reaches[k] =
-                                      first_goal_state(e, ranking[k], first_step, checks)
-                                          .has_value();
+                                      first_goal_state(path, first_step, checks).has_value();
                               }
                           });
         std::vector<std::size_t> first;

@@ -56,4 +56,21 @@ KsInput tracking_input(const VehicleParameters& p, const KsState& s, const Track
     return clamp_input(p, s, raw, dt, margin);
 }
 
+void simulate_tracking(const VehicleParameters& p, const KsState& start,
+                       std::span<const double> v, std::span<const double> kappa, double dt,
+                       std::span<double> x_out, std::span<double> y_out,
+                       std::span<double> theta_out, std::span<double> v_out) {
+    KsState s = start;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i > 0) {
+            const TrackingTarget t{0.0, 0.0, 0.0, v[i], kappa[i]};
+            s = ks_integrate(p, s, tracking_input(p, s, t, dt), dt, 2);
+        }
+        x_out[i] = s.x;
+        y_out[i] = s.y;
+        theta_out[i] = s.psi;
+        v_out[i] = s.v;
+    }
+}
+
 }  // namespace frenetix::planner

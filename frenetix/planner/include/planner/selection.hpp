@@ -8,6 +8,7 @@
 
 #include <checks/collision.hpp>
 #include <checks/road.hpp>
+#include <frenetix/common/ks_model.hpp>
 #include <prediction/occupancy.hpp>
 
 namespace frenetix::planner {
@@ -30,6 +31,12 @@ struct SelectionChecks {
     /// goal. When set, a candidate is checked only up to its first such state: the solution ends
     /// there, so what would follow (e.g. the end of the road just past the goal) does not count.
     std::function<bool(int step, double x, double y, double theta, double v)> reaches_goal;
+    /// When set, a candidate is judged by the path the KS-driven ego drives when it tracks the
+    /// candidate from `start` (simulate_tracking), not by the candidate itself: the two differ
+    /// where the candidate asks for more steering rate than the vehicle has.
+    const VehicleParameters* tracking = nullptr;
+    KsState start{};
+    double dt = 0.1;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
@@ -47,7 +54,7 @@ struct SelectionChecks {
                                                      const checks::EgoFootprint& ego,
                                                      std::size_t batch = 64) {
     return select_collision_free(evaluator, world, first_step,
-                                 SelectionChecks{ego, nullptr, {}, batch, {}});
+                                 SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1});
 }
 
 /// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies
