@@ -41,6 +41,7 @@ add_subdirectory(prediction)
 add_subdirectory(checks)
 add_subdirectory(costs)
 add_subdirectory(frenetix/planner)
+add_subdirectory(frenetix/sim)
 add_subdirectory(tools)
 
 if(FRENETIX_BUILD_TESTS)

@@ -18,11 +18,13 @@ evaluator:
   block_size: 64                    # candidates per parallel task
   vehicle_type: 1                   # configs/vehicles/vehicle_<type>.yaml
 costs:
-  # FRENETIX defaults (velocity_offset 1, distance_to_reference_path 5, jerks 0.2).
+  # FRENETIX defaults (velocity_offset 1, distance_to_reference_path 5, jerks 0.2), with the
+  # reference weight doubled: corpus TR1 median 5.15 -> 4.75, mean 28.9 -> 27.4 (tuning runs in
+  # the issue 6 note).
   lateral_jerk: 0.2
   longitudinal_jerk: 0.2
   velocity_offset: 1.0
-  distance_to_reference_path: 5.0
+  distance_to_reference_path: 10.0
   orientation_offset: 0.0
   acceleration: 0.0
 loop:

@@ -11,10 +11,11 @@ add_executable(frenetix
   cli/plan_setup.cpp
   cli/plan_command.cpp
   cli/batch_util.cpp
-  cli/batch_command.cpp)
+  cli/batch_command.cpp
+  cli/simulate_command.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
-                               frenetix::costs frenetix::prediction frenetix::planner CLI11::CLI11 spdlog::spdlog)
+                               frenetix::costs frenetix::prediction frenetix::planner frenetix::sim CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(frenetix PRIVATE FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 frenetix_target_defaults(frenetix)
 

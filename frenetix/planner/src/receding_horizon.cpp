@@ -28,6 +28,8 @@ const char* to_string(RunStatus s) {
             return "time_limit";
         case RunStatus::stuck:
             return "stuck";
+        case RunStatus::aborted:
+            return "aborted";
     }
     return "?";
 }
@@ -93,7 +95,8 @@ WorldSource ground_truth_world(const scenario::Scenario& scenario,
 
 ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProblem& p,
                        const PlannerSetup& setup, const checks::DrivableArea& road,
-                       const WorldSource& world, const CycleObserver& observer) {
+                       const WorldSource& world, const CycleObserver& observer,
+                       const ExecutionHook& executed) {
     const auto started = Clock::now();
     const VehicleParameters& veh = setup.vehicle;
     const LoopConfig& loop = setup.planner.loop;
@@ -222,6 +225,11 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         ++plan_index;
         ++since_replan;
         run.states.push_back(to_solution_state(veh, ego, step + 1));
+        if (executed && !executed(run.states.back())) {
+            run.status = RunStatus::aborted;
+            run.message = "stopped by the simulation at time step " + std::to_string(step + 1);
+            break;
+        }
         // The executed state against the world at its time step (the bare box).
         const double xs[1] = {ego.x}, ys[1] = {ego.y}, th[1] = {ego.psi};
         if (const auto hit = checks::first_collision(occupancy, step + 1, xs, ys, th, bare)) {

@@ -23,7 +23,7 @@ struct PlannerSetup {
 };
 
 /// How a planning problem's run ended.
-enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, stuck };
+enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, stuck, aborted };
 [[nodiscard]] const char* to_string(RunStatus s);
 
 struct ProblemRun {
@@ -45,6 +45,10 @@ using WorldSource = std::function<prediction::Occupancy(int step, int steps,
 using CycleObserver =
     std::function<bool(int step, const PlanningCycle& cycle, const CycleResult& result)>;
 
+/// Called with every newly executed state (an interactive simulation moves the ego and advances
+/// the traffic here); return false to stop the run (status aborted, the states so far kept).
+using ExecutionHook = std::function<bool(const scenario::SolutionState& executed)>;
+
 /// Drives one planning problem to its goal: route and reference once, then every
 /// replan_every_steps a planning cycle from the executed state; the ego follows the plan through
 /// the KS model (tracking input, clamped to the limits, integrated), so the executed states are
@@ -53,7 +57,8 @@ using CycleObserver =
 [[nodiscard]] ProblemRun run_problem(const scenario::Scenario& scenario,
                                      const scenario::PlanningProblem& problem,
                                      const PlannerSetup& setup, const checks::DrivableArea& road,
-                                     const WorldSource& world, const CycleObserver& observer = {});
+                                     const WorldSource& world, const CycleObserver& observer = {},
+                                     const ExecutionHook& executed = {});
 
 /// The ground-truth world of a non-interactive scenario (trajectories, occupancy sets, static
 /// obstacles) with the configured prediction for obstacles known only by their state.

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <frenetix/scenario/scenario.hpp>
+
+namespace frenetix::sim {
+
+/// The fields of simulation_config.yaml (converted from CommonRoad's simulation_config.p) the
+/// co-simulation uses; the file's other fields are left alone.
+struct SimulationConfig {
+    double dt = 0.1;
+    int presimulation_steps = 0;
+    int simulation_steps = 0;
+    int random_seed = 0;
+    double ego_length = 5.0;
+    double ego_width = 2.0;
+};
+
+/// An interactive scenario folder: `<id>.cr.xml`, `<id>.sumo.cfg` (with its .net.xml and
+/// .rou.xml), `simulation_config.yaml`.
+struct InteractiveScenario {
+    std::filesystem::path folder;
+    std::filesystem::path sumo_config;
+    scenario::Scenario scenario;
+    SimulationConfig config;
+};
+
+/// Whether `folder` holds an interactive scenario (a .sumo.cfg and a .cr.xml).
+[[nodiscard]] bool is_interactive_folder(const std::filesystem::path& folder);
+
+/// Loads the folder. Throws frenetix::ScenarioError for a bad .cr.xml and std::invalid_argument
+/// naming the file for a missing piece or a bad simulation_config.yaml.
+[[nodiscard]] InteractiveScenario load_interactive(const std::filesystem::path& folder);
+
+}  // namespace frenetix::sim

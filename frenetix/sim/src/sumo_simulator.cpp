@@ -1,0 +1,331 @@
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include <libsumo/libtraci.h>
+#include <frenetix/common/oriented_box.hpp>
+#include <sim/sumo_simulator.hpp>
+
+namespace frenetix::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const char* const kEgo = "ego";
+
+std::string last_line(const std::filesystem::path& log) {
+    if (log.empty())
+        return {};
+    std::ifstream in(log);
+    std::string line, last;
+    while (std::getline(in, line)) {
+        if (line.find("rror") != std::string::npos || last.empty())
+            last = line;
+    }
+    return last;
+}
+
+bool exited(pid_t pid, int& status) {
+    return pid > 0 && ::waitpid(pid, &status, WNOHANG) == pid;
+}
+
+std::string describe_exit(int status) {
+    if (WIFEXITED(status))
+        return "exit code " + std::to_string(WEXITSTATUS(status));
+    if (WIFSIGNALED(status))
+        return "signal " + std::to_string(WTERMSIG(status));
+    return "status " + std::to_string(status);
+}
+
+}  // namespace
+
+Vec2 sumo_front_to_centre(Vec2 front, double theta, double length) {
+    return {front.x - 0.5 * length * std::cos(theta), front.y - 0.5 * length * std::sin(theta)};
+}
+Vec2 centre_to_sumo_front(Vec2 centre, double theta, double length) {
+    return {centre.x + 0.5 * length * std::cos(theta), centre.y + 0.5 * length * std::sin(theta)};
+}
+double sumo_angle_to_theta(double degrees) {
+    double t = (90.0 - degrees) * kPi / 180.0;
+    t = std::remainder(t, 2.0 * kPi);  // (-pi, pi]
+    return t <= -kPi ? t + 2.0 * kPi : t;
+}
+double theta_to_sumo_angle(double theta) {
+    return 90.0 - theta * 180.0 / kPi;
+}
+
+int SumoSimulator::free_port() {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0)
+        throw SimulationError(std::string("socket: ") + std::strerror(errno));
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    socklen_t len = sizeof a;
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+        ::close(fd);
+        throw SimulationError(std::string("no free port: ") + std::strerror(errno));
+    }
+    const int port = ntohs(a.sin_port);
+    ::close(fd);
+    return port;
+}
+
+SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
+    if (!std::filesystem::exists(o.config))
+        throw SimulationError(o.config.string() + ": SUMO configuration not found");
+    // A connection SUMO has closed must fail the next TraCI call, not kill us with SIGPIPE.
+    ::signal(SIGPIPE, SIG_IGN);
+    port_ = o.port > 0 ? o.port : free_port();
+    const std::string binary = !o.binary.empty() ? o.binary : (o.gui ? "sumo-gui" : "sumo");
+    std::vector<std::string> args = {binary,
+                                     "-c",
+                                     o.config.string(),
+                                     "--remote-port",
+                                     std::to_string(port_),
+                                     "--seed",
+                                     std::to_string(o.seed),
+                                     "--step-length",
+                                     std::to_string(o.dt),
+                                     "--no-step-log",
+                                     "true"};
+    if (o.gui) {
+        args.insert(args.end(), {"--start", "--quit-on-end"});
+    }
+    std::vector<char*> argv;
+    for (auto& a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string log = o.log.empty() ? std::string("/dev/null") : o.log.string();
+    // SUMO validates its XML against schemas under SUMO_HOME and otherwise fetches them from
+    // the web (failing offline), so the child gets it whenever the caller has not set it.
+    if (std::getenv("SUMO_HOME") == nullptr)
+        ::setenv("SUMO_HOME", "/usr/share/sumo", 0);
+    pid_ = ::fork();
+    if (pid_ < 0)
+        throw SimulationError(std::string("fork: ") + std::strerror(errno));
+    if (pid_ == 0) {
+        ::setpgid(0, 0);
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+            ::dup2(fd, STDOUT_FILENO);
+            ::dup2(fd, STDERR_FILENO);
+        }
+        ::execvp(argv[0], argv.data());
+        const std::string msg = "cannot run '" + binary + "': " + std::strerror(errno) + "\n";
+        (void)!::write(STDERR_FILENO, msg.data(), msg.size());
+        ::_exit(127);
+    }
+    ::setpgid(pid_, pid_);
+    // Connect: single attempts every 50 ms, watching whether SUMO is still alive (a malformed
+    // network, a port in use or a missing binary end the process within a second).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    for (;;) {
+        int status = 0;
+        if (exited(pid_, status)) {
+            pid_ = -1;
+            const std::string why = last_line(o.log);
+            throw SimulationError("SUMO (" + binary + " -c " + o.config.string() + ") exited (" +
+                                  describe_exit(status) + ") before accepting a connection on port " +
+                                  std::to_string(port_) + (why.empty() ? "" : ": " + why));
+        }
+        try {
+            libtraci::Simulation::init(port_, 0, "localhost", "frenetix-" + std::to_string(port_));
+            connected_ = true;
+            break;
+        } catch (const std::exception&) {
+            if (std::chrono::steady_clock::now() > deadline) {
+                shutdown();
+                throw SimulationError("SUMO did not accept a connection on port " +
+                                      std::to_string(port_) + " within 60 s");
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+    }
+    try {
+        for (int k = 0; k < o.presimulation_steps; ++k)
+            libtraci::Simulation::step();
+        for (const auto& id : libtraci::Vehicle::getIDList()) {
+            libtraci::Vehicle::subscribe(id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,
+                                              libsumo::VAR_SPEED, libsumo::VAR_LENGTH,
+                                              libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
+            subscribed_[id] = true;
+        }
+    } catch (const std::exception& e) {
+        fail("presimulation", &e);
+    }
+}
+
+SumoSimulator::~SumoSimulator() {
+    shutdown();
+}
+
+void SumoSimulator::shutdown() noexcept {
+    if (connected_) {
+        try {
+            libtraci::Simulation::close();
+        } catch (...) {
+        }
+        connected_ = false;
+    }
+    if (pid_ <= 0)
+        return;
+    int status = 0;
+    for (int i = 0; i < 40; ++i) {  // SUMO exits by itself after the client's close
+        if (exited(pid_, status)) {
+            pid_ = -1;
+            return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    ::kill(-pid_, SIGTERM);
+    for (int i = 0; i < 40; ++i) {
+        if (exited(pid_, status)) {
+            pid_ = -1;
+            return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    ::kill(-pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+}
+
+void SumoSimulator::fail(const std::string& what, const std::exception* cause) {
+    int status = 0;
+    std::string msg = "SUMO " + what + " failed";
+    if (exited(pid_, status)) {
+        pid_ = -1;
+        connected_ = false;
+        msg += ": SUMO exited mid-run (" + describe_exit(status) + ")";
+        const std::string why = last_line(options_.log);
+        if (!why.empty())
+            msg += ": " + why;
+    } else if (cause != nullptr) {
+        msg += std::string(": ") + cause->what();
+    }
+    shutdown();
+    throw SimulationError(msg);
+}
+
+void SumoSimulator::insert_ego(const EgoPose& pose, double length, double width) {
+    ego_length_ = length;
+    try {
+        std::string edge;
+        for (const auto& e : libtraci::Edge::getIDList()) {
+            if (!e.empty() && e[0] != ':') {
+                edge = e;
+                break;
+            }
+        }
+        if (edge.empty())
+            throw SimulationError("the network has no edge to put the ego on");
+        // The scenario's ego was one of SUMO's vehicles when the scenario was made: whatever
+        // vehicle now overlaps the ego's start (boxes grown by 1 m) is that twin, and leaves.
+        const OrientedBox ego_box(pose.center, pose.theta, length + 1.0, width + 1.0);
+        for (const auto& v : vehicles()) {
+            if (ego_box.overlaps(OrientedBox(v.center, v.theta, v.length + 1.0, v.width + 1.0))) {
+                libtraci::Vehicle::unsubscribe(v.id);
+                libtraci::Vehicle::remove(v.id);
+                removed_.push_back(v.id);
+            }
+        }
+        libtraci::Route::add("frenetix_ego_route", {edge});
+        libtraci::VehicleType::copy("DEFAULT_VEHTYPE", "frenetix_ego_type");
+        libtraci::VehicleType::setLength("frenetix_ego_type", length);
+        libtraci::VehicleType::setWidth("frenetix_ego_type", width);
+        libtraci::Vehicle::add(kEgo, "frenetix_ego_route", "frenetix_ego_type", "now", "best",
+                               "base", "0");
+        libtraci::Vehicle::setSpeedMode(kEgo, 0);
+        libtraci::Vehicle::setLaneChangeMode(kEgo, 0);
+    } catch (const SimulationError&) {
+        shutdown();
+        throw;
+    } catch (const std::exception& e) {
+        fail("ego insertion", &e);
+    }
+    move_ego(pose);
+}
+
+void SumoSimulator::move_ego(const EgoPose& pose) {
+    const Vec2 front = centre_to_sumo_front(pose.center, pose.theta, ego_length_);
+    try {
+        libtraci::Vehicle::moveToXY(kEgo, "", -1, front.x, front.y, theta_to_sumo_angle(pose.theta),
+                                    2);
+        libtraci::Vehicle::setSpeed(kEgo, std::max(0.0, pose.v));
+    } catch (const std::exception& e) {
+        fail("ego move", &e);
+    }
+}
+
+void SumoSimulator::subscribe_new() {
+    for (const auto& id : libtraci::Simulation::getDepartedIDList()) {
+        if (id == kEgo || subscribed_.contains(id))
+            continue;
+        libtraci::Vehicle::subscribe(id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,
+                                          libsumo::VAR_SPEED, libsumo::VAR_LENGTH,
+                                          libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
+        subscribed_[id] = true;
+    }
+}
+
+void SumoSimulator::step() {
+    try {
+        libtraci::Simulation::step();
+        subscribe_new();
+    } catch (const std::exception& e) {
+        fail("step", &e);
+    }
+}
+
+std::vector<VehicleState> SumoSimulator::vehicles() {
+    std::vector<VehicleState> out;
+    libsumo::SubscriptionResults all;
+    try {
+        all = libtraci::Vehicle::getAllSubscriptionResults();
+    } catch (const std::exception& e) {
+        fail("subscription read", &e);
+    }
+    for (const auto& [id, vars] : all) {
+        if (id == kEgo || std::find(removed_.begin(), removed_.end(), id) != removed_.end())
+            continue;
+        auto get = [&](int var) -> const libsumo::TraCIResult* {
+            const auto it = vars.find(var);
+            return it == vars.end() ? nullptr : it->second.get();
+        };
+        const auto* pos = dynamic_cast<const libsumo::TraCIPosition*>(get(libsumo::VAR_POSITION));
+        const auto* ang = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_ANGLE));
+        const auto* spd = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_SPEED));
+        const auto* len = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_LENGTH));
+        const auto* wid = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_WIDTH));
+        const auto* cls = dynamic_cast<const libsumo::TraCIString*>(get(libsumo::VAR_VEHICLECLASS));
+        if (!pos || !ang || !spd || !len || !wid)
+            continue;  // not on the network this step
+        VehicleState v;
+        v.id = id;
+        v.theta = sumo_angle_to_theta(ang->value);
+        v.length = len->value;
+        v.width = wid->value;
+        v.center = sumo_front_to_centre({pos->x, pos->y}, v.theta, v.length);
+        v.v = spd->value;
+        v.vehicle_class = cls ? cls->value : "";
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+}  // namespace frenetix::sim

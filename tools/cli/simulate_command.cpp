@@ -1,0 +1,148 @@
+// `frenetix simulate`: an interactive scenario, co-simulated with SUMO (the traffic reacts).
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <frenetix/scenario/atomic_file.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
+#include <sim/cosimulation.hpp>
+#include <sim/interactive_scenario.hpp>
+#include <sim/sumo_simulator.hpp>
+
+#include "commands.hpp"
+#include "json.hpp"
+#include "judge.hpp"
+#include "plan_setup.hpp"
+#include "svg_render.hpp"
+
+namespace frenetix::cli {
+
+namespace {
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Action& action) {
+    auto folder = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/planner.yaml");
+    auto port = std::make_shared<int>(0);
+    auto gui = std::make_shared<bool>(false);
+    auto threads = std::make_shared<int>(0);
+    CLI::App* cmd = app.add_subcommand(
+        "simulate",
+        "Co-simulate an interactive scenario folder (<id>.cr.xml, <id>.sumo.cfg, .net.xml, "
+        ".rou.xml, simulation_config.yaml) with SUMO: SUMO runs the presimulation, the ego is "
+        "inserted at the planning problem's initial state, and every step the planner plans from "
+        "SUMO's vehicles (predicted at constant velocity / turn rate), the KS ego executes one "
+        "step, is moved in SUMO (moveToXY) and SUMO advances; the traffic reacts to the ego. "
+        "Writes DIR/solution_<benchmark_id>.xml, DIR/<id>_simulated.xml (the lanelets, the planning "
+        "problem and every SUMO vehicle's trajectory: judge the solution against it with "
+        "`frenetix check`), DIR/<id>.svg and DIR/sumo.log, and prints the JSON line of `plan` "
+        "plus \"simulated\". Exit 0 valid, 1 not valid, 2 on input error or a SUMO failure "
+        "(SUMO missing or dying, port taken, malformed network; the states so far are written).");
+    cmd->add_option("FOLDER", *folder, "interactive scenario folder")->required();
+    cmd->add_option("--out", *out, "output folder (created)")->required();
+    cmd->add_option("--config", *config, "planner YAML (route.yaml etc. from its folder)")
+        ->capture_default_str();
+    cmd->add_option("--sumo-port", *port, "TraCI port (default: a free loopback port)");
+    cmd->add_flag("--gui", *gui, "run sumo-gui instead of sumo");
+    cmd->add_option("--threads", *threads, "evaluator threads (default: the config's)");
+    cmd->callback([&action, folder, out, config, port, gui, threads] {
+        action = [folder, out, config, port, gui, threads] {
+            const PlanConfig cfg = load_plan_config(*config, *threads);
+            const sim::InteractiveScenario is = sim::load_interactive(*folder);
+            const std::filesystem::path dir(*out);
+            std::filesystem::create_directories(dir);
+            sim::SumoOptions o;
+            o.config = is.sumo_config;
+            o.port = *port;
+            o.seed = is.config.random_seed;
+            o.dt = is.config.dt;
+            o.presimulation_steps = is.config.presimulation_steps;
+            o.gui = *gui;
+            o.log = dir / "sumo.log";
+            if (const char* b = std::getenv("FRENETIX_SUMO_BINARY"))
+                o.binary = b;  // tests point this at a missing or failing binary
+            std::optional<sim::CosimResult> r;
+            std::string error;
+            try {
+                sim::SumoSimulator sumo(o);
+                r = sim::cosimulate(is.scenario, sumo, cfg.setup, is.config);
+            } catch (const sim::SimulationError& e) {
+                error = e.what();
+            }
+            if (!r) {
+                // SUMO never ran: the solution is the initial state alone.
+                sim::SimulationConfig none = is.config;
+                struct Dead final : sim::TrafficSimulator {
+                    std::string why;
+                    void insert_ego(const sim::EgoPose&, double, double) override {
+                        throw sim::SimulationError(why);
+                    }
+                    void move_ego(const sim::EgoPose&) override {}
+                    void step() override {}
+                    std::vector<sim::VehicleState> vehicles() override { return {}; }
+                } dead;
+                dead.why = error;
+                r = sim::cosimulate(is.scenario, dead, cfg.setup, none);
+            }
+            if (error.empty())
+                error = r->error;
+            const std::string id = is.scenario.meta().benchmark_id;
+            scenario::write_solution(r->solution, dir / r->solution.file_name());
+            const auto simulated_file = dir / (id + "_simulated.xml");
+            scenario::write_scenario(*r->simulated, simulated_file);
+            const Judgement j = judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+            write_file_atomically(dir / (id + ".svg"),
+                                  render_svg(*r->simulated, &r->solution, 0, cfg.vehicles));
+            std::string status;
+            if (!error.empty())
+                status = "simulation_error";
+            else if (r->run.status != planner::RunStatus::goal_reached)
+                status = planner::to_string(r->run.status);
+            else if (j.verdict.valid())
+                status = "solved";
+            else if (!j.verdict.collision_free)
+                status = "collision";
+            else if (!j.verdict.feasible)
+                status = "infeasible";
+            else if (!j.verdict.on_road)
+                status = "off_road";
+            else
+                status = "goal_not_reached";
+            std::string message = error.empty() ? r->run.message : error;
+            for (const auto& why : j.reasons)
+                message += (message.empty() ? "" : "; ") + why;
+            const auto& ms = r->step_ms;
+            std::ostringstream os;
+            os << "{\"benchmark_id\": " << json_string(r->solution.benchmark_id())
+               << ", \"status\": " << json_string(status)
+               << ", \"message\": " << json_string(message)
+               << ", \"steps\": " << r->run.states.size() - 1
+               << ", \"valid\": " << (j.verdict.valid() ? "true" : "false")
+               << ", \"cost\": " << cost_json(j)
+               << ", \"cycle_ms_median\": " << json_number(median(ms)) << ", \"cycle_ms_max\": "
+               << json_number(ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()))
+               << ", \"cycles\": " << r->run.cycles << ", \"fallbacks\": " << r->run.fallbacks
+               << ", \"simulated\": " << json_string(simulated_file.string()) << "}";
+            std::cout << os.str() << std::endl;
+            if (!error.empty()) {
+                std::cerr << "error: " << error << "\n";
+                return kExitInputError;
+            }
+            return j.verdict.valid() ? kExitOk : kExitFailure;
+        };
+    });
+}
+
+}  // namespace frenetix::cli
