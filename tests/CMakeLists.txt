@@ -68,3 +68,9 @@ target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
 
 frenetix_add_test(prediction_tests prediction/occupancy_test.cpp)
 target_link_libraries(prediction_tests PRIVATE frenetix::prediction frenetix::checks)
+
+frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp)
+target_link_libraries(sim_tests PRIVATE frenetix::sim)
+target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
+  FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(sim_tests frenetix)

@@ -37,6 +37,16 @@ std::string last_line(const std::filesystem::path& log) {
     return last;
 }
 
+bool log_contains(const std::filesystem::path& log, const std::string& text) {
+    std::ifstream in(log);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.find(text) != std::string::npos)
+            return true;
+    }
+    return false;
+}
+
 bool exited(pid_t pid, int& status) {
     return pid > 0 && ::waitpid(pid, &status, WNOHANG) == pid;
 }
@@ -102,6 +112,8 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
                                      "--step-length",
                                      std::to_string(o.dt),
                                      "--no-step-log",
+                                     "true",
+                                     "--verbose",  // prints "Starting server on port N"
                                      "true"};
     if (o.gui) {
         args.insert(args.end(), {"--start", "--quit-on-end"});
@@ -110,7 +122,16 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
     for (auto& a : args)
         argv.push_back(a.data());
     argv.push_back(nullptr);
-    const std::string log = o.log.empty() ? std::string("/dev/null") : o.log.string();
+    // SUMO's output always goes to a file: the connection is attempted only once SUMO has said
+    // that its server listens (another program may hold the port, and connecting to it would
+    // hang), and its last error line explains a failure.
+    if (options_.log.empty()) {
+        options_.log = std::filesystem::temp_directory_path() /
+                       ("frenetix-sumo-" + std::to_string(::getpid()) + "-" +
+                        std::to_string(port_) + ".log");
+        temp_log_ = true;
+    }
+    const std::string log = options_.log.string();
     // SUMO validates its XML against schemas under SUMO_HOME and otherwise fetches them from
     // the web (failing offline), so the child gets it whenever the caller has not set it.
     if (std::getenv("SUMO_HOME") == nullptr)
@@ -125,36 +146,42 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
             ::dup2(fd, STDOUT_FILENO);
             ::dup2(fd, STDERR_FILENO);
         }
+        ::close_range(3, ~0U, 0);  // none of our descriptors (sockets, pipes) leak into SUMO
         ::execvp(argv[0], argv.data());
         const std::string msg = "cannot run '" + binary + "': " + std::strerror(errno) + "\n";
         (void)!::write(STDERR_FILENO, msg.data(), msg.size());
         ::_exit(127);
     }
     ::setpgid(pid_, pid_);
-    // Connect: single attempts every 50 ms, watching whether SUMO is still alive (a malformed
-    // network, a port in use or a missing binary end the process within a second).
+    // Connect once SUMO reports its server (single attempts every 50 ms after that), watching
+    // whether SUMO is still alive: a malformed network, a port in use or a missing binary end
+    // the process within a second.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    const std::string listening = "Starting server on port " + std::to_string(port_);
     for (;;) {
         int status = 0;
         if (exited(pid_, status)) {
             pid_ = -1;
-            const std::string why = last_line(o.log);
+            const std::string why = last_line(options_.log);
             throw SimulationError("SUMO (" + binary + " -c " + o.config.string() + ") exited (" +
                                   describe_exit(status) + ") before accepting a connection on port " +
                                   std::to_string(port_) + (why.empty() ? "" : ": " + why));
         }
-        try {
-            libtraci::Simulation::init(port_, 0, "localhost", "frenetix-" + std::to_string(port_));
-            connected_ = true;
-            break;
-        } catch (const std::exception&) {
-            if (std::chrono::steady_clock::now() > deadline) {
-                shutdown();
-                throw SimulationError("SUMO did not accept a connection on port " +
-                                      std::to_string(port_) + " within 60 s");
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (std::chrono::steady_clock::now() > deadline) {
+            shutdown();
+            throw SimulationError("SUMO did not accept a connection on port " +
+                                  std::to_string(port_) + " within 60 s");
         }
+        if (log_contains(options_.log, listening)) {
+            try {
+                libtraci::Simulation::init(port_, 0, "localhost",
+                                           "frenetix-" + std::to_string(port_));
+                connected_ = true;
+                break;
+            } catch (const std::exception&) {
+            }
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     try {
         for (int k = 0; k < o.presimulation_steps; ++k)
@@ -172,6 +199,10 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
 
 SumoSimulator::~SumoSimulator() {
     shutdown();
+    if (temp_log_) {
+        std::error_code ec;
+        std::filesystem::remove(options_.log, ec);
+    }
 }
 
 void SumoSimulator::shutdown() noexcept {
@@ -208,7 +239,11 @@ void SumoSimulator::shutdown() noexcept {
 void SumoSimulator::fail(const std::string& what, const std::exception* cause) {
     int status = 0;
     std::string msg = "SUMO " + what + " failed";
-    if (exited(pid_, status)) {
+    // A broken connection usually means SUMO died: give the process a moment to be reaped.
+    bool gone = false;
+    for (int i = 0; i < 20 && !(gone = exited(pid_, status)); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    if (gone) {
         pid_ = -1;
         connected_ = false;
         msg += ": SUMO exited mid-run (" + describe_exit(status) + ")";
@@ -233,7 +268,14 @@ void SumoSimulator::insert_ego(const EgoPose& pose, double length, double width)
             }
         }
         if (edge.empty())
-            throw SimulationError("the network has no edge to put the ego on");
+            throw SimulationError("SUMO ego insertion failed: the network has no edge");
+        const auto ids = libtraci::Vehicle::getIDList();
+        const auto pending = libtraci::Simulation::getPendingVehicles();
+        if (std::find(ids.begin(), ids.end(), kEgo) != ids.end() ||
+            std::find(pending.begin(), pending.end(), kEgo) != pending.end()) {
+            throw SimulationError(
+                "SUMO ego insertion failed: the traffic already has a vehicle called 'ego'");
+        }
         // The scenario's ego was one of SUMO's vehicles when the scenario was made: whatever
         // vehicle now overlaps the ego's start (boxes grown by 1 m) is that twin, and leaves.
         const OrientedBox ego_box(pose.center, pose.theta, length + 1.0, width + 1.0);

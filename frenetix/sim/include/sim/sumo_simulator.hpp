@@ -54,6 +54,7 @@ class SumoSimulator final : public TrafficSimulator {
     pid_t pid_ = -1;
     int port_ = 0;
     bool connected_ = false;
+    bool temp_log_ = false;
     double ego_length_ = 5.0;
     std::map<std::string, bool> subscribed_;
     std::vector<std::string> removed_;  ///< vehicles taken out for the ego (its SUMO twin)
