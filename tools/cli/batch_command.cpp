@@ -81,6 +81,10 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         f[2] = "input_error";
         f[13] = last_line_of(j.log);
     }
+    if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 &&
+        f[13].empty()) {
+        f[13] = last_line_of(j.log);  // e.g. simulate's SUMO failure
+    }
     for (auto& x : f)
         if (x == "null")
             x.clear();
@@ -116,10 +120,10 @@ void add_batch_command(CLI::App& app, Action& action) {
     auto threads = std::make_shared<int>(1);
     CLI::App* cmd = app.add_subcommand(
         "batch",
-        "Plan many scenarios (files, or folders searched recursively for scenario XML; folders "
-        "holding a .sumo.cfg are interactive and left to `frenetix simulate`). Each scenario runs "
-        "as its own `frenetix plan` process writing into DIR/<name>/, JOBS at a time, killed after "
-        "the time limit. DIR/summary.csv gets one row per scenario as it finishes:\n"
+        "Plan many scenarios (files, or folders searched recursively for scenario XML; a folder "
+        "with a .sumo.cfg and a .cr.xml is an interactive scenario and is co-simulated with "
+        "SUMO). Each scenario runs as its own `frenetix plan` (or `frenetix simulate`) process "
+        "writing into DIR/<name>/, JOBS at a time, killed after the time limit. DIR/summary.csv gets one row per scenario as it finishes:\n"
         "  file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
         "lane_center,steps,cycle_ms_median,cycle_ms_max,seconds,message\n"
         "status is plan's, or timeout, crash, input_error. Scenarios already in summary.csv are "
@@ -184,11 +188,19 @@ void add_batch_command(CLI::App& app, Action& action) {
                 while (next < todo.size() && running.size() < static_cast<std::size_t>(*jobs)) {
                     Job j;
                     j.file = todo[next++];
-                    const fs::path sub = dir / j.file.stem();
+                    const bool interactive = is_interactive(j.file);
+                    const fs::path name = j.file.filename().empty()
+                                              ? j.file.parent_path().filename()
+                                              : j.file.filename();
+                    const fs::path sub = dir / (interactive ? name : j.file.stem());
                     fs::create_directories(sub);
-                    j.log = sub / "plan.log";
-                    std::vector<std::string> args = {self.string(), "plan", j.file.string(),
-                                                     "--out", sub.string(), "--threads",
+                    j.log = sub / (interactive ? "simulate.log" : "plan.log");
+                    std::vector<std::string> args = {self.string(),
+                                                     interactive ? "simulate" : "plan",
+                                                     j.file.string(),
+                                                     "--out",
+                                                     sub.string(),
+                                                     "--threads",
                                                      std::to_string(*threads)};
                     if (!config->empty()) {
                         args.push_back("--config");

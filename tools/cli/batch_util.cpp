@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <sim/interactive_scenario.hpp>
+
 #include "batch_util.hpp"
 
 namespace frenetix::cli {
@@ -111,17 +113,11 @@ bool is_scenario_file(const fs::path& p) {
     }
     return true;
 }
-bool is_interactive_folder(const fs::path& dir) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-        if (ends_with(e.path().filename().string(), ".sumo.cfg"))
-            return true;
-    }
-    return false;
-}
 void collect(const fs::path& dir, std::set<fs::path>& out) {
-    if (is_interactive_folder(dir))
+    if (sim::is_interactive_folder(dir)) {
+        out.insert(dir);
         return;
+    }
     std::vector<fs::path> entries;
     for (const auto& e : fs::directory_iterator(dir))
         entries.push_back(e.path());
@@ -139,7 +135,7 @@ std::vector<fs::path> find_scenarios(const std::vector<std::string>& paths) {
     for (const auto& p : paths) {
         const fs::path path(p);
         if (fs::is_directory(path)) {
-            collect(path, out);
+            collect(fs::path(p).lexically_normal(), out);
         } else if (fs::exists(path)) {
             out.insert(path);
         } else {
@@ -147,6 +143,10 @@ std::vector<fs::path> find_scenarios(const std::vector<std::string>& paths) {
         }
     }
     return {out.begin(), out.end()};
+}
+
+bool is_interactive(const fs::path& p) {
+    return sim::is_interactive_folder(p);
 }
 
 pid_t spawn_child(const std::vector<std::string>& args, const fs::path& log, int& out_fd) {

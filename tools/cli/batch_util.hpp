@@ -22,15 +22,18 @@ namespace frenetix::cli {
 /// The first field of a CSV row (unquoted).
 [[nodiscard]] std::string csv_first_field(std::string_view row);
 
-/// Scenario files under the given paths: files as given; folders recursively, every *.xml that
-/// is not a SUMO file (.net/.rou/.add/.sumocfg) nor a solution, skipping folders with a .sumo.cfg
-/// (interactive scenarios). Sorted, without duplicates. Throws std::invalid_argument for a path
-/// that does not exist.
+/// Scenarios under the given paths: files as given; folders recursively, every *.xml that is not
+/// a SUMO file (.net/.rou/.add/.sumocfg) nor a solution; a folder with a .sumo.cfg and a .cr.xml
+/// is one interactive scenario (the folder itself is returned, for `frenetix simulate`). Sorted,
+/// without duplicates. Throws std::invalid_argument for a path that does not exist.
 [[nodiscard]] std::vector<std::filesystem::path> find_scenarios(
     const std::vector<std::string>& paths);
 
 /// Starts `args` in its own process group with stdout into a pipe (returned in out_fd,
 /// non-blocking) and stderr into `log`. Returns the pid; throws std::runtime_error on failure.
+/// Whether a path find_scenarios returned is an interactive scenario folder.
+[[nodiscard]] bool is_interactive(const std::filesystem::path& p);
+
 [[nodiscard]] pid_t spawn_child(const std::vector<std::string>& args,
                                 const std::filesystem::path& log, int& out_fd);
 
