@@ -261,7 +261,7 @@ TEST(Simulate, CorpusInteractiveScenariosRun) {
                         "../shared/scenarios";
     }
     test::TempDir out;
-    for (const char* id : {"DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
+    for (const char* id : {"DEU_Aachen-2_1_I-1", "DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
         const auto r = test::run_command(kExe + " simulate '" +
                                          (*dir / "interactive" / id).string() + "' --out '" +
                                          (out.path() / id).string() + "'");

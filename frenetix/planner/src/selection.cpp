@@ -120,6 +120,7 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
     Selection sel;
     const auto& ranking = e.result().ranking;
     const std::size_t feasible = e.result().feasible;
+    std::vector<std::size_t> first_checked;  // ranking positions checked in the first pass
     // Candidates that reach the goal within the horizon come first (in cost order): the goal is
     // the point of the run, the costs only choose among ways of getting there.
     if (checks.reaches_goal) {
@@ -142,12 +143,21 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
             check_in_order(e, world, first_step, checks, first, sel);
             if (sel.candidate)
                 return sel;
+            first_checked = std::move(first);
         }
     }
-    std::vector<std::size_t> all(feasible);
-    for (std::size_t k = 0; k < feasible; ++k)
-        all[k] = k;
-    check_in_order(e, world, first_step, checks, all, sel);
+    // The rest in cost order (those of the first pass were already checked).
+    std::vector<std::size_t> rest;
+    rest.reserve(feasible);
+    std::size_t next_first = 0;
+    for (std::size_t k = 0; k < feasible; ++k) {
+        if (next_first < first_checked.size() && first_checked[next_first] == k) {
+            ++next_first;
+            continue;
+        }
+        rest.push_back(k);
+    }
+    check_in_order(e, world, first_step, checks, rest, sel);
     return sel;
 }
 

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <map>
 
 #include <checks/road.hpp>
@@ -80,6 +81,7 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
     const int t0 = p.initial_state.time.start;
     Recorder recorder(s.max_id() + 1);
     std::vector<VehicleState> current;
+    std::map<std::string, double> previous_heading;  // of `current`'s vehicles one step earlier
     Clock::time_point step_start = Clock::now();
 
     const EgoPose start{p.initial_state.position, p.initial_state.orientation.value(),
@@ -103,6 +105,13 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
             o.type = type_of(v.vehicle_class);
             o.shape = {scenario::Rectangle{v.length, v.width, {}, 0.0}};
             o.initial_state = state_of(v, step);
+            // The turn rate from the last two headings: a vehicle turning at a junction is
+            // predicted along its arc (CTRV), not straight across the neighbouring lanes.
+            if (const auto it = previous_heading.find(v.id); it != previous_heading.end()) {
+                const double w = std::remainder(v.theta - it->second, 2.0 * 3.14159265358979323846) /
+                                 config.dt;
+                o.initial_state->yaw_rate = scenario::RealRange::of(w);
+            }
             d.obstacles.push_back(std::move(o));
         }
         const auto now = scenario::Scenario::create(std::move(d), s.origin());
@@ -114,6 +123,9 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
         try {
             sim.move_ego({{st.x, st.y}, st.orientation, st.velocity});
             sim.step();
+            previous_heading.clear();
+            for (const auto& v : current)
+                previous_heading[v.id] = v.theta;
             current = sim.vehicles();
             recorder.record(st.time, current);
         } catch (const SimulationError& e) {
