@@ -1,4 +1,7 @@
 // The `frenetix` binary as a user runs it: JSON on stdout, errors on stderr, exit codes.
+#include <algorithm>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <frenetix/scenario/corpus.hpp>
@@ -245,6 +248,80 @@ TEST(CliRender, DrawsLaneletsGoalObstaclesAndTheSolution) {
         test::run_command(kExe + " render " + quote(scen) + " --out " + quote(svg) + " --step -3")
             .exit_code,
         2);
+}
+
+}  // namespace
+}  // namespace frenetix
+
+namespace frenetix {
+namespace {
+
+std::size_t count_lines(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
+    test::TempDir dir;
+    const auto scen = test::run_command(kExe + " default-scenario " + quote(dir.path()));
+    ASSERT_EQ(scen.exit_code, 0);
+    const auto file = dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml";
+    const auto r = test::run_command(kExe + " plan " + quote(file) + " --out " +
+                                     quote(dir.path() / "out") + " --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("\"status\": \"solved\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos);
+    const auto sol = dir.path() / "out" / "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml";
+    ASSERT_TRUE(std::filesystem::exists(sol));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "ZAM_FrenetixDemo-1_1_T-1.svg"));
+    // The checker agrees, as a separate command.
+    EXPECT_EQ(test::run_command(kExe + " check " + quote(file) + " " + quote(sol)).exit_code, 0);
+    // Bad input: exit 2, naming the file.
+    const auto broken = dir.write("broken.xml", "<commonRoad>");
+    const auto b = test::run_command(kExe + " plan " + quote(broken) + " --out " +
+                                     quote(dir.path() / "out2"));
+    EXPECT_EQ(b.exit_code, 2);
+    EXPECT_NE(b.err.find("broken.xml"), std::string::npos) << b.err;
+}
+
+TEST(CliBatch, KeepsGoingPastACorruptScenarioWritesTheSummaryAndResumes) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(in)).exit_code, 0);
+    std::ofstream(in / "broken.xml") << "<commonRoad benchmarkID=";
+    const auto out = dir.path() / "out";
+    const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
+                                     " --jobs 2");
+    EXPECT_EQ(r.exit_code, 1) << r.err;  // not every scenario is valid
+    EXPECT_NE(r.err.find("2/2 solved 1"), std::string::npos) << r.err;  // progress on stderr
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_EQ(count_lines(csv), 3u) << csv;  // header + 2 rows
+    EXPECT_NE(csv.find("broken.xml,,input_error"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("malformed XML"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a,solved,true"), std::string::npos)
+        << csv;
+    // Resume: a new scenario is planned, the two done ones are not run again.
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    std::filesystem::copy_file(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml", in / "again.xml");
+    const auto again = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out));
+    EXPECT_NE(again.err.find("3/3"), std::string::npos) << again.err;
+    const std::string csv2 = test::read_text(out / "summary.csv");
+    EXPECT_EQ(count_lines(csv2), 4u) << csv2;
+    EXPECT_EQ(csv2.rfind(csv, 0), 0u);  // the earlier rows are kept as they were
+    EXPECT_NE(csv2.find("again.xml"), std::string::npos);
+}
+
+TEST(CliBatch, ReportsAScenarioThatTimesOut) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto out = dir.path() / "out";
+    const auto r = test::run_command(kExe + " batch " +
+                                     quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml") +
+                                     " --out " + quote(out) + " --timeout 0.05");
+    EXPECT_EQ(r.exit_code, 1);
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_NE(csv.find(",timeout,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("time limit"), std::string::npos) << csv;
 }
 
 }  // namespace

@@ -68,3 +68,21 @@ TEST(Config, MissingUnknownAndMistypedKeysFailNamingThem) {
 
 }  // namespace
 }  // namespace frenetix
+
+namespace frenetix {
+namespace {
+
+TEST(Config, ListsOfNumbers) {
+    ConfigNode n = ConfigNode::load_text("a: [0.5, 1, -2e-1]\nb: [1, x]\nc: 3\nd: [.nan]\n", "l.yaml");
+    const auto a = n.reals("a");
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_DOUBLE_EQ(a[0], 0.5);
+    EXPECT_DOUBLE_EQ(a[1], 1.0);
+    EXPECT_DOUBLE_EQ(a[2], -0.2);
+    EXPECT_THROW((void)n.reals("b"), ConfigError);  // not a number
+    EXPECT_THROW((void)n.reals("c"), ConfigError);  // not a list
+    EXPECT_THROW((void)n.reals("d"), ConfigError);  // not finite
+}
+
+}  // namespace
+}  // namespace frenetix
