@@ -182,6 +182,20 @@ TEST(SumoFaults, MalformedNetworkFailsNamingSumosError) {
     EXPECT_TRUE(sumo_gone(port));
 }
 
+TEST(SumoFaults, MalformedSumoConfigFailsNamingSumosError) {
+    test::TempDir dir;
+    const auto folder = test::write_sumo_fixture(dir.path());
+    std::ofstream(folder / "ZAM_SumoFixture-1_1_I-1.sumo.cfg") << "<configuration><input><net-file";
+    const int port = SumoSimulator::free_port();
+    const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                                     (dir.path() / "out").string() + "' --sumo-port " +
+                                     std::to_string(port));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".sumo.cfg"), std::string::npos) << r.err;
+    EXPECT_TRUE(sumo_gone(port));
+}
+
 TEST(SumoFaults, PortInUseFails) {
     test::TempDir dir;
     const auto folder = test::write_sumo_fixture(dir.path());
