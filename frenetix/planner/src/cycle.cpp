@@ -61,10 +61,13 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
 
 bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
                              const prediction::Occupancy& world, int step, std::string name,
-                             CycleResult& out) {
+                             CycleResult& out, bool goal_only) {
     last_ = &ev;
     const EvaluationResult& r = ev.evaluate(req);
+    checks_.goal_only = goal_only;
     const Selection sel = select_collision_free(ev, world, step, checks_);
+    checks_.goal_only = false;
+    out.reaches_goal = sel.reaches_goal;
     RungLog log{std::move(name), r.sampled, r.feasible, sel.colliding, sel.off_road,
                 r.rejections, sel.candidate.has_value()};
     if (spdlog::should_log(spdlog::level::debug)) {
@@ -124,6 +127,27 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
         if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
+            if (q.goal_due && !out.reaches_goal && checks_.reaches_goal) {
+                // The deadline is within the horizon and this choice misses the goal: a denser
+                // grid may hold a way into it (e.g. a quick lane change into a goal lanelet).
+                // The search may also speed up harder than the regular grid offers (end speeds up
+                // to v0 + a_max * horizon / 2): a deadline is worth the acceleration.
+                CycleResult denser;
+                sampling::SamplingConfig reach = sampling_;
+                reach.accel_up_fraction = std::max(reach.accel_up_fraction, 0.5);
+                for (int l = level + 1; l <= sampling_.level_max; ++l) {
+                    req.grid = sampling::level_grid(reach, l, arc.s_dot, arc.d, vehicle_);
+                    if (try_rung(evaluator_, req, world, q.step,
+                                 "level " + std::to_string(l) + " (goal)", denser, true)) {
+                        denser.rung = Rung::densified;
+                        denser.reaches_goal = true;
+                        denser.rungs.insert(denser.rungs.begin(), out.rungs.begin(),
+                                            out.rungs.end());
+                        return denser;
+                    }
+                }
+                out.rungs.insert(out.rungs.end(), denser.rungs.begin(), denser.rungs.end());
+            }
             return out;
         }
     }

@@ -175,7 +175,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
             CycleRequest req{ego, accel, step,
                              desired_speed(aim, f.s, ego.v, step, dt, v_cap, sampling.horizon,
                                            loop),
-                             goal_window(aim, step, dt, veh.b_r, loop)};
+                             goal_window(aim, step, dt, veh.b_r, loop),
+                             (last_step - step) * dt <= sampling.horizon};
             spdlog::debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step, f.s, f.d, ego.v,
                           req.desired_speed, v_cap);
             CycleResult result = cycle.plan(req, occupancy);

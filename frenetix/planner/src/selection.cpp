@@ -141,10 +141,14 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
         }
         if (!first.empty()) {
             check_in_order(e, world, first_step, checks, first, sel);
-            if (sel.candidate)
+            if (sel.candidate) {
+                sel.reaches_goal = true;
                 return sel;
+            }
             first_checked = std::move(first);
         }
+        if (checks.goal_only)
+            return sel;
     }
     // The rest in cost order (those of the first pass were already checked).
     std::vector<std::size_t> rest;

@@ -10,7 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -43,6 +45,41 @@ bool log_contains(const std::filesystem::path& log, const std::string& text) {
     while (std::getline(in, line)) {
         if (line.find(text) != std::string::npos)
             return true;
+    }
+    return false;
+}
+
+/// Whether process `pid` owns a TCP socket listening on `port` (/proc/net/tcp{,6} entries in
+/// state LISTEN, matched by inode against the process's descriptors). SUMO announces its server
+/// before it binds, and another program may hold the port: connecting to anything but SUMO's own
+/// listener would hang in the TraCI handshake.
+bool listens(pid_t pid, int port) {
+    std::vector<std::string> inodes;
+    char hex_port[8];
+    std::snprintf(hex_port, sizeof hex_port, "%04X", port);
+    for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+        std::ifstream in(table);
+        std::string line;
+        std::getline(in, line);  // header
+        while (std::getline(in, line)) {
+            std::istringstream row(line);
+            std::string sl, local, remote, state, queues, timer, retr, uid, timeout, inode;
+            row >> sl >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode;
+            const auto colon = local.rfind(':');
+            if (state == "0A" && colon != std::string::npos && local.substr(colon + 1) == hex_port)
+                inodes.push_back(inode);
+        }
+    }
+    if (inodes.empty())
+        return false;
+    std::error_code ec;
+    const std::filesystem::path fds = "/proc/" + std::to_string(pid) + "/fd";
+    for (const auto& e : std::filesystem::directory_iterator(fds, ec)) {
+        const auto target = std::filesystem::read_symlink(e.path(), ec).string();
+        for (const auto& inode : inodes) {
+            if (target == "socket:[" + inode + "]")
+                return true;
+        }
     }
     return false;
 }
@@ -172,7 +209,7 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
             throw SimulationError("SUMO did not accept a connection on port " +
                                   std::to_string(port_) + " within 60 s");
         }
-        if (log_contains(options_.log, listening)) {
+        if (log_contains(options_.log, listening) && listens(pid_, port_)) {
             try {
                 libtraci::Simulation::init(port_, 0, "localhost",
                                            "frenetix-" + std::to_string(port_));

@@ -40,6 +40,7 @@ struct CycleResult {
     Plan plan;                    ///< empty for Rung::brake and Rung::previous_plan
     std::vector<RungLog> rungs;   ///< in the order tried
     bool start_in_frame = true;   ///< false: the ego's state has no Frenet form (out of domain)
+    bool reaches_goal = false;    ///< the plan reaches the goal within the horizon
 };
 
 /// The one-step inputs of a planning cycle besides the world.
@@ -49,6 +50,9 @@ struct CycleRequest {
     int step = 0;                ///< absolute time step of `ego`
     double desired_speed = 0.0;
     GoalWindow goal;             ///< the goal's window (not used by the emergency rung)
+    /// The goal's last time step lies within the horizon: when the first level's choice does not
+    /// reach the goal, the denser levels are searched for one that does before settling.
+    bool goal_due = false;
 };
 
 /// One planning cycle on a fixed reference: sampling from the configured level, densification up
@@ -78,7 +82,7 @@ class PlanningCycle {
   private:
     bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
                   const prediction::Occupancy& world, int step, std::string name,
-                  CycleResult& out);
+                  CycleResult& out, bool goal_only = false);
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;

@@ -19,6 +19,7 @@ struct Selection {
     std::size_t checked = 0;               ///< candidates collision-checked
     std::size_t colliding = 0;             ///< of those, how many collided
     std::size_t off_road = 0;              ///< of those, how many left the road (collision-free)
+    bool reaches_goal = false;             ///< the candidate reaches the goal within the horizon
 };
 
 /// What a candidate must also pass after the kinematic checks.
@@ -37,6 +38,8 @@ struct SelectionChecks {
     const VehicleParameters* tracking = nullptr;
     KsState start{};
     double dt = 0.1;
+    /// Only candidates that reach the goal count (reaches_goal must be set).
+    bool goal_only = false;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
@@ -54,7 +57,7 @@ struct SelectionChecks {
                                                      const checks::EgoFootprint& ego,
                                                      std::size_t batch = 64) {
     return select_collision_free(evaluator, world, first_step,
-                                 SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1});
+                                 SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1, false});
 }
 
 /// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies
