@@ -32,6 +32,7 @@ loop:
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks
   steering_rate_factor: 4.0         # sampling levels check against the steering-rate bounds x this
   relaxed_steering_rate_factor: 16.0 # rung after the densest level: steering-rate bounds x this
+  goal_search_level_max: 4          # goal due within the horizon: denser levels searched up to this
   emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval

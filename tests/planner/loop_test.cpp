@@ -246,7 +246,8 @@ TEST(Planner, AvoidsARearEndCollisionWithAFasterFollower) {
     EXPECT_TRUE(v.valid()) << reasons(v);
 }
 
-// A few corpus scenarios of different kinds (urban junction, highway, cooperative); each solution
+// A few corpus scenarios of different kinds (urban junction, highway, cooperative, a lane change
+// into the goal lanelet within 1 s: the goal search over denser levels); each solution
 // must be valid by the checker. Skipped without the corpus.
 TEST(Planner, SolvesCorpusScenarios) {
     const auto dir = test::corpus_dir();
@@ -255,7 +256,7 @@ TEST(Planner, SolvesCorpusScenarios) {
                         "../shared/scenarios";
     }
     for (const char* id : {"DEU_Flensburg-56_1_T-1", "USA_US101-13_2_T-1", "C-DEU_B471-1_3_T-1",
-                           "ZAM_Tjunction-1_277_T-1"}) {
+                           "ZAM_Tjunction-1_277_T-1", "USA_US101-1_1_S-1"}) {
         const auto s = scenario::read_scenario(*dir / "noninteractive" / (std::string(id) + ".xml"));
         const ScenarioRun run = plan_scenario(s, setup());
         const auto v = judge(s, run);

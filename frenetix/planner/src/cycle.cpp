@@ -135,7 +135,7 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
                 CycleResult denser;
                 sampling::SamplingConfig reach = sampling_;
                 reach.accel_up_fraction = std::max(reach.accel_up_fraction, 0.5);
-                for (int l = level + 1; l <= sampling_.level_max; ++l) {
+                for (int l = level + 1; l <= loop_.goal_search_level_max; ++l) {
                     req.grid = sampling::level_grid(reach, l, arc.s_dot, arc.d, vehicle_);
                     if (try_rung(evaluator_, req, world, q.step,
                                  "level " + std::to_string(l) + " (goal)", denser, true)) {

@@ -8,6 +8,7 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.safety_margin_m = n.real_in("safety_margin_m", 0.0, 5.0);
     c.steering_rate_factor = n.real_in("steering_rate_factor", 0.1, 100.0);
     c.relaxed_steering_rate_factor = n.real_in("relaxed_steering_rate_factor", 0.0, 100.0);
+    c.goal_search_level_max = n.integer("goal_search_level_max");
     c.emergency_decelerations = n.reals("emergency_decelerations");
     for (double v : c.emergency_decelerations) {
         if (!(v > 0.0 && v <= 1.0))

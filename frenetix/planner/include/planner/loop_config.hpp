@@ -17,6 +17,9 @@ struct LoopConfig {
     /// checked against are multiplied by this; execution still clamps to the real bounds, and
     /// replanning from the executed state absorbs the difference (0 disables the rung).
     double relaxed_steering_rate_factor = 4.0;
+    /// Densest sampling level searched for a goal-reaching candidate when the goal's deadline
+    /// lies within the horizon and the regular choice misses the goal.
+    int goal_search_level_max = 4;
     /// Emergency rung: stopping profiles braking at these fractions of a_max, tried in order.
     std::vector<double> emergency_decelerations = {0.5, 0.8, 1.0};
     double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
