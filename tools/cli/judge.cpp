@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <sstream>
 
 #include <frenetix/common/vehicle.hpp>
@@ -29,6 +30,35 @@ Judgement judge(const scenario::Scenario& s, const scenario::Solution& sol,
         j.cost.total += c.total;
     }
     return j;
+}
+
+std::string verdict_status(const Judgement& j) {
+    const auto& v = j.verdict;
+    if (v.valid())
+        return "solved";
+    if (!v.collision_free)
+        return "collision";
+    if (!v.feasible)
+        return "infeasible";
+    if (!v.on_road)
+        return "off_road";
+    return "goal_not_reached";
+}
+
+std::string run_json(const RunLine& r, const Judgement& j) {
+    std::vector<double> ms = r.cycle_ms;
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    const double median = n == 0 ? 0.0 : n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    std::ostringstream os;
+    os << "{\"benchmark_id\": " << json_string(r.benchmark_id)
+       << ", \"status\": " << json_string(r.status) << ", \"message\": " << json_string(r.message)
+       << ", \"steps\": " << r.steps << ", \"valid\": " << (j.verdict.valid() ? "true" : "false")
+       << ", \"cost\": " << cost_json(j) << ", \"cycle_ms_median\": " << json_number(median)
+       << ", \"cycle_ms_max\": " << json_number(n == 0 ? 0.0 : ms.back())
+       << ", \"cycles\": " << r.cycles << ", \"fallbacks\": " << r.fallbacks
+       << (r.extra.empty() ? "" : ", " + r.extra) << "}";
+    return os.str();
 }
 
 std::string cost_json(const Judgement& j) {

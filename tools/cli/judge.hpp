@@ -27,4 +27,17 @@ struct Judgement {
 /// cost was not computable.
 [[nodiscard]] std::string cost_json(const Judgement& j);
 
+/// The first failed rule as a status word: solved, collision, infeasible, off_road,
+/// goal_not_reached.
+[[nodiscard]] std::string verdict_status(const Judgement& j);
+
+/// What `plan` and `simulate` print: one JSON object on one line.
+struct RunLine {
+    std::string benchmark_id, status, message;
+    std::size_t steps = 0, cycles = 0, fallbacks = 0;
+    std::vector<double> cycle_ms;
+    std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
+};
+[[nodiscard]] std::string run_json(const RunLine& r, const Judgement& j);
+
 }  // namespace frenetix::cli

@@ -11,7 +11,6 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
-#include "json.hpp"
 #include "judge.hpp"
 #include "plan_setup.hpp"
 #include "svg_render.hpp"
@@ -20,32 +19,13 @@ namespace frenetix::cli {
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /// The run's status, or the first failed rule of the checker when the run itself ended well.
 std::string status_of(const planner::ScenarioRun& run, const Judgement& j) {
     for (const auto& p : run.problems) {
         if (p.status != planner::RunStatus::goal_reached)
             return planner::to_string(p.status);
     }
-    const auto& v = j.verdict;
-    if (v.valid())
-        return "solved";
-    if (!v.collision_free)
-        return "collision";
-    if (!v.feasible)
-        return "infeasible";
-    if (!v.on_road)
-        return "off_road";
-    if (!v.goal_reached || !v.all_problems_solved)
-        return "goal_not_reached";
-    return "invalid";
+    return verdict_status(j);
 }
 
 }  // namespace
@@ -86,32 +66,22 @@ void add_plan_command(CLI::App& app, Action& action) {
             const Judgement j = judge(s, run.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (s.meta().benchmark_id + ".svg"),
                                   render_svg(s, &run.solution, 0, cfg.vehicles));
-            std::vector<double> ms;
-            std::size_t steps = 0, fallbacks = 0, cycles = 0;
-            std::string message;
+            RunLine line;
+            line.benchmark_id = run.solution.benchmark_id();
+            line.status = status_of(run, j);
             for (const auto& p : run.problems) {
-                ms.insert(ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
-                steps = std::max(steps, p.states.size() - 1);
-                fallbacks += p.fallbacks;
-                cycles += p.cycles;
+                line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
+                line.steps = std::max(line.steps, p.states.size() - 1);
+                line.fallbacks += p.fallbacks;
+                line.cycles += p.cycles;
                 if (!p.message.empty()) {
-                    message += (message.empty() ? "" : "; ") + std::string("problem ") +
-                               std::to_string(p.planning_problem_id) + ": " + p.message;
+                    line.message += (line.message.empty() ? "" : "; ") + std::string("problem ") +
+                                    std::to_string(p.planning_problem_id) + ": " + p.message;
                 }
             }
             for (const auto& r : j.reasons)
-                message += (message.empty() ? "" : "; ") + r;
-            std::ostringstream os;
-            os << "{\"benchmark_id\": " << json_string(run.solution.benchmark_id())
-               << ", \"status\": " << json_string(status_of(run, j))
-               << ", \"message\": " << json_string(message) << ", \"steps\": " << steps
-               << ", \"valid\": " << (j.verdict.valid() ? "true" : "false")
-               << ", \"cost\": " << cost_json(j)
-               << ", \"cycle_ms_median\": " << json_number(median(ms))
-               << ", \"cycle_ms_max\": "
-               << json_number(ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()))
-               << ", \"cycles\": " << cycles << ", \"fallbacks\": " << fallbacks << "}";
-            std::cout << os.str() << std::endl;
+                line.message += (line.message.empty() ? "" : "; ") + r;
+            std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };
     });

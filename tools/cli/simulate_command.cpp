@@ -21,16 +21,6 @@
 
 namespace frenetix::cli {
 
-namespace {
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-}  // namespace
-
 void add_simulate_command(CLI::App& app, Action& action) {
     auto folder = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
@@ -105,37 +95,23 @@ void add_simulate_command(CLI::App& app, Action& action) {
             const Judgement j = judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (id + ".svg"),
                                   render_svg(*r->simulated, &r->solution, 0, cfg.vehicles));
-            std::string status;
+            RunLine line;
+            line.benchmark_id = r->solution.benchmark_id();
             if (!error.empty())
-                status = "simulation_error";
+                line.status = "simulation_error";
             else if (r->run.status != planner::RunStatus::goal_reached)
-                status = planner::to_string(r->run.status);
-            else if (j.verdict.valid())
-                status = "solved";
-            else if (!j.verdict.collision_free)
-                status = "collision";
-            else if (!j.verdict.feasible)
-                status = "infeasible";
-            else if (!j.verdict.on_road)
-                status = "off_road";
+                line.status = planner::to_string(r->run.status);
             else
-                status = "goal_not_reached";
-            std::string message = error.empty() ? r->run.message : error;
+                line.status = verdict_status(j);
+            line.message = error.empty() ? r->run.message : error;
             for (const auto& why : j.reasons)
-                message += (message.empty() ? "" : "; ") + why;
-            const auto& ms = r->step_ms;
-            std::ostringstream os;
-            os << "{\"benchmark_id\": " << json_string(r->solution.benchmark_id())
-               << ", \"status\": " << json_string(status)
-               << ", \"message\": " << json_string(message)
-               << ", \"steps\": " << r->run.states.size() - 1
-               << ", \"valid\": " << (j.verdict.valid() ? "true" : "false")
-               << ", \"cost\": " << cost_json(j)
-               << ", \"cycle_ms_median\": " << json_number(median(ms)) << ", \"cycle_ms_max\": "
-               << json_number(ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()))
-               << ", \"cycles\": " << r->run.cycles << ", \"fallbacks\": " << r->run.fallbacks
-               << ", \"simulated\": " << json_string(simulated_file.string()) << "}";
-            std::cout << os.str() << std::endl;
+                line.message += (line.message.empty() ? "" : "; ") + why;
+            line.steps = r->run.states.size() - 1;
+            line.cycles = r->run.cycles;
+            line.fallbacks = r->run.fallbacks;
+            line.cycle_ms = r->step_ms;  // planning and the SUMO step
+            line.extra = "\"simulated\": " + json_string(simulated_file.string());
+            std::cout << run_json(line, j) << std::endl;
             if (!error.empty()) {
                 std::cerr << "error: " << error << "\n";
                 return kExitInputError;

@@ -26,6 +26,19 @@ scenario::ObstacleType type_of(const std::string& vclass) {
     return ObstacleType::car;
 }
 
+scenario::State state_of(const VehicleState& v, int step);
+
+/// A vehicle as a dynamic obstacle with its state at `step`.
+scenario::Obstacle obstacle_of(const VehicleState& v, int id, int step) {
+    scenario::Obstacle o;
+    o.id = id;
+    o.role = scenario::ObstacleRole::dynamic_obstacle;
+    o.type = type_of(v.vehicle_class);
+    o.shape = {scenario::Rectangle{v.length, v.width, {}, 0.0}};
+    o.initial_state = state_of(v, step);
+    return o;
+}
+
 scenario::State state_of(const VehicleState& v, int step) {
     scenario::State st;
     st.position = v.center;
@@ -48,12 +61,7 @@ class Recorder {
                 last_step_[it->second] = step;
                 continue;
             }
-            scenario::Obstacle o;
-            o.id = next_id_++;
-            o.role = scenario::ObstacleRole::dynamic_obstacle;
-            o.type = type_of(v.vehicle_class);
-            o.shape = {scenario::Rectangle{v.length, v.width, {}, 0.0}};
-            o.initial_state = state_of(v, step);
+            scenario::Obstacle o = obstacle_of(v, next_id_++, step);
             open_[v.id] = obstacles_.size();
             last_step_.push_back(step);
             obstacles_.push_back(std::move(o));
@@ -99,12 +107,7 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
         scenario::ScenarioData d = base;
         int id = s.max_id() + 1;
         for (const auto& v : current) {
-            scenario::Obstacle o;
-            o.id = id++;
-            o.role = scenario::ObstacleRole::dynamic_obstacle;
-            o.type = type_of(v.vehicle_class);
-            o.shape = {scenario::Rectangle{v.length, v.width, {}, 0.0}};
-            o.initial_state = state_of(v, step);
+            scenario::Obstacle o = obstacle_of(v, id++, step);
             // The turn rate from the last two headings: a vehicle turning at a junction is
             // predicted along its arc (CTRV), not straight across the neighbouring lanes.
             if (const auto it = previous_heading.find(v.id); it != previous_heading.end()) {
