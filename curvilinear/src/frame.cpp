@@ -186,7 +186,8 @@ void CurvilinearFrame::build_domain() {
             const Vec2 ab = b - a;
             const double len2 = ab.x * ab.x + ab.y * ab.y;
             const double t =
-                len2 > 0.0 ? std::clamp(((p - a).x * ab.x + (p - a).y * ab.y) / len2, 0.0, 1.0) : 0.0;
+                len2 > 0.0 ? std::clamp(((p - a).x * ab.x + (p - a).y * ab.y) / len2, 0.0, 1.0)
+                           : 0.0;
             const Vec2 q = a + t * ab;
             const double dist = std::hypot(p.x - q.x, p.y - q.y);
             const double s_q = s_[j] + t * (s_[j + 1] - s_[j]);

@@ -277,8 +277,8 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     EXPECT_EQ(test::run_command(kExe + " check " + quote(file) + " " + quote(sol)).exit_code, 0);
     // Bad input: exit 2, naming the file.
     const auto broken = dir.write("broken.xml", "<commonRoad>");
-    const auto b = test::run_command(kExe + " plan " + quote(broken) + " --out " +
-                                     quote(dir.path() / "out2"));
+    const auto b =
+        test::run_command(kExe + " plan " + quote(broken) + " --out " + quote(dir.path() / "out2"));
     EXPECT_EQ(b.exit_code, 2);
     EXPECT_NE(b.err.find("broken.xml"), std::string::npos) << b.err;
 }
@@ -290,8 +290,8 @@ TEST(CliBatch, KeepsGoingPastACorruptScenarioWritesTheSummaryAndResumes) {
     ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(in)).exit_code, 0);
     std::ofstream(in / "broken.xml") << "<commonRoad benchmarkID=";
     const auto out = dir.path() / "out";
-    const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
-                                     " --jobs 2");
+    const auto r =
+        test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) + " --jobs 2");
     EXPECT_EQ(r.exit_code, 1) << r.err;  // not every scenario is valid
     EXPECT_NE(r.err.find("2/2 solved 1"), std::string::npos) << r.err;  // progress on stderr
     const std::string csv = test::read_text(out / "summary.csv");
@@ -315,9 +315,9 @@ TEST(CliBatch, ReportsAScenarioThatTimesOut) {
     test::TempDir dir;
     ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
     const auto out = dir.path() / "out";
-    const auto r = test::run_command(kExe + " batch " +
-                                     quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml") +
-                                     " --out " + quote(out) + " --timeout 0.05");
+    const auto r =
+        test::run_command(kExe + " batch " + quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml") +
+                          " --out " + quote(out) + " --timeout 0.05");
     EXPECT_EQ(r.exit_code, 1);
     const std::string csv = test::read_text(out / "summary.csv");
     EXPECT_NE(csv.find(",timeout,"), std::string::npos) << csv;

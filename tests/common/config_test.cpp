@@ -73,7 +73,8 @@ namespace frenetix {
 namespace {
 
 TEST(Config, ListsOfNumbers) {
-    ConfigNode n = ConfigNode::load_text("a: [0.5, 1, -2e-1]\nb: [1, x]\nc: 3\nd: [.nan]\n", "l.yaml");
+    ConfigNode n =
+        ConfigNode::load_text("a: [0.5, 1, -2e-1]\nb: [1, x]\nc: 3\nd: [.nan]\n", "l.yaml");
     const auto a = n.reals("a");
     ASSERT_EQ(a.size(), 3u);
     EXPECT_DOUBLE_EQ(a[0], 0.5);

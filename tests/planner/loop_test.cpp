@@ -3,6 +3,9 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <planner/goal_aim.hpp>
+#include <planner/receding_horizon.hpp>
+#include <planner/tracking.hpp>
 
 #include <checks/ks_feasibility.hpp>
 #include <checks/road.hpp>
@@ -12,9 +15,6 @@
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <planner/goal_aim.hpp>
-#include <planner/receding_horizon.hpp>
-#include <planner/tracking.hpp>
 
 #include "../support/test_support.hpp"
 
@@ -77,8 +77,8 @@ TEST(Tracking, AccelerationRespectsFrictionCircleVSwitchAndNoReversing) {
     const KsState turning{0, 0, delta, v, 0};
     const double room = std::sqrt(0.99 * 0.99 - 0.8 * 0.8) * p.a_max;
     EXPECT_NEAR(clamp_input(p, turning, {0.0, -50.0}, 0.1).a, -room, 1e-9);
-    EXPECT_NEAR(clamp_input(p, turning, {0.0, 50.0}, 0.1).a, std::min(room, 0.99 * p.max_acceleration(v)),
-                1e-9);
+    EXPECT_NEAR(clamp_input(p, turning, {0.0, 50.0}, 0.1).a,
+                std::min(room, 0.99 * p.max_acceleration(v)), 1e-9);
     // Above v_switch the positive limit shrinks (a_max v_switch / v).
     const KsState fast{0, 0, 0.0, 2.0 * p.v_switch, 0};
     EXPECT_NEAR(clamp_input(p, fast, {0.0, 50.0}, 0.1).a, 0.99 * 0.5 * p.a_max, 1e-9);
@@ -257,7 +257,8 @@ TEST(Planner, SolvesCorpusScenarios) {
     }
     for (const char* id : {"DEU_Flensburg-56_1_T-1", "USA_US101-13_2_T-1", "C-DEU_B471-1_3_T-1",
                            "ZAM_Tjunction-1_277_T-1", "USA_US101-1_1_S-1"}) {
-        const auto s = scenario::read_scenario(*dir / "noninteractive" / (std::string(id) + ".xml"));
+        const auto s =
+            scenario::read_scenario(*dir / "noninteractive" / (std::string(id) + ".xml"));
         const ScenarioRun run = plan_scenario(s, setup());
         const auto v = judge(s, run);
         EXPECT_TRUE(v.valid()) << id << reasons(v);

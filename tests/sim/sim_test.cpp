@@ -1,22 +1,21 @@
 // Interactive scenarios with the real SUMO: conversions, the fixture co-simulated end to end, the
 // traffic reacting to the ego, and every fault ending cleanly (no SUMO process left behind).
-#include <signal.h>
-#include <sys/socket.h>
-#include <netinet/in.h>
-#include <arpa/inet.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <fstream>
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
-
-#include <frenetix/scenario/solution.hpp>
-#include <frenetix/scenario/xml_reader.hpp>
+#include <netinet/in.h>
+#include <signal.h>
 #include <sim/cosimulation.hpp>
 #include <sim/interactive_scenario.hpp>
 #include <sim/sumo_simulator.hpp>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <frenetix/scenario/solution.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
 #include "sumo_fixture.hpp"
@@ -108,8 +107,8 @@ TEST(Simulate, FixtureEndToEndIsValidAgainstTheSimulatedScenario) {
     const auto simulated = out / "ZAM_SumoFixture-1_1_I-1_simulated.xml";
     const auto solution = out / "solution_KS1:TR1:ZAM_SumoFixture-1_1_I-1:2020a.xml";
     ASSERT_TRUE(std::filesystem::exists(simulated));
-    const auto check = test::run_command(kExe + " check '" + simulated.string() + "' '" +
-                                         solution.string() + "'");
+    const auto check =
+        test::run_command(kExe + " check '" + simulated.string() + "' '" + solution.string() + "'");
     EXPECT_EQ(check.exit_code, 0) << check.out;
     // The simulated scenario holds SUMO's vehicles with trajectories.
     const auto s = scenario::read_scenario(simulated);
@@ -157,12 +156,13 @@ TEST(SumoFaults, MissingBinaryFailsWithTheCauseAndWritesTheInitialState) {
     test::TempDir dir;
     const auto folder = test::write_sumo_fixture(dir.path());
     const auto out = dir.path() / "out";
-    const auto r = test::run_command("FRENETIX_SUMO_BINARY=/nonexistent/sumo " + kExe +
-                                     " simulate '" + folder.string() + "' --out '" + out.string() +
-                                     "'");
+    const auto r =
+        test::run_command("FRENETIX_SUMO_BINARY=/nonexistent/sumo " + kExe + " simulate '" +
+                          folder.string() + "' --out '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("cannot run '/nonexistent/sumo'"), std::string::npos) << r.err;
-    const auto sol = scenario::read_solution(out / "solution_KS1:TR1:ZAM_SumoFixture-1_1_I-1:2020a.xml");
+    const auto sol =
+        scenario::read_solution(out / "solution_KS1:TR1:ZAM_SumoFixture-1_1_I-1:2020a.xml");
     ASSERT_EQ(sol.problems.size(), 1u);
     EXPECT_EQ(sol.problems[0].states.size(), 1u);
 }
@@ -173,9 +173,9 @@ TEST(SumoFaults, MalformedNetworkFailsNamingSumosError) {
     fo.corrupt_network = true;
     const auto folder = test::write_sumo_fixture(dir.path(), fo);
     const int port = SumoSimulator::free_port();
-    const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                                     (dir.path() / "out").string() + "' --sumo-port " +
-                                     std::to_string(port));
+    const auto r =
+        test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                          (dir.path() / "out").string() + "' --sumo-port " + std::to_string(port));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("rror"), std::string::npos) << r.err;  // SUMO's own error line
@@ -187,9 +187,9 @@ TEST(SumoFaults, MalformedSumoConfigFailsNamingSumosError) {
     const auto folder = test::write_sumo_fixture(dir.path());
     std::ofstream(folder / "ZAM_SumoFixture-1_1_I-1.sumo.cfg") << "<configuration><input><net-file";
     const int port = SumoSimulator::free_port();
-    const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                                     (dir.path() / "out").string() + "' --sumo-port " +
-                                     std::to_string(port));
+    const auto r =
+        test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                          (dir.path() / "out").string() + "' --sumo-port " + std::to_string(port));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(".sumo.cfg"), std::string::npos) << r.err;
@@ -210,9 +210,9 @@ TEST(SumoFaults, PortInUseFails) {
     ASSERT_EQ(::listen(fd, 1), 0);
     ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
     const int port = ntohs(a.sin_port);
-    const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                                     (dir.path() / "out").string() + "' --sumo-port " +
-                                     std::to_string(port));
+    const auto r =
+        test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                          (dir.path() / "out").string() + "' --sumo-port " + std::to_string(port));
     ::close(fd);
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_NE(r.err.find(std::to_string(port)), std::string::npos) << r.err;
@@ -230,7 +230,8 @@ TEST(SumoFaults, EgoThatCannotBeInsertedFails) {
                                      out.string() + "' --sumo-port " + std::to_string(port));
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_NE(r.err.find("ego insertion failed"), std::string::npos) << r.err;
-    EXPECT_TRUE(std::filesystem::exists(out / "solution_KS1:TR1:ZAM_SumoFixture-1_1_I-1:2020a.xml"));
+    EXPECT_TRUE(
+        std::filesystem::exists(out / "solution_KS1:TR1:ZAM_SumoFixture-1_1_I-1:2020a.xml"));
     EXPECT_TRUE(sumo_gone(port));
 }
 
@@ -275,10 +276,11 @@ TEST(Simulate, CorpusInteractiveScenariosRun) {
                         "../shared/scenarios";
     }
     test::TempDir out;
-    for (const char* id : {"DEU_Aachen-2_1_I-1", "DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
-        const auto r = test::run_command(kExe + " simulate '" +
-                                         (*dir / "interactive" / id).string() + "' --out '" +
-                                         (out.path() / id).string() + "'");
+    for (const char* id :
+         {"DEU_Aachen-2_1_I-1", "DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
+        const auto r =
+            test::run_command(kExe + " simulate '" + (*dir / "interactive" / id).string() +
+                              "' --out '" + (out.path() / id).string() + "'");
         EXPECT_EQ(r.exit_code, 0) << id << ": " << r.out << r.err;
     }
 }

@@ -1,3 +1,5 @@
+#include "sumo_fixture.hpp"
+
 #include <fstream>
 #include <stdexcept>
 
@@ -5,7 +7,6 @@
 #include <frenetix/scenario/xml_writer.hpp>
 
 #include "../support/test_support.hpp"
-#include "sumo_fixture.hpp"
 
 namespace frenetix::test {
 
@@ -37,18 +38,19 @@ fs::path write_sumo_fixture(const fs::path& dir, const SumoFixtureOptions& o) {
     write(folder / "road.nod.xml",
           "<nodes>\n  <node id=\"a\" x=\"0\" y=\"0\"/>\n  <node id=\"b\" x=\"500\" y=\"0\"/>\n"
           "</nodes>\n");
-    write(folder / "road.edg.xml",
-          "<edges>\n  <edge id=\"e\" from=\"a\" to=\"b\" numLanes=\"" + std::to_string(o.lanes) +
-              "\" speed=\"20\" "
-          "spreadType=\"center\"/>\n</edges>\n");
+    write(folder / "road.edg.xml", "<edges>\n  <edge id=\"e\" from=\"a\" to=\"b\" numLanes=\"" +
+                                       std::to_string(o.lanes) +
+                                       "\" speed=\"20\" "
+                                       "spreadType=\"center\"/>\n</edges>\n");
     const fs::path net = folder / (id + ".net.xml");
     if (o.corrupt_network) {
         write(net, "<net version=\"1.9\"><edge id=\"e\"><lane id=\"e_0\" shape=\"broken\n");
     } else {
-        const auto r = run_command("SUMO_HOME=/usr/share/sumo netconvert --node-files '" +
-                                   (folder / "road.nod.xml").string() + "' --edge-files '" +
-                                   (folder / "road.edg.xml").string() +
-                                   "' --offset.disable-normalization true -o '" + net.string() + "'");
+        const auto r =
+            run_command("SUMO_HOME=/usr/share/sumo netconvert --node-files '" +
+                        (folder / "road.nod.xml").string() + "' --edge-files '" +
+                        (folder / "road.edg.xml").string() +
+                        "' --offset.disable-normalization true -o '" + net.string() + "'");
         if (r.exit_code != 0)
             throw std::runtime_error("netconvert failed: " + r.err);
     }
@@ -56,7 +58,8 @@ fs::path write_sumo_fixture(const fs::path& dir, const SumoFixtureOptions& o) {
         "<routes>\n  <vType id=\"car\" length=\"4.5\" width=\"1.8\" accel=\"2.6\" decel=\"4.5\" "
         "sigma=\"0\" maxSpeed=\"20\"/>\n  <route id=\"r\" edges=\"e\"/>\n";
     if (o.ego_in_routes) {  // first: SUMO wants departures sorted
-        routes += "  <vehicle id=\"ego\" type=\"car\" route=\"r\" depart=\"0\" departSpeed=\"5\"/>\n";
+        routes +=
+            "  <vehicle id=\"ego\" type=\"car\" route=\"r\" depart=\"0\" departSpeed=\"5\"/>\n";
     }
     if (o.traffic) {
         routes +=
@@ -67,21 +70,26 @@ fs::path write_sumo_fixture(const fs::path& dir, const SumoFixtureOptions& o) {
     } else {
         routes +=
             "  <vehicle id=\"follower\" type=\"car\" route=\"r\" depart=\"0\" departLane=\"0\" "
-            "departPos=\"" + std::to_string(o.ego_x - 40.0) + "\" departSpeed=\"15\"/>\n";
+            "departPos=\"" +
+            std::to_string(o.ego_x - 40.0) + "\" departSpeed=\"15\"/>\n";
     }
     routes += "</routes>\n";
     write(folder / (id + ".vehicle.rou.xml"), routes);
     write(folder / (id + ".sumo.cfg"),
-          "<configuration>\n  <input>\n    <net-file value=\"" + id + ".net.xml\"/>\n"
-          "    <route-files value=\"" + id + ".vehicle.rou.xml\"/>\n  </input>\n"
-          "  <time>\n    <begin value=\"0\"/>\n    <step-length value=\"0.1\"/>\n  </time>\n"
-          "  <processing>\n    <time-to-teleport value=\"-1\"/>\n"
-          "    <collision.action value=\"warn\"/>\n  </processing>\n</configuration>\n");
+          "<configuration>\n  <input>\n    <net-file value=\"" + id +
+              ".net.xml\"/>\n"
+              "    <route-files value=\"" +
+              id +
+              ".vehicle.rou.xml\"/>\n  </input>\n"
+              "  <time>\n    <begin value=\"0\"/>\n    <step-length value=\"0.1\"/>\n  </time>\n"
+              "  <processing>\n    <time-to-teleport value=\"-1\"/>\n"
+              "    <collision.action value=\"warn\"/>\n  </processing>\n</configuration>\n");
     write(folder / "simulation_config.yaml",
           "dt: 0.1\npresimulation_steps: " + std::to_string(o.presimulation_steps) +
               "\nsimulation_steps: " + std::to_string(o.simulation_steps) +
               "\nrandom_seed: 7\nego_veh_length: 4.5\nego_veh_width: 1.8\n"
-              "scenario_name: " + id + "\n");
+              "scenario_name: " +
+              id + "\n");
     // The CommonRoad twin.
     scenario::ScenarioData d;
     d.meta.benchmark_id = id;

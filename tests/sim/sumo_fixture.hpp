@@ -5,9 +5,9 @@
 namespace frenetix::test {
 
 struct SumoFixtureOptions {
-    double ego_x = 60.0;         ///< ego start on the right lane (y = -1.6), 15 m/s
+    double ego_x = 60.0;  ///< ego start on the right lane (y = -1.6), 15 m/s
     double ego_y = -1.6;
-    bool traffic = true;         ///< a flow on both lanes; false: one follower behind the ego
+    bool traffic = true;  ///< a flow on both lanes; false: one follower behind the ego
     int presimulation_steps = 40;
     int simulation_steps = 200;
     bool corrupt_network = false;  ///< write a malformed .net.xml instead of netconvert's

@@ -1,12 +1,6 @@
-// `frenetix batch`: many scenarios, several at once, each in its own `frenetix plan` process so that
-// a crash or a hang cannot take the batch down; summary.csv grows as results come in and lets a
-// re-run resume.
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// `frenetix batch`: many scenarios, several at once, each in its own `frenetix plan` process so
+// that a crash or a hang cannot take the batch down; summary.csv grows as results come in and lets
+// a re-run resume.
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -19,6 +13,12 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "batch_util.hpp"
 #include "commands.hpp"
@@ -65,8 +65,8 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         f[2] = json_field(json, "status");
         f[3] = json_field(json, "valid");
         valid = f[3] == "true";
-        const char* keys[] = {"TR1", "jerk_lon", "steering_rate", "distance_obstacles",
-                              "lane_center", "steps", "cycle_ms_median", "cycle_ms_max"};
+        const char* keys[] = {"TR1",         "jerk_lon", "steering_rate",   "distance_obstacles",
+                              "lane_center", "steps",    "cycle_ms_median", "cycle_ms_max"};
         for (int k = 0; k < 8; ++k)
             f[static_cast<std::size_t>(4 + k)] = json_field(json, keys[k]);
         f[13] = json_field(json, "message");
@@ -81,8 +81,7 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         f[2] = "input_error";
         f[13] = last_line_of(j.log);
     }
-    if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 &&
-        f[13].empty()) {
+    if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 && f[13].empty()) {
         f[13] = last_line_of(j.log);  // e.g. simulate's SUMO failure
     }
     for (auto& x : f)
@@ -123,7 +122,8 @@ void add_batch_command(CLI::App& app, Action& action) {
         "Plan many scenarios (files, or folders searched recursively for scenario XML; a folder "
         "with a .sumo.cfg and a .cr.xml is an interactive scenario and is co-simulated with "
         "SUMO). Each scenario runs as its own `frenetix plan` (or `frenetix simulate`) process "
-        "writing into DIR/<name>/, JOBS at a time, killed after the time limit. DIR/summary.csv gets one row per scenario as it finishes:\n"
+        "writing into DIR/<name>/, JOBS at a time, killed after the time limit. DIR/summary.csv "
+        "gets one row per scenario as it finishes:\n"
         "  file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
         "lane_center,steps,cycle_ms_median,cycle_ms_max,seconds,message\n"
         "status is plan's, or timeout, crash, input_error. Scenarios already in summary.csv are "

@@ -1,5 +1,4 @@
-#include <fcntl.h>
-#include <unistd.h>
+#include "batch_util.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,9 +6,9 @@
 #include <set>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <sim/interactive_scenario.hpp>
-
-#include "batch_util.hpp"
+#include <unistd.h>
 
 namespace frenetix::cli {
 
@@ -101,7 +100,8 @@ std::string csv_first_field(std::string_view row) {
 
 namespace {
 bool ends_with(const std::string& s, std::string_view suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 bool is_scenario_file(const fs::path& p) {
     const std::string name = p.filename().string();

@@ -1,10 +1,11 @@
+#include "judge.hpp"
+
 #include <algorithm>
 #include <sstream>
 
 #include <frenetix/common/vehicle.hpp>
 
 #include "json.hpp"
-#include "judge.hpp"
 
 namespace frenetix::cli {
 

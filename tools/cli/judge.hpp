@@ -14,8 +14,8 @@ namespace frenetix::cli {
 /// The checker's verdict on a solution and its TR1 cost summed over the planning problems.
 struct Judgement {
     checks::SolutionVerdict verdict;
-    bool cost_computed = true;  ///< false when any problem's TR1 could not be computed
-    costs::Tr1Cost cost;        ///< sums of the partial costs and of TR1
+    bool cost_computed = true;         ///< false when any problem's TR1 could not be computed
+    costs::Tr1Cost cost;               ///< sums of the partial costs and of TR1
     std::vector<std::string> reasons;  ///< the verdict's reasons, then TR1 problems
 };
 

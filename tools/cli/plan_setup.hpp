@@ -2,8 +2,9 @@
 
 #include <filesystem>
 
-#include <costs/tr1_cost.hpp>
 #include <planner/receding_horizon.hpp>
+
+#include <costs/tr1_cost.hpp>
 
 namespace frenetix::cli {
 

@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
+#include <checks/collision.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <checks/collision.hpp>
 #include <prediction/occupancy.hpp>
 
 #include "commands.hpp"

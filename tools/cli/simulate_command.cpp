@@ -7,11 +7,12 @@
 #include <sstream>
 #include <string>
 
-#include <frenetix/scenario/atomic_file.hpp>
-#include <frenetix/scenario/xml_writer.hpp>
 #include <sim/cosimulation.hpp>
 #include <sim/interactive_scenario.hpp>
 #include <sim/sumo_simulator.hpp>
+
+#include <frenetix/scenario/atomic_file.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
 
 #include "commands.hpp"
 #include "json.hpp"
@@ -35,7 +36,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
         "inserted at the planning problem's initial state, and every step the planner plans from "
         "SUMO's vehicles (predicted at constant velocity / turn rate), the KS ego executes one "
         "step, is moved in SUMO (moveToXY) and SUMO advances; the traffic reacts to the ego. "
-        "Writes DIR/solution_<benchmark_id>.xml, DIR/<id>_simulated.xml (the lanelets, the planning "
+        "Writes DIR/solution_<benchmark_id>.xml, DIR/<id>_simulated.xml (the lanelets, the "
+        "planning "
         "problem and every SUMO vehicle's trajectory: judge the solution against it with "
         "`frenetix check`), DIR/<id>.svg and DIR/sumo.log, and prints the JSON line of `plan` "
         "plus \"simulated\". Exit 0 valid, 1 not valid, 2 on input error or a SUMO failure "
@@ -92,7 +94,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
             scenario::write_solution(r->solution, dir / r->solution.file_name());
             const auto simulated_file = dir / (id + "_simulated.xml");
             scenario::write_scenario(*r->simulated, simulated_file);
-            const Judgement j = judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+            const Judgement j =
+                judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (id + ".svg"),
                                   render_svg(*r->simulated, &r->solution, 0, cfg.vehicles));
             RunLine line;

@@ -1,4 +1,6 @@
 // SVG drawing of a scenario at one time step: lanelets, goals, obstacles, ego, candidates.
+#include "svg_render.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,8 +17,6 @@
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <prediction/occupancy.hpp>
-
-#include "svg_render.hpp"
 
 namespace frenetix::cli {
 namespace {
@@ -197,6 +197,5 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
     svg << "</g>\n</svg>\n";
     return svg.str();
 }
-
 
 }  // namespace frenetix::cli

@@ -1,9 +1,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <curvilinear/frenet_state.hpp>
 #include <planner/cycle.hpp>
 #include <spdlog/spdlog.h>
+
+#include <curvilinear/frenet_state.hpp>
 
 namespace frenetix::planner {
 
@@ -42,8 +43,8 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
       vehicle_(vehicle),
       sampling_(sampling),
       loop_(loop),
-      evaluator_(frame, scaled_steering_rate(vehicle, loop.steering_rate_factor), sampling,
-                 weights, evaluator) {
+      evaluator_(frame, scaled_steering_rate(vehicle, loop.steering_rate_factor), sampling, weights,
+                 evaluator) {
     if (loop.relaxed_steering_rate_factor > 0.0) {
         relaxed_ = std::make_unique<Evaluator>(
             frame, scaled_steering_rate(vehicle, loop.relaxed_steering_rate_factor), sampling,
@@ -68,8 +69,9 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
     const Selection sel = select_collision_free(ev, world, step, checks_);
     checks_.goal_only = false;
     out.reaches_goal = sel.reaches_goal;
-    RungLog log{std::move(name), r.sampled, r.feasible, sel.colliding, sel.off_road,
-                r.rejections, sel.candidate.has_value()};
+    RungLog log{
+        std::move(name),          r.sampled, r.feasible, sel.colliding, sel.off_road, r.rejections,
+        sel.candidate.has_value()};
     if (spdlog::should_log(spdlog::level::debug)) {
         std::string why;
         for (std::size_t k = 1; k < log.rejections.size(); ++k) {
@@ -100,12 +102,9 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
 
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
     CycleResult out;
-    const curvilinear::CartesianState cs{q.ego.x,
-                                         q.ego.y,
-                                         q.ego.psi,
-                                         q.ego.v,
-                                         q.acceleration,
-                                         std::tan(q.ego.delta) / vehicle_.wheelbase()};
+    const curvilinear::CartesianState cs{
+        q.ego.x, q.ego.y,        q.ego.psi,
+        q.ego.v, q.acceleration, std::tan(q.ego.delta) / vehicle_.wheelbase()};
     curvilinear::FrenetStateArc arc{};
     const auto status = curvilinear::cartesian_to_frenet(frame_, cs, arc);
     if (status != curvilinear::StateStatus::ok && status != curvilinear::StateStatus::low_speed) {
@@ -152,8 +151,8 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
         }
     }
     if (relaxed_) {
-        req.grid = sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d,
-                                        vehicle_);
+        req.grid =
+            sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d, vehicle_);
         if (try_rung(*relaxed_, req, world, q.step, "relaxed", out)) {
             out.rung = Rung::relaxed;
             return out;

@@ -2,8 +2,9 @@
 #include <cmath>
 #include <limits>
 
-#include <checks/goal.hpp>
 #include <planner/goal_aim.hpp>
+
+#include <checks/goal.hpp>
 
 namespace frenetix::planner {
 

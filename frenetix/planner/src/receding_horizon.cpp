@@ -3,14 +3,15 @@
 #include <cmath>
 #include <limits>
 
-#include <checks/collision.hpp>
-#include <checks/goal.hpp>
-#include <curvilinear/route_report.hpp>
-#include <frenetix/common/polygon.hpp>
 #include <planner/goal_aim.hpp>
 #include <planner/receding_horizon.hpp>
 #include <planner/tracking.hpp>
 #include <spdlog/spdlog.h>
+
+#include <checks/collision.hpp>
+#include <checks/goal.hpp>
+#include <curvilinear/route_report.hpp>
+#include <frenetix/common/polygon.hpp>
 
 namespace frenetix::planner {
 
@@ -172,13 +173,15 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
             const auto cycle_start = Clock::now();
             const auto f = frame.to_frenet({cx, cy});
             const double v_cap = limits.at({cx, cy});
-            CycleRequest req{ego, accel, step,
-                             desired_speed(aim, f.s, ego.v, step, dt, v_cap, sampling.horizon,
-                                           loop),
-                             goal_window(aim, step, dt, veh.b_r, loop),
-                             (last_step - step) * dt <= sampling.horizon};
-            spdlog::debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step, f.s, f.d, ego.v,
-                          req.desired_speed, v_cap);
+            CycleRequest req{
+                ego,
+                accel,
+                step,
+                desired_speed(aim, f.s, ego.v, step, dt, v_cap, sampling.horizon, loop),
+                goal_window(aim, step, dt, veh.b_r, loop),
+                (last_step - step) * dt <= sampling.horizon};
+            spdlog::debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step,
+                          f.s, f.d, ego.v, req.desired_speed, v_cap);
             CycleResult result = cycle.plan(req, occupancy);
             ++run.cycles;
             if (result.rung != Rung::sampling)
@@ -252,9 +255,9 @@ ScenarioRun plan_scenario(const scenario::Scenario& scenario, const PlannerSetup
     for (const auto& p : scenario.planning_problems()) {
         const checks::DrivableArea road =
             checks::DrivableArea::build(world_scenario, setup.planner.road);
-        ProblemRun run = run_problem(world_scenario, p, setup, road,
-                                     ground_truth_world(world_scenario, setup.planner.prediction),
-                                     observer);
+        ProblemRun run =
+            run_problem(world_scenario, p, setup, road,
+                        ground_truth_world(world_scenario, setup.planner.prediction), observer);
         scenario::PlanningProblemSolution sol;
         sol.planning_problem_id = p.id;
         sol.vehicle_model = scenario::VehicleModel::KS;

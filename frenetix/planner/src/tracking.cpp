@@ -21,8 +21,8 @@ KsInput clamp_input(const VehicleParameters& p, const KsState& s, KsInput u, dou
     const double lat = s.v * yaw_rate;
     const double a_cap = p.a_max * keep;
     const double a_friction = std::sqrt(std::max(0.0, a_cap * a_cap - lat * lat));
-    const double up = std::min({a_friction, p.max_acceleration(s.v) * keep,
-                                (p.v_max * keep - s.v) / dt});
+    const double up =
+        std::min({a_friction, p.max_acceleration(s.v) * keep, (p.v_max * keep - s.v) / dt});
     const double down = std::max(-a_friction, -s.v / dt);
     double a = u.a;
     a = std::min(a, std::max(up, 0.0));
@@ -56,10 +56,10 @@ KsInput tracking_input(const VehicleParameters& p, const KsState& s, const Track
     return clamp_input(p, s, raw, dt, margin);
 }
 
-void simulate_tracking(const VehicleParameters& p, const KsState& start,
-                       std::span<const double> v, std::span<const double> kappa, double dt,
-                       std::span<double> x_out, std::span<double> y_out,
-                       std::span<double> theta_out, std::span<double> v_out) {
+void simulate_tracking(const VehicleParameters& p, const KsState& start, std::span<const double> v,
+                       std::span<const double> kappa, double dt, std::span<double> x_out,
+                       std::span<double> y_out, std::span<double> theta_out,
+                       std::span<double> v_out) {
     KsState s = start;
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (i > 0) {

@@ -2,8 +2,9 @@
 #include <cmath>
 #include <map>
 
-#include <checks/road.hpp>
 #include <sim/cosimulation.hpp>
+
+#include <checks/road.hpp>
 
 namespace frenetix::sim {
 
@@ -81,7 +82,8 @@ class Recorder {
 CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
                        const planner::PlannerSetup& setup, const SimulationConfig& config) {
     if (s.planning_problems().size() != 1)
-        throw std::invalid_argument(s.origin() + ": an interactive scenario has one planning problem");
+        throw std::invalid_argument(s.origin() +
+                                    ": an interactive scenario has one planning problem");
     const scenario::PlanningProblem& p = s.planning_problems()[0];
     CosimResult out;
     scenario::ScenarioData base = s.data();
@@ -111,8 +113,8 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
             // The turn rate from the last two headings: a vehicle turning at a junction is
             // predicted along its arc (CTRV), not straight across the neighbouring lanes.
             if (const auto it = previous_heading.find(v.id); it != previous_heading.end()) {
-                const double w = std::remainder(v.theta - it->second, 2.0 * 3.14159265358979323846) /
-                                 config.dt;
+                const double w =
+                    std::remainder(v.theta - it->second, 2.0 * 3.14159265358979323846) / config.dt;
                 o.initial_state->yaw_rate = scenario::RealRange::of(w);
             }
             d.obstacles.push_back(std::move(o));

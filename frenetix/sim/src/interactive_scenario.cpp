@@ -1,8 +1,9 @@
 #include <stdexcept>
 
-#include <frenetix/scenario/xml_reader.hpp>
 #include <sim/interactive_scenario.hpp>
 #include <yaml-cpp/yaml.h>
+
+#include <frenetix/scenario/xml_reader.hpp>
 
 namespace frenetix::sim {
 
@@ -10,7 +11,8 @@ namespace fs = std::filesystem;
 
 namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 fs::path find_one(const fs::path& folder, const std::string& suffix) {
     fs::path found;

@@ -1,24 +1,24 @@
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
 #include <vector>
 
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <libsumo/libtraci.h>
-#include <frenetix/common/oriented_box.hpp>
+#include <netinet/in.h>
+#include <signal.h>
 #include <sim/sumo_simulator.hpp>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <frenetix/common/oriented_box.hpp>
 
 namespace frenetix::sim {
 
@@ -64,7 +64,8 @@ bool listens(pid_t pid, int port) {
         while (std::getline(in, line)) {
             std::istringstream row(line);
             std::string sl, local, remote, state, queues, timer, retr, uid, timeout, inode;
-            row >> sl >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode;
+            row >> sl >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >>
+                inode;
             const auto colon = local.rfind(':');
             if (state == "0A" && colon != std::string::npos && local.substr(colon + 1) == hex_port)
                 inodes.push_back(inode);
@@ -163,9 +164,9 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
     // that its server listens (another program may hold the port, and connecting to it would
     // hang), and its last error line explains a failure.
     if (options_.log.empty()) {
-        options_.log = std::filesystem::temp_directory_path() /
-                       ("frenetix-sumo-" + std::to_string(::getpid()) + "-" +
-                        std::to_string(port_) + ".log");
+        options_.log =
+            std::filesystem::temp_directory_path() /
+            ("frenetix-sumo-" + std::to_string(::getpid()) + "-" + std::to_string(port_) + ".log");
         temp_log_ = true;
     }
     const std::string log = options_.log.string();
@@ -201,7 +202,8 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
             pid_ = -1;
             const std::string why = last_line(options_.log);
             throw SimulationError("SUMO (" + binary + " -c " + o.config.string() + ") exited (" +
-                                  describe_exit(status) + ") before accepting a connection on port " +
+                                  describe_exit(status) +
+                                  ") before accepting a connection on port " +
                                   std::to_string(port_) + (why.empty() ? "" : ": " + why));
         }
         if (std::chrono::steady_clock::now() > deadline) {
@@ -224,9 +226,9 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
         for (int k = 0; k < o.presimulation_steps; ++k)
             libtraci::Simulation::step();
         for (const auto& id : libtraci::Vehicle::getIDList()) {
-            libtraci::Vehicle::subscribe(id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,
-                                              libsumo::VAR_SPEED, libsumo::VAR_LENGTH,
-                                              libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
+            libtraci::Vehicle::subscribe(
+                id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
+                     libsumo::VAR_LENGTH, libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
             subscribed_[id] = true;
         }
     } catch (const std::exception& e) {
@@ -355,9 +357,9 @@ void SumoSimulator::subscribe_new() {
     for (const auto& id : libtraci::Simulation::getDepartedIDList()) {
         if (id == kEgo || subscribed_.contains(id))
             continue;
-        libtraci::Vehicle::subscribe(id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,
-                                          libsumo::VAR_SPEED, libsumo::VAR_LENGTH,
-                                          libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
+        libtraci::Vehicle::subscribe(
+            id, {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_LENGTH,
+                 libsumo::VAR_WIDTH, libsumo::VAR_VEHICLECLASS});
         subscribed_[id] = true;
     }
 }

@@ -5,12 +5,13 @@
 #include <string>
 #include <vector>
 
-#include <checks/road.hpp>
-#include <curvilinear/frame.hpp>
-#include <frenetix/common/ks_model.hpp>
 #include <planner/evaluator.hpp>
 #include <planner/loop_config.hpp>
 #include <planner/selection.hpp>
+
+#include <checks/road.hpp>
+#include <curvilinear/frame.hpp>
+#include <frenetix/common/ks_model.hpp>
 #include <prediction/occupancy.hpp>
 
 namespace frenetix::planner {
@@ -37,19 +38,19 @@ struct RungLog {
 
 struct CycleResult {
     Rung rung = Rung::brake;
-    Plan plan;                    ///< empty for Rung::brake and Rung::previous_plan
-    std::vector<RungLog> rungs;   ///< in the order tried
-    bool start_in_frame = true;   ///< false: the ego's state has no Frenet form (out of domain)
-    bool reaches_goal = false;    ///< the plan reaches the goal within the horizon
+    Plan plan;                   ///< empty for Rung::brake and Rung::previous_plan
+    std::vector<RungLog> rungs;  ///< in the order tried
+    bool start_in_frame = true;  ///< false: the ego's state has no Frenet form (out of domain)
+    bool reaches_goal = false;   ///< the plan reaches the goal within the horizon
 };
 
 /// The one-step inputs of a planning cycle besides the world.
 struct CycleRequest {
-    KsState ego;                 ///< executed state (rear axle)
-    double acceleration = 0.0;   ///< the ego's current longitudinal acceleration
-    int step = 0;                ///< absolute time step of `ego`
+    KsState ego;                ///< executed state (rear axle)
+    double acceleration = 0.0;  ///< the ego's current longitudinal acceleration
+    int step = 0;               ///< absolute time step of `ego`
     double desired_speed = 0.0;
-    GoalWindow goal;             ///< the goal's window (not used by the emergency rung)
+    GoalWindow goal;  ///< the goal's window (not used by the emergency rung)
     /// The goal's last time step lies within the horizon: when the first level's choice does not
     /// reach the goal, the denser levels are searched for one that does before settling.
     bool goal_due = false;
@@ -81,8 +82,8 @@ class PlanningCycle {
 
   private:
     bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
-                  const prediction::Occupancy& world, int step, std::string name,
-                  CycleResult& out, bool goal_only = false);
+                  const prediction::Occupancy& world, int step, std::string name, CycleResult& out,
+                  bool goal_only = false);
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;

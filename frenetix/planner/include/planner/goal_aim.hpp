@@ -2,10 +2,11 @@
 
 #include <optional>
 
-#include <curvilinear/frame.hpp>
-#include <frenetix/scenario/scenario.hpp>
 #include <planner/evaluator.hpp>
 #include <planner/loop_config.hpp>
+
+#include <curvilinear/frame.hpp>
+#include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::planner {
 
@@ -14,7 +15,7 @@ namespace frenetix::planner {
 struct GoalAim {
     bool has_position = false;
     double s_lo = 0.0, s_hi = 0.0;  ///< arc lengths of the reference inside the goal region
-    int t_lo = 0, t_hi = 0;          ///< the goal's time interval (steps)
+    int t_lo = 0, t_hi = 0;         ///< the goal's time interval (steps)
     std::optional<scenario::RealRange> velocity;
 };
 

@@ -8,8 +8,8 @@ namespace frenetix::planner {
 
 /// The receding-horizon loop around the planning cycle (`loop` section of planner.yaml).
 struct LoopConfig {
-    int replan_every_steps = 1;      ///< replan after this many executed steps
-    double safety_margin_m = 0.2;    ///< added to the ego box's length and width when planning
+    int replan_every_steps = 1;    ///< replan after this many executed steps
+    double safety_margin_m = 0.2;  ///< added to the ego box's length and width when planning
     /// The steering-rate bounds the sampling levels check candidates against, as a multiple of the
     /// vehicle's (1: the real bounds).
     double steering_rate_factor = 1.0;

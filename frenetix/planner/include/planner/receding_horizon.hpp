@@ -4,13 +4,14 @@
 #include <string>
 #include <vector>
 
+#include <planner/cycle.hpp>
+#include <planner/settings.hpp>
+
 #include <checks/road.hpp>
 #include <curvilinear/settings.hpp>
 #include <frenetix/common/vehicle.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
-#include <planner/cycle.hpp>
-#include <planner/settings.hpp>
 #include <prediction/occupancy.hpp>
 
 namespace frenetix::planner {
@@ -23,13 +24,21 @@ struct PlannerSetup {
 };
 
 /// How a planning problem's run ended.
-enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, stuck, aborted };
+enum class RunStatus {
+    goal_reached,
+    collision,
+    goal_not_reached,
+    no_route,
+    time_limit,
+    stuck,
+    aborted
+};
 [[nodiscard]] const char* to_string(RunStatus s);
 
 struct ProblemRun {
     int planning_problem_id = 0;
     RunStatus status = RunStatus::goal_not_reached;
-    std::string message;                         ///< details of the status
+    std::string message;                          ///< details of the status
     std::vector<scenario::SolutionState> states;  ///< executed, vehicle centre, from the start
     std::vector<double> cycle_ms;                 ///< wall time of every planning cycle
     std::size_t cycles = 0;
@@ -38,8 +47,8 @@ struct ProblemRun {
 };
 
 /// The world of a cycle: the obstacles' occupancy for the absolute steps [step, step + steps).
-using WorldSource = std::function<prediction::Occupancy(int step, int steps,
-                                                        const prediction::ReachFilter& reach)>;
+using WorldSource =
+    std::function<prediction::Occupancy(int step, int steps, const prediction::ReachFilter& reach)>;
 
 /// Called after every planning cycle (for drawing candidates or logging); return false to stop.
 using CycleObserver =

@@ -24,10 +24,10 @@ struct Selection {
 
 /// What a candidate must also pass after the kinematic checks.
 struct SelectionChecks {
-    checks::EgoFootprint ego;                      ///< box for the collision check
-    const checks::DrivableArea* road = nullptr;    ///< road compliance when set
-    checks::EgoFootprint road_box;                 ///< box that must stay on the road
-    std::size_t batch = 64;                        ///< candidates checked per parallel batch
+    checks::EgoFootprint ego;                    ///< box for the collision check
+    const checks::DrivableArea* road = nullptr;  ///< road compliance when set
+    checks::EgoFootprint road_box;               ///< box that must stay on the road
+    std::size_t batch = 64;                      ///< candidates checked per parallel batch
     /// Whether a state (absolute step, position, heading, speed of the planned point) reaches the
     /// goal. When set, a candidate is checked only up to its first such state: the solution ends
     /// there, so what would follow (e.g. the end of the road just past the goal) does not count.
@@ -56,8 +56,9 @@ struct SelectionChecks {
                                                      int first_step,
                                                      const checks::EgoFootprint& ego,
                                                      std::size_t batch = 64) {
-    return select_collision_free(evaluator, world, first_step,
-                                 SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1, false});
+    return select_collision_free(
+        evaluator, world, first_step,
+        SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1, false});
 }
 
 /// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies

@@ -3,10 +3,10 @@
 #include <filesystem>
 
 #include <planner/evaluator.hpp>
+#include <planner/loop_config.hpp>
 
 #include <checks/road.hpp>
 #include <costs/planner_costs.hpp>
-#include <planner/loop_config.hpp>
 #include <prediction/occupancy.hpp>
 #include <sampling/grid.hpp>
 

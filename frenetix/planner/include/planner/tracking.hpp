@@ -23,15 +23,14 @@ struct TrackingTarget {
 /// The input that takes s to the target over dt: steering velocity to the target's steering
 /// angle atan(l kappa), acceleration to its speed, then clamp_input.
 [[nodiscard]] KsInput tracking_input(const VehicleParameters& p, const KsState& s,
-                                     const TrackingTarget& target, double dt,
-                                     double margin = 0.01);
+                                     const TrackingTarget& target, double dt, double margin = 0.01);
 
 /// The path the KS-driven ego actually drives when it tracks a plan from `start`: at every step
 /// the tracking input towards the plan's next point (clamped), integrated with the model. Writes
 /// n = plan size states (index 0 = start) into the outputs (rear axle); they must hold n values.
-void simulate_tracking(const VehicleParameters& p, const KsState& start,
-                       std::span<const double> v, std::span<const double> kappa, double dt,
-                       std::span<double> x_out, std::span<double> y_out,
-                       std::span<double> theta_out, std::span<double> v_out);
+void simulate_tracking(const VehicleParameters& p, const KsState& start, std::span<const double> v,
+                       std::span<const double> kappa, double dt, std::span<double> x_out,
+                       std::span<double> y_out, std::span<double> theta_out,
+                       std::span<double> v_out);
 
 }  // namespace frenetix::planner

@@ -4,11 +4,12 @@
 #include <string>
 #include <vector>
 
-#include <frenetix/scenario/scenario.hpp>
-#include <frenetix/scenario/solution.hpp>
 #include <planner/receding_horizon.hpp>
 #include <sim/interactive_scenario.hpp>
 #include <sim/traffic_simulator.hpp>
+
+#include <frenetix/scenario/scenario.hpp>
+#include <frenetix/scenario/solution.hpp>
 
 namespace frenetix::sim {
 

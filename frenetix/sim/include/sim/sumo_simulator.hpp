@@ -1,13 +1,12 @@
 #pragma once
 
-#include <sys/types.h>
-
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include <sim/traffic_simulator.hpp>
+#include <sys/types.h>
 
 namespace frenetix::sim {
 
@@ -17,9 +16,9 @@ struct SumoOptions {
     int seed = 0;
     double dt = 0.1;
     int presimulation_steps = 0;
-    bool gui = false;                   ///< sumo-gui instead of sumo
-    std::string binary;                 ///< empty: "sumo" / "sumo-gui" from PATH
-    std::filesystem::path log;          ///< SUMO's stdout and stderr go here (empty: /dev/null)
+    bool gui = false;           ///< sumo-gui instead of sumo
+    std::string binary;         ///< empty: "sumo" / "sumo-gui" from PATH
+    std::filesystem::path log;  ///< SUMO's stdout and stderr go here (empty: /dev/null)
 };
 
 /// SUMO in its own process, driven through libtracicpp (TraCI over TCP on the loopback). The
