@@ -254,17 +254,21 @@ TEST(SumoFaults, SumoKilledMidRunKeepsTheExecutedStates) {
         std::vector<VehicleState> vehicles() override { return sumo.vehicles(); }
     };
     pid_t pid = -1;
+    int step_calls = 0;
     CosimResult r = [&] {
         SumoSimulator sumo(options_for(is, dir.path() / "sumo.log"));
         pid = sumo.pid();
         KillAfter k(sumo);
-        return cosimulate(is.scenario, k, setup(), is.config);
+        CosimResult result = cosimulate(is.scenario, k, setup(), is.config);
+        step_calls = k.steps;
+        return result;
     }();
     EXPECT_NE(r.error.find("SUMO exited mid-run"), std::string::npos) << r.error;
     EXPECT_EQ(r.run.status, planner::RunStatus::aborted);
-    // The initial state, 19 steps SUMO completed, and the 20th the ego executed before SUMO's
-    // step failed.
-    EXPECT_EQ(r.run.states.size(), 21u);
+    // The initial state and one state per step call: the last one the ego executed before the
+    // SUMO step failed (the kill comes at call 20; SUMO may still answer that one).
+    EXPECT_GE(step_calls, 20);
+    EXPECT_EQ(r.run.states.size(), static_cast<std::size_t>(step_calls) + 1);
     ASSERT_TRUE(r.simulated.has_value());
     EXPECT_FALSE(process_alive(pid));
 }
