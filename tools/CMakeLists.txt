@@ -26,7 +26,8 @@ if(FRENETIX_BUILD_BENCHMARKS)
     bench/bench_parse.cpp
     bench/bench_frame.cpp
     bench/bench_evaluate.cpp
-    bench/bench_collision.cpp)
+    bench/bench_collision.cpp
+    bench/bench_plan.cpp)
   target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner frenetix::checks
                                              frenetix::prediction TBB::tbb
                                              benchmark::benchmark)
