@@ -27,6 +27,7 @@ costs:
   distance_to_reference_path: 10.0
   orientation_offset: 0.0
   acceleration: 0.0
+  distance_to_obstacles: 60.0       # TR1's D term (nearest obstacle ahead in the lane band); tuned
 loop:
   replan_every_steps: 1             # replan from the executed state after every step
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks

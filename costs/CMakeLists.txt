@@ -1,6 +1,7 @@
 # Planner cost terms and the TR1 partial costs shared by planner and solution checker.
 add_library(frenetix_costs
   src/planner_costs.cpp
+  src/obstacles_ahead.cpp
   src/tr1.cpp
   src/tr1_cost.cpp)
 add_library(frenetix::costs ALIAS frenetix_costs)

@@ -54,7 +54,8 @@ frenetix_add_test(sampling_tests sampling/polynomial_test.cpp sampling/grid_test
 target_link_libraries(sampling_tests PRIVATE frenetix::sampling)
 target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/tr1_test.cpp)
+frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/obstacles_ahead_test.cpp
+                  costs/tr1_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
 
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp

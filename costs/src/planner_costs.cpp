@@ -10,6 +10,7 @@ CostWeights CostWeights::from_config(ConfigNode n) {
     w.distance_to_reference_path = n.real_in("distance_to_reference_path", 0.0, 1e6);
     w.orientation_offset = n.real_in("orientation_offset", 0.0, 1e6);
     w.acceleration = n.real_in("acceleration", 0.0, 1e6);
+    w.distance_to_obstacles = n.real_in("distance_to_obstacles", 0.0, 1e6);
     n.finish();
     return w;
 }

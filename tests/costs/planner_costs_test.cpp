@@ -28,7 +28,7 @@ TEST(PlannerCosts, ConfigRequiresEveryWeight) {
     ConfigNode neg = ConfigNode::load_text(
         "lateral_jerk: -1\nlongitudinal_jerk: 0\nvelocity_offset: 0\ndistance_to_reference_path: "
         "0\n"
-        "orientation_offset: 0\nacceleration: 0\n",
+        "orientation_offset: 0\nacceleration: 0\ndistance_to_obstacles: 0\n",
         "c.yaml");
     EXPECT_THROW((void)CostWeights::from_config(std::move(neg)), ConfigError);
 }

@@ -128,6 +128,45 @@ TEST(Evaluator, OneAndTwoThreadsGiveBitIdenticalResults) {
     }
 }
 
+TEST(Evaluator, ObstacleTermAddsTheSlowReferenceCostAndFavoursKeepingDistance) {
+    // A car 25 m ahead in the ego's lane, driving at 8 m/s, during the whole horizon.
+    costs::ObstaclesAlongPlan table;
+    for (int i = 0; i <= 30; ++i) {
+        const std::vector<costs::FrenetObstacle> row{{35.0 + 0.8 * i, 0.5}};
+        table.add_step(row);
+    }
+    costs::CostWeights w;
+    w.distance_to_obstacles = 50.0;
+    auto plain = evaluator(1);
+    auto with = evaluator(1, w);
+    EvaluationRequest req = request(8, 10, 10);
+    plain->evaluate(req);
+    req.obstacles = &table;
+    req.centre_offset = 1.5;
+    req.gap_offset = 0.67;
+    const EvaluationResult& res = with->evaluate(req);
+    ASSERT_GT(res.feasible, 50u);
+    std::size_t checked = 0;
+    for (std::size_t k = 0; k < res.feasible; ++k) {
+        const auto c = res.ranking[k];
+        std::vector<double> s, d;
+        for (std::size_t i = 0; i < with->steps(); ++i) {
+            const auto f = with->frenet_at(c, i);
+            s.push_back(f.s + 1.5);
+            d.push_back(f.d);
+        }
+        const double term = costs::obstacles_ahead_cost(table, s, d, 0.67, 0.1);
+        ASSERT_NEAR(with->cost(c) - plain->cost(c), 50.0 * term, 1e-9 * (1.0 + term)) << c;
+        ++checked;
+    }
+    EXPECT_EQ(checked, res.feasible);
+    // The cheapest candidate stays farther behind the car than the cheapest without the term.
+    const auto gap_at_end = [](const Evaluator& e) {
+        return 35.0 + 0.8 * 30 - e.frenet_at(e.result().ranking[0], e.steps() - 1).s;
+    };
+    EXPECT_GT(gap_at_end(*with), gap_at_end(*plain));
+}
+
 TEST(Evaluator, ReusesItsArenaAcrossRequestsOfDifferentSize) {
     auto e = evaluator(2);
     const auto big = e->evaluate(request(11, 34, 34)).ranking;

@@ -15,6 +15,9 @@ struct CostWeights {
     double distance_to_reference_path = 5.0;
     double orientation_offset = 0.0;
     double acceleration = 0.0;
+    /// TR1's distance-to-obstacles term (obstacles_ahead_cost): the nearest obstacle ahead in
+    /// the lane band, exp(-0.2 gap) per second.
+    double distance_to_obstacles = 0.0;
 
     /// Reads the `costs` mapping; every key required, each weight >= 0.
     [[nodiscard]] static CostWeights from_config(ConfigNode node);

@@ -58,6 +58,34 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     checks_.road = road;
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
     checks_.batch = 64;
+    obstacle_cost_ = weights.distance_to_obstacles > 0.0;
+}
+
+void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int step) {
+    obstacles_.clear();
+    // Only obstacles a candidate could have ahead in its lane band count: not behind the start,
+    // not beyond the widest sampled offset plus the band.
+    const double s_min = start_.frenet.s;
+    const double d_reach = std::max(std::abs(sampling_.d_min), std::abs(sampling_.d_max)) + 3.0;
+    const int n = sampling_.horizon_steps() + 1;
+    for (int i = 0; i < n; ++i) {
+        row_.clear();
+        for (const prediction::OccupancyShape& shape : world.at(step + i)) {
+            // As TR1 does: shapes with a centre only (its window query skips polygons).
+            Vec2 c{};
+            if (shape.kind == prediction::OccupancyShape::Kind::box) {
+                c = shape.box.center();
+            } else if (shape.kind == prediction::OccupancyShape::Kind::circle) {
+                c = shape.center;
+            } else {
+                continue;
+            }
+            const curvilinear::FrenetPoint f = frame_.to_frenet(c);
+            if (f.status == curvilinear::FrameStatus::ok && f.s > s_min && std::abs(f.d) < d_reach)
+                row_.push_back({f.s, f.d});
+        }
+        obstacles_.add_step(row_);
+    }
 }
 
 bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
@@ -120,6 +148,12 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
 
     EvaluationRequest req;
     req.start = start_;
+    if (obstacle_cost_) {
+        locate_obstacles(world, q.step);
+        req.obstacles = &obstacles_;
+        req.centre_offset = vehicle_.b_r;
+        req.gap_offset = vehicle_.width / 2.5;  // TR1's
+    }
     req.desired_speed = q.desired_speed;
     req.goal = q.goal;
     for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {

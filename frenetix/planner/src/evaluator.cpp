@@ -204,6 +204,7 @@ void Evaluator::evaluate_one(std::size_t c) {
     const std::size_t n = steps_;
     const std::size_t base = c * n;
     std::array<double, kMaxSteps> d_scratch;
+    std::array<double, kMaxSteps> s_scratch;
     std::array<double, kMaxSteps> heading_scratch;
     Infeasibility reason = Infeasibility::none;
     // High-velocity mode inline (the common case): both polynomials up to T, the state at T
@@ -254,6 +255,7 @@ void Evaluator::evaluate_one(std::size_t c) {
         a_[base + i] = out.a;
         kappa_[base + i] = out.kappa;
         d_scratch[i] = f.d;
+        s_scratch[i] = f.s + request_.centre_offset;
         // Check as we go: an infeasible candidate stops at its first violating point.
         reason = checks::check_step(vehicle_, dt,
                                     {{theta_.data() + base, i + 1},
@@ -299,6 +301,11 @@ void Evaluator::evaluate_one(std::size_t c) {
     in.desired_speed = request_.desired_speed;
     in.dt = sampling_.dt;
     double total = costs::evaluate_costs(weights_, in).total;
+    if (weights_.distance_to_obstacles > 0.0 && request_.obstacles != nullptr) {
+        total += weights_.distance_to_obstacles *
+                 costs::obstacles_ahead_cost(*request_.obstacles, {s_scratch.data(), n},
+                                             {d_scratch.data(), n}, request_.gap_offset, dt);
+    }
     const GoalWindow& g = request_.goal;
     if (g.weight > 0.0) {
         auto s_at = [&](double t) {

@@ -81,6 +81,8 @@ class PlanningCycle {
     [[nodiscard]] const StartState& start() const { return start_; }
 
   private:
+    /// Fills obstacles_ with the world's obstacle centres for the plan's steps.
+    void locate_obstacles(const prediction::Occupancy& world, int step);
     bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
                   const prediction::Occupancy& world, int step, std::string name, CycleResult& out,
                   bool goal_only = false);
@@ -94,6 +96,9 @@ class PlanningCycle {
     const Evaluator* last_ = &evaluator_;
     SelectionChecks checks_;
     StartState start_;
+    bool obstacle_cost_ = false;              ///< the distance-to-obstacles weight is set
+    costs::ObstaclesAlongPlan obstacles_;     ///< this cycle's obstacle centres in the frame
+    std::vector<costs::FrenetObstacle> row_;  ///< one step's, while building obstacles_
 };
 
 }  // namespace frenetix::planner

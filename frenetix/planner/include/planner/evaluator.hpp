@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <checks/kinematic.hpp>
+#include <costs/obstacles_ahead.hpp>
 #include <costs/planner_costs.hpp>
 #include <curvilinear/frame.hpp>
 #include <curvilinear/frenet_state.hpp>
@@ -54,6 +55,10 @@ struct EvaluationRequest {
     double desired_speed = 0.0;
     LongitudinalMode mode = LongitudinalMode::velocity_keeping;
     double stop_position = 0.0;  ///< s of the stop point, stopping mode only
+    /// Obstacle centres per plan step for the distance-to-obstacles cost (not owned; may be null).
+    const costs::ObstaclesAlongPlan* obstacles = nullptr;
+    double centre_offset = 0.0;  ///< ego box centre ahead of the planned point (b_r), metres
+    double gap_offset = 0.0;     ///< subtracted from the gap (TR1: vehicle width / 2.5)
 };
 
 struct EvaluationResult {
