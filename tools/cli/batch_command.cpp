@@ -80,6 +80,13 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
     } else {
         f[2] = "input_error";
         f[13] = last_line_of(j.log);
+        if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 127) {
+            f[2] = "crash";  // the child's exec failed: nothing was planned
+            f[13] = "could not start the planner process (exit 127)";
+        } else if (f[13].empty() && WIFEXITED(wait_status)) {
+            f[13] = "exited with status " + std::to_string(WEXITSTATUS(wait_status)) +
+                    " without a result line or a log";
+        }
     }
     if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 && f[13].empty()) {
         f[13] = last_line_of(j.log);  // e.g. simulate's SUMO failure
