@@ -51,7 +51,20 @@ std::vector<double> linspace(double lo, double hi, int n) {
 }
 
 namespace {
+/// The grid with `extra` in it: a grid value within a tenth of a step of it is moved onto it
+/// (a near-copy would double every candidate built on it for no new behaviour), otherwise it is
+/// added.
 std::vector<double> with(std::vector<double> v, double extra) {
+    if (v.size() >= 2) {
+        const double tol = 0.1 * (v.back() - v.front()) / static_cast<double>(v.size() - 1);
+        const auto nearest = std::min_element(v.begin(), v.end(), [&](double a, double b) {
+            return std::abs(a - extra) < std::abs(b - extra);
+        });
+        if (std::abs(*nearest - extra) <= tol) {
+            *nearest = extra;
+            return v;  // still ascending: the moved value stays between its neighbours
+        }
+    }
     v.push_back(extra);
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());

@@ -11,8 +11,9 @@ TEST(Grid, LevelCountsMatchFrenetix) {
     const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2);
     const std::size_t expected[] = {48, 180, 800, 3564, 12716, 87120};
     for (int level = 0; level <= 5; ++level) {
-        // v0 = 10.123 and d0 = 0.37 lie on no grid, as the reference counts assume.
-        EXPECT_EQ(level_grid(c, level, 10.123, 0.37, v).size(), expected[level]) << level;
+        // v0 = 10.123 and d0 = 0.33 lie on no grid (nor within a tenth of a step of one), as the
+        // reference counts assume.
+        EXPECT_EQ(level_grid(c, level, 10.123, 0.33, v).size(), expected[level]) << level;
     }
     const SamplingGrid g2 = level_grid(c, 2, 10.123, 0.37, v);
     const std::vector<double> times{1.1, 1.4, 1.7, 2.0, 2.3, 2.6, 2.9, 3.0};
@@ -24,6 +25,14 @@ TEST(Grid, LevelCountsMatchFrenetix) {
     EXPECT_NE(std::find(g2.end_offsets.begin(), g2.end_offsets.end(), 0.37), g2.end_offsets.end());
     // d0 on the grid (0 is a level-2 offset) is not counted twice: 8 x 10 x 9.
     EXPECT_EQ(level_grid(c, 2, 10.123, 0.0, v).size(), 720u);
+    // Nor is a d0 within a tenth of a step of one (0.075 m at level 2): the grid value moves
+    // onto it, so the current offset stays exactly available.
+    const SamplingGrid near = level_grid(c, 2, 10.123, 0.07, v);
+    EXPECT_EQ(near.size(), 720u);
+    EXPECT_NE(std::find(near.end_offsets.begin(), near.end_offsets.end(), 0.07),
+              near.end_offsets.end());
+    EXPECT_TRUE(std::is_sorted(near.end_offsets.begin(), near.end_offsets.end()));
+    EXPECT_EQ(level_grid(c, 2, 10.123, 0.08, v).size(), 800u);  // beyond the tenth: added
 }
 
 TEST(Grid, SpeedsBoundedByWhatTheVehicleCanReach) {
