@@ -14,14 +14,15 @@ TEST(PlannerSettings, ShippedFileLoadsAndGivesTheDocumentedLevels) {
     EXPECT_EQ(s.sampling.horizon_steps(), 30);
     EXPECT_EQ(s.evaluator.threads, 2);
     EXPECT_DOUBLE_EQ(s.costs.distance_to_reference_path, 10.0);
+    EXPECT_DOUBLE_EQ(s.costs.distance_to_obstacles, 60.0);
     EXPECT_EQ(s.loop.replan_every_steps, 1);
     EXPECT_DOUBLE_EQ(s.loop.steering_rate_factor, 4.0);
     ASSERT_EQ(s.loop.emergency_decelerations.size(), 3u);
     EXPECT_DOUBLE_EQ(s.loop.emergency_decelerations[2], 1.0);
     EXPECT_EQ(s.road.excluded_types.size(), 2u);
     const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", s.evaluator.vehicle_type);
-    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_min, 10.123, 0.37, v).size(), 800u);
-    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_max, 10.123, 0.37, v).size(),
+    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_min, 10.123, 0.33, v).size(), 800u);
+    EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_max, 10.123, 0.33, v).size(),
               87120u);
 }
 
