@@ -5,8 +5,10 @@
 #include <set>
 #include <variant>
 
+#include <costs/lanelet_route_match.hpp>
 #include <costs/tr1.hpp>
 #include <costs/tr1_cost.hpp>
+#include <costs/tr1_frames.hpp>
 #include <curvilinear/frame.hpp>
 #include <curvilinear/lanelet_geometry.hpp>
 #include <frenetix/common/angle.hpp>
@@ -31,60 +33,6 @@ namespace {
 using curvilinear::CurvilinearFrame;
 using curvilinear::FrameStatus;
 
-/// Chaikin corner cutting as CommonRoad's CLCS implements it: ends kept, new points at 1/4, 3/4.
-std::vector<Vec2> chaikin(const std::vector<Vec2>& p) {
-    std::vector<Vec2> out{p.front()};
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-        out.push_back(0.75 * p[i] + 0.25 * p[i + 1]);
-        out.push_back(0.25 * p[i] + 0.75 * p[i + 1]);
-    }
-    out.push_back(p.back());
-    return out;
-}
-
-std::vector<Vec2> resample(const std::vector<Vec2>& p, int n) {
-    std::vector<double> s(p.size(), 0.0);
-    for (std::size_t i = 1; i < p.size(); ++i)
-        s[i] = s[i - 1] + distance(p[i - 1], p[i]);
-    std::vector<Vec2> out;
-    std::size_t j = 0;
-    for (int k = 0; k < n; ++k) {
-        const double t = s.back() * k / (n - 1);
-        while (j + 2 < s.size() && s[j + 1] < t)
-            ++j;
-        const double u = std::clamp((t - s[j]) / std::max(s[j + 1] - s[j], 1e-12), 0.0, 1.0);
-        out.push_back(p[j] + u * (p[j + 1] - p[j]));
-    }
-    return out;
-}
-
-std::optional<CurvilinearFrame> clcs_for(const scenario::Scenario& s,
-                                         const std::vector<int>& lanes) {
-    std::vector<Vec2> line;
-    for (int id : lanes) {
-        for (const Vec2 p : s.find_lanelet(id)->center) {
-            if (line.empty() || distance(line.back(), p) > 1e-6)
-                line.push_back(p);
-        }
-    }
-    if (line.size() < 2)
-        return std::nullopt;
-    const Vec2 d0 = (1.0 / distance(line[0], line[1])) * (line[0] - line[1]);
-    const Vec2 d1 = (1.0 / distance(line[line.size() - 2], line.back())) *
-                    (line.back() - line[line.size() - 2]);
-    line.insert(line.begin(), line.front() + 10.0 * d0);
-    line.push_back(line.back() + 10.0 * d1);
-    for (int i = 0; i < 3; ++i)
-        line = chaikin(line);
-    const int n = static_cast<int>(std::ceil(polyline_length(line) / 2.5 + 1.0));
-    try {
-        return CurvilinearFrame(resample(line, std::max(n, 3)),
-                                curvilinear::FrameConfig{20.0, 0.01});
-    } catch (const std::invalid_argument&) {
-        return std::nullopt;
-    }
-}
-
 }  // namespace
 
 Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::SolutionState> states,
@@ -96,36 +44,9 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         out.reason = "a trajectory needs at least two states";
         return out;
     }
-    // 1. Route matching: lanelets touching the disc around each state, chained in order.
+    // 1. Route matching, as the checker's matcher does it.
     const double r = width / 2.5;
-    std::vector<int> sequence;
-    for (const auto& st : states) {
-        std::vector<int> touching;
-        for (const auto& l : s.lanelets()) {
-            if (circle_intersects_polygon({st.x, st.y}, r, curvilinear::lanelet_polygon(l))) {
-                touching.push_back(l.id);
-            }
-        }
-        if (touching.empty())
-            continue;
-        if (!sequence.empty() &&
-            std::find(touching.begin(), touching.end(), sequence.back()) != touching.end()) {
-            continue;  // still on the current lanelet
-        }
-        // Prefer a successor of the current lanelet, else the lowest ID (deterministic).
-        int next = touching.front();
-        if (!sequence.empty()) {
-            const auto& succ = s.find_lanelet(sequence.back())->successors;
-            for (int id : touching) {
-                if (std::find(succ.begin(), succ.end(), id) != succ.end()) {
-                    next = id;
-                    break;
-                }
-            }
-        }
-        if (std::find(sequence.begin(), sequence.end(), next) == sequence.end())
-            sequence.push_back(next);
-    }
+    const std::vector<int> sequence = match_lanelet_route(s, states, r, dt);
     if (sequence.empty()) {
         out.reason = "no state touches a lanelet: the route cannot be matched";
         return out;
@@ -134,7 +55,7 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
     std::vector<CurvilinearFrame> frames;
     std::vector<int> run{sequence.front()};
     auto flush = [&] {
-        if (auto f = clcs_for(s, run))
+        if (auto f = lanelet_run_frame(s, run))
             frames.push_back(std::move(*f));
         run.clear();
     };
