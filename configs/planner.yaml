@@ -7,7 +7,7 @@ sampling:
   d_min_m: -3.0
   d_max_m: 3.0
   level_min: 2                      # 800 candidates
-  level_max: 5                      # 87,120 candidates: the last rung of densification
+  level_max: 4                      # 12,716 candidates: the last rung of densification (5: 87,120)
   base_count: 3                     # end speeds/offsets at level 0; n_{i+1} = 2 n_i - 1
   low_velocity_threshold_mps: 2.0   # below: lateral motion planned over arc length
   velocity_floor_mps: 0.001

@@ -23,7 +23,7 @@ TEST(PlannerSettings, ShippedFileLoadsAndGivesTheDocumentedLevels) {
     const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", s.evaluator.vehicle_type);
     EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_min, 10.123, 0.33, v).size(), 800u);
     EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_max, 10.123, 0.33, v).size(),
-              87120u);
+              12716u);
 }
 
 TEST(PlannerSettings, UnknownAndMissingKeysFail) {
