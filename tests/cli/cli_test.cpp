@@ -311,6 +311,19 @@ TEST(CliBatch, KeepsGoingPastACorruptScenarioWritesTheSummaryAndResumes) {
     EXPECT_NE(csv2.find("again.xml"), std::string::npos);
 }
 
+TEST(CliBatch, AChildThatCannotStartIsACrashRowAndTheBatchCompletes) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto out = dir.path() / "out";
+    const auto r = test::run_command("FRENETIX_PLAN_BINARY=" + quote(dir.path() / "missing") + " " +
+                                     kExe + " batch " + quote(dir.path()) + " --out " + quote(out));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_EQ(count_lines(csv), 2u) << csv;
+    EXPECT_NE(csv.find(",crash,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("could not start the planner process (exit 127)"), std::string::npos) << csv;
+}
+
 TEST(CliBatch, ReportsAScenarioThatTimesOut) {
     test::TempDir dir;
     ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);

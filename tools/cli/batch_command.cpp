@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -171,7 +172,11 @@ void add_batch_command(CLI::App& app, Action& action) {
             std::ofstream summary(csv, std::ios::app);
             if (done.empty() && fs::file_size(csv) == 0)
                 summary << kHeader << "\n" << std::flush;
-            const fs::path self = fs::read_symlink("/proc/self/exe");
+            // The program run per scenario: this one, or FRENETIX_PLAN_BINARY (tests use it to
+            // make a child that cannot start).
+            const char* override_binary = std::getenv("FRENETIX_PLAN_BINARY");
+            const fs::path self = override_binary != nullptr ? fs::path(override_binary)
+                                                             : fs::read_symlink("/proc/self/exe");
             std::size_t finished = total - todo.size(), solved = 0, next = 0;
             bool all_valid = true;
             const auto batch_start = Clock::now();
