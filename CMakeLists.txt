@@ -24,8 +24,6 @@ find_package(tinyxml2 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
-# Boost.Geometry (header-only) for the drivable-area union: a robust clipper we do not write.
-find_package(Boost 1.74 REQUIRED)
 # yaml-cpp 0.7 exports a target without namespace; 0.8 adds yaml-cpp::yaml-cpp.
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)

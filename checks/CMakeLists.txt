@@ -9,5 +9,5 @@ add_library(frenetix_checks
   src/solution_checker.cpp)
 add_library(frenetix::checks ALIAS frenetix_checks)
 target_include_directories(frenetix_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(frenetix_checks PUBLIC frenetix::curvilinear frenetix::prediction PRIVATE Boost::headers)
+target_link_libraries(frenetix_checks PUBLIC frenetix::curvilinear frenetix::prediction)
 frenetix_target_defaults(frenetix_checks)

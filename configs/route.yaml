@@ -7,6 +7,9 @@ route:
   excluded_types: [sidewalk, bicycleLane, crosswalk]
   # Without a goal position: how far the longest continuation ahead may reach.
   max_continuation_m: 2000.0
+  # ... but no farther than v0 T + a T^2 / 2 by the goal's last step T, with this acceleration
+  # (vehicle 1's a_max): a longer continuation may loop back past the start.
+  reach_accel_mps2: 11.5
   # The reference follows real lanes this far before the start and after the goal lanelet.
   lead_in_out_m: 60.0
 reference_path:

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtbb-dev libyaml-cpp-dev libtinyxml2-dev libfcl-dev libspdlog-dev
-  libbenchmark-dev libgtest-dev libcli11-dev libboost-dev
+  libbenchmark-dev libgtest-dev libcli11-dev
   # SUMO for interactive scenarios: sumo (simulator, libtracicpp), sumo-tools (its CMake config)
   sumo sumo-tools
 )

@@ -1,25 +1,11 @@
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
-// GCC 12 reports boost::geometry's rescale policy (get_rescale_policy.hpp: `factor`) as maybe
-// uninitialized when inlined into union_; the variable is assigned on every path. Silenced for
-// this translation unit only, which holds nothing but the Boost.Geometry glue.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/multi_polygon.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
+#include <cstdint>
 
 #include <checks/road.hpp>
 #include <frenetix/common/polygon.hpp>
 
 namespace frenetix::checks {
-
-namespace bg = boost::geometry;
-using BgPoint = bg::model::d2::point_xy<double>;
-using BgPolygon = bg::model::polygon<BgPoint>;  // clockwise, closed
-using BgMulti = bg::model::multi_polygon<BgPolygon>;
 
 RoadConfig RoadConfig::from_config(ConfigNode n) {
     RoadConfig c;
@@ -37,33 +23,100 @@ RoadConfig RoadConfig::competition() {
     return {{scenario::LaneletType::sidewalk, scenario::LaneletType::bicycle_lane}};
 }
 
-struct DrivableArea::Impl {
-    BgMulti area;
-    struct Segment {
-        Vec2 a, b;
-    };
-    std::vector<Segment> segments;
-    // Uniform grid over the segments' bounding box (CSR layout).
-    double cell = 5.0, x0 = 0.0, y0 = 0.0;
-    std::int64_t nx = 0, ny = 0;
-    std::vector<std::uint32_t> start, items;
+namespace {
 
+constexpr double kSide = 1e-4;    // m: how far beside a boundary piece its sides are probed
+constexpr double kOnEdge = 1e-7;  // m: an endpoint this close to an edge splits it
+constexpr double kCell = 5.0;     // m: grid cell of both spatial indexes
+
+Aabb box_of(Vec2 a, Vec2 b) {
+    return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+}
+
+/// A uniform grid over a bounding box in CSR layout: items are registered by their AABB.
+class Grid {
+  public:
+    void build(const std::vector<Aabb>& boxes) {
+        if (boxes.empty())
+            return;
+        Aabb all = boxes.front();
+        for (const auto& b : boxes) {
+            all.min_x = std::min(all.min_x, b.min_x), all.max_x = std::max(all.max_x, b.max_x);
+            all.min_y = std::min(all.min_y, b.min_y), all.max_y = std::max(all.max_y, b.max_y);
+        }
+        x0_ = all.min_x, y0_ = all.min_y;
+        nx_ = static_cast<std::int64_t>((all.max_x - all.min_x) / kCell) + 1;
+        ny_ = static_cast<std::int64_t>((all.max_y - all.min_y) / kCell) + 1;
+        std::vector<std::uint32_t> count(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+        for (const auto& b : boxes)
+            for_cells(b, [&](std::size_t c) { ++count[c + 1]; });
+        for (std::size_t c = 1; c < count.size(); ++c)
+            count[c] += count[c - 1];
+        start_ = count;
+        items_.resize(count.back());
+        std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+            for_cells(boxes[k],
+                      [&](std::size_t c) { items_[fill[c]++] = static_cast<std::uint32_t>(k); });
+        }
+    }
+
+    /// Calls f(item) for every item registered in a cell the box touches (an item may repeat).
+    template <class F>
+    void query(const Aabb& b, F&& f) const {
+        for_cells(b, [&](std::size_t c) {
+            for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+                f(items_[k]);
+        });
+    }
+
+  private:
     template <class F>
     void for_cells(const Aabb& b, F&& f) const {
-        if (nx == 0)
+        if (nx_ == 0)
             return;
-        const auto cx0 =
-            std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((b.min_x - x0) / cell)));
-        const auto cy0 =
-            std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((b.min_y - y0) / cell)));
-        const auto cx1 = std::min<std::int64_t>(
-            nx - 1, static_cast<std::int64_t>(std::floor((b.max_x - x0) / cell)));
-        const auto cy1 = std::min<std::int64_t>(
-            ny - 1, static_cast<std::int64_t>(std::floor((b.max_y - y0) / cell)));
+        const auto cell = [](double v, double o) {
+            return static_cast<std::int64_t>(std::floor((v - o) / kCell));
+        };
+        const auto cx0 = std::max<std::int64_t>(0, cell(b.min_x, x0_));
+        const auto cy0 = std::max<std::int64_t>(0, cell(b.min_y, y0_));
+        const auto cx1 = std::min<std::int64_t>(nx_ - 1, cell(b.max_x, x0_));
+        const auto cy1 = std::min<std::int64_t>(ny_ - 1, cell(b.max_y, y0_));
         for (auto cy = cy0; cy <= cy1; ++cy) {
             for (auto cx = cx0; cx <= cx1; ++cx)
-                f(static_cast<std::size_t>(cy * nx + cx));
+                f(static_cast<std::size_t>(cy * nx_ + cx));
         }
+    }
+
+    double x0_ = 0.0, y0_ = 0.0;
+    std::int64_t nx_ = 0, ny_ = 0;
+    std::vector<std::uint32_t> start_, items_;
+};
+
+}  // namespace
+
+struct DrivableArea::Impl {
+    std::vector<std::vector<Vec2>> rings;  // one outline per drivable lanelet
+    std::vector<Aabb> ring_boxes;
+    Grid ring_grid;
+    struct Segment {
+        Vec2 a, b;  // oriented with the road on the left where one side is road
+    };
+    std::vector<Segment> segments;
+    Grid segment_grid;
+    double area = 0.0;
+
+    [[nodiscard]] bool on_road(Vec2 p) const {
+        bool inside = false;
+        ring_grid.query(Aabb{p.x, p.y, p.x, p.y}, [&](std::uint32_t i) {
+            if (inside)
+                return;
+            const Aabb& b = ring_boxes[i];
+            if (p.x < b.min_x || p.x > b.max_x || p.y < b.min_y || p.y > b.max_y)
+                return;
+            inside = point_in_polygon(p, rings[i], 0.0);
+        });
+        return inside;
     }
 };
 
@@ -72,169 +125,249 @@ DrivableArea::~DrivableArea() = default;
 DrivableArea::DrivableArea(DrivableArea&&) noexcept = default;
 DrivableArea& DrivableArea::operator=(DrivableArea&&) noexcept = default;
 
+// The road is the union of the lanelet outlines, but no polygon union is computed: a union of
+// hundreds of real lanelets (bounds that cross themselves, near-duplicate vertices) is where
+// polygon clipping breaks (Boost.Geometry returned an empty union for ITA_Foggia-1). Instead,
+// every lanelet edge is cut where another outline crosses or touches it, and each piece is kept
+// as road boundary when road lies on one side of it only (probed kSide away). Inside/outside of
+// a point is the point-in-polygon test against the lanelets themselves. Both steps are local, so
+// one bad lanelet cannot spoil the rest of the map. Lane ends without a continuation stay closed,
+// as in the public checker.
 namespace {
-constexpr double kSide = 1e-4;  // m: how far beside a boundary segment its sides are probed
+
+/// Appends p unless it repeats the ring's last point.
+void push_distinct(std::vector<Vec2>& ring, Vec2 p) {
+    if (ring.empty() || distance(ring.back(), p) > 0.0)
+        ring.push_back(p);
+}
+
+/// One lanelet's bounds seen in a lane section's direction (reversed for an opposite neighbour).
+struct OrientedBounds {
+    std::vector<Vec2> left, right;
+};
+
+OrientedBounds oriented(const scenario::Lanelet& l, bool same_direction) {
+    if (same_direction)
+        return {l.left.points, l.right.points};
+    return {{l.right.points.rbegin(), l.right.points.rend()},
+            {l.left.points.rbegin(), l.left.points.rend()}};
+}
+
 }  // namespace
 
+// The road is the union of lane sections: laterally adjacent lanelets (adjacentLeft/Right, either
+// driving direction) form one section, outlined by its rightmost right bound, its end edge, its
+// leftmost left bound and its start edge. This is how the public checker builds its road
+// (commonroad_dc lane_sections/lane_hull): the bounds between adjacent lanelets are not
+// boundaries there, so a sliver between two adjacent lanelets whose shared bound has different
+// vertices on each side is road. The lanelet outlines are added too, so a lanelet reaching past
+// its section still counts.
+//
+// No polygon union is computed: a union of hundreds of real lanelets (bounds that cross
+// themselves, near-duplicate vertices) is where polygon clipping breaks (Boost.Geometry returned
+// an empty union for ITA_Foggia-1). Instead, every outline edge is cut where another outline
+// crosses or touches it, and each piece is kept as road boundary when road lies on one side of
+// it only (probed kSide away). Inside/outside of a point is the point-in-polygon test against the
+// outlines themselves. Both steps are local, so one bad lanelet cannot spoil the rest of the map.
+// Lane ends without a continuation stay closed, as in the public checker.
 DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& config) {
-    std::vector<BgMulti> parts;
-    std::vector<BgPolygon> lanelet_polys;
-    std::vector<Aabb> lanelet_boxes;
-    for (const auto& l : s.lanelets()) {
-        if (std::any_of(config.excluded_types.begin(), config.excluded_types.end(),
-                        [&](scenario::LaneletType t) { return l.has_type(t); })) {
-            continue;
-        }
-        BgPolygon poly;
-        for (const Vec2 p : l.right.points)
-            bg::append(poly.outer(), BgPoint(p.x, p.y));
-        for (auto it = l.left.points.rbegin(); it != l.left.points.rend(); ++it) {
-            bg::append(poly.outer(), BgPoint(it->x, it->y));
-        }
-        bg::correct(poly);  // orientation and closure as the library expects
-        if (bg::area(poly) > 1e-9) {
-            Aabb b{1e300, 1e300, -1e300, -1e300};
-            for (const auto& q : poly.outer()) {
-                b.min_x = std::min(b.min_x, q.x()), b.max_x = std::max(b.max_x, q.x());
-                b.min_y = std::min(b.min_y, q.y()), b.max_y = std::max(b.max_y, q.y());
-            }
-            lanelet_polys.push_back(poly);
-            lanelet_boxes.push_back(b);
-        }
-        if (bg::area(poly) <= 1e-9)
-            continue;
-        BgMulti m;
-        if (bg::is_valid(poly)) {
-            m.push_back(std::move(poly));
-        } else {
-            // A self-intersecting lanelet outline (bounds crossing): a zero-width buffer would
-            // drop parts; the union with itself resolves the crossings into valid pieces.
-            BgMulti single{poly};
-            bg::union_(single, BgMulti{}, m);
-            if (m.empty())
-                continue;
-        }
-        parts.push_back(std::move(m));
-    }
-    // Cascaded union: merge neighbours pairwise, so each step unions pieces of similar size.
-    while (parts.size() > 1) {
-        std::vector<BgMulti> next;
-        for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
-            BgMulti u;
-            bg::union_(parts[i], parts[i + 1], u);
-            next.push_back(std::move(u));
-        }
-        if (parts.size() % 2)
-            next.push_back(std::move(parts.back()));
-        parts = std::move(next);
-    }
     auto impl = std::make_unique<Impl>();
-    if (!parts.empty())
-        impl->area = std::move(parts.front());
-    auto add_ring = [&](const auto& ring) {
-        for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
-            impl->segments.push_back(
-                {{ring[i].x(), ring[i].y()}, {ring[i + 1].x(), ring[i + 1].y()}});
-        }
+    auto drivable = [&](const scenario::Lanelet* l) {
+        return l != nullptr &&
+               std::none_of(config.excluded_types.begin(), config.excluded_types.end(),
+                            [&](scenario::LaneletType t) { return l->has_type(t); });
     };
-    for (const auto& poly : impl->area) {
-        add_ring(poly.outer());
-        for (const auto& hole : poly.inners())
-            add_ring(hole);
-    }
-    // Boost.Geometry's union does not always dissolve an edge two lanelets share exactly (seen
-    // where a curved lanelet meets a straight successor): such an edge stays a boundary inside
-    // the road, and every box across it would count as off road. A real boundary has road on one
-    // side only, so segments with a lanelet on both sides (probed kSide away) are dropped.
-    std::vector<std::vector<Vec2>> rings;
-    for (const auto& poly : lanelet_polys) {
+    auto add_ring = [&](std::vector<Vec2> ring) {
+        while (ring.size() > 1 && distance(ring.front(), ring.back()) == 0.0)
+            ring.pop_back();
+        double twice_area = 0.0;
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            twice_area += cross(ring[i], ring[(i + 1) % ring.size()]);
+        if (ring.size() < 3 || std::abs(twice_area) <= 2e-9)
+            return;
+        Aabb b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+        for (const Vec2 q : ring) {
+            b.min_x = std::min(b.min_x, q.x), b.max_x = std::max(b.max_x, q.x);
+            b.min_y = std::min(b.min_y, q.y), b.max_y = std::max(b.max_y, q.y);
+        }
+        impl->rings.push_back(std::move(ring));
+        impl->ring_boxes.push_back(b);
+    };
+    std::vector<int> in_section;
+    for (const auto& l : s.lanelets()) {
+        if (!drivable(&l))
+            continue;
         std::vector<Vec2> ring;
-        for (const auto& q : poly.outer())
-            ring.push_back({q.x(), q.y()});
-        rings.push_back(std::move(ring));
-    }
-    auto on_road = [&](Vec2 p) {
-        for (std::size_t i = 0; i < rings.size(); ++i) {
-            const Aabb& b = lanelet_boxes[i];
-            if (p.x < b.min_x || p.x > b.max_x || p.y < b.min_y || p.y > b.max_y)
-                continue;
-            if (point_in_polygon(p, rings[i], 0.0))
-                return true;
-        }
-        return false;
-    };
-    std::erase_if(impl->segments, [&](const Impl::Segment& sg) {
-        const Vec2 d = sg.b - sg.a;
-        const double n = std::hypot(d.x, d.y);
-        if (n <= 0.0)
+        for (const Vec2 p : l.right.points)
+            push_distinct(ring, p);
+        for (auto it = l.left.points.rbegin(); it != l.left.points.rend(); ++it)
+            push_distinct(ring, *it);
+        add_ring(std::move(ring));
+        if (std::find(in_section.begin(), in_section.end(), l.id) != in_section.end())
+            continue;
+        // Walk to the rightmost lanelet, then collect the section from right to left.
+        const scenario::Lanelet* cur = &l;
+        bool same = true;
+        auto step = [&](bool to_right) -> bool {
+            const auto& adj = (to_right == same) ? cur->adjacent_right : cur->adjacent_left;
+            if (!adj)
+                return false;
+            const scenario::Lanelet* next = s.find_lanelet(adj->ref);
+            if (!drivable(next))
+                return false;
+            same = (same == (adj->direction == scenario::DrivingDirection::same));
+            cur = next;
             return true;
-        const Vec2 mid = 0.5 * (sg.a + sg.b);
-        const Vec2 side{-d.y * kSide / n, d.x * kSide / n};
-        return on_road(mid + side) && on_road(mid - side);
-    });
-    if (!impl->segments.empty()) {
-        Aabb all{1e300, 1e300, -1e300, -1e300};
-        for (const auto& sg : impl->segments) {
-            all.min_x = std::min({all.min_x, sg.a.x, sg.b.x});
-            all.min_y = std::min({all.min_y, sg.a.y, sg.b.y});
-            all.max_x = std::max({all.max_x, sg.a.x, sg.b.x});
-            all.max_y = std::max({all.max_y, sg.a.y, sg.b.y});
-        }
-        impl->x0 = all.min_x;
-        impl->y0 = all.min_y;
-        impl->nx = static_cast<std::int64_t>((all.max_x - all.min_x) / impl->cell) + 1;
-        impl->ny = static_cast<std::int64_t>((all.max_y - all.min_y) / impl->cell) + 1;
-        std::vector<std::uint32_t> count(static_cast<std::size_t>(impl->nx * impl->ny) + 1, 0);
-        auto seg_box = [](const Impl::Segment& sg) {
-            return Aabb{std::min(sg.a.x, sg.b.x), std::min(sg.a.y, sg.b.y),
-                        std::max(sg.a.x, sg.b.x), std::max(sg.a.y, sg.b.y)};
         };
-        for (const auto& sg : impl->segments)
-            impl->for_cells(seg_box(sg), [&](std::size_t c) { ++count[c + 1]; });
-        for (std::size_t c = 1; c < count.size(); ++c)
-            count[c] += count[c - 1];
-        impl->start = count;
-        impl->items.resize(count.back());
-        std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-        for (std::size_t k = 0; k < impl->segments.size(); ++k) {
-            impl->for_cells(seg_box(impl->segments[k]), [&](std::size_t c) {
-                impl->items[fill[c]++] = static_cast<std::uint32_t>(k);
-            });
+        const std::size_t limit = s.lanelets().size();
+        for (std::size_t k = 0; k < limit && step(true); ++k) {
+        }
+        std::vector<OrientedBounds> section{oriented(*cur, same)};
+        std::vector<int> ids{cur->id};
+        for (std::size_t k = 0; k < limit && step(false); ++k) {
+            if (std::find(ids.begin(), ids.end(), cur->id) != ids.end())
+                break;  // an adjacency cycle (malformed map): the section ends here
+            section.push_back(oriented(*cur, same));
+            ids.push_back(cur->id);
+        }
+        in_section.insert(in_section.end(), ids.begin(), ids.end());
+        if (section.size() < 2)
+            continue;  // a lone lanelet: its own outline is the section
+        std::vector<Vec2> sec;
+        for (const Vec2 p : section.front().right)
+            push_distinct(sec, p);
+        for (const auto& b : section)
+            if (!b.left.empty())
+                push_distinct(sec, b.left.back());
+        for (auto it = section.back().left.rbegin(); it != section.back().left.rend(); ++it)
+            push_distinct(sec, *it);
+        for (auto it = section.rbegin(); it != section.rend(); ++it)
+            if (!it->left.empty())
+                push_distinct(sec, it->left.front());
+        add_ring(std::move(sec));
+    }
+    impl->ring_grid.build(impl->ring_boxes);
+
+    struct Edge {
+        Vec2 a, b;
+    };
+    std::vector<Edge> edges;
+    std::vector<Aabb> edge_boxes;
+    auto before = [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); };
+    for (const auto& ring : impl->rings) {
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            Edge e{ring[i], ring[(i + 1) % ring.size()]};
+            if (before(e.b, e.a))
+                std::swap(e.a, e.b);  // one direction per edge, so twins compare equal
+            edges.push_back(e);
         }
     }
+    // An edge that two outlines share (a section and its own lanelet) is one boundary, not two.
+    std::sort(edges.begin(), edges.end(), [&](const Edge& e, const Edge& f) {
+        return before(e.a, f.a) || (!before(f.a, e.a) && before(e.b, f.b));
+    });
+    edges.erase(std::unique(edges.begin(), edges.end(),
+                            [](const Edge& e, const Edge& f) {
+                                return e.a.x == f.a.x && e.a.y == f.a.y && e.b.x == f.b.x &&
+                                       e.b.y == f.b.y;
+                            }),
+                edges.end());
+    for (const auto& e : edges)
+        edge_boxes.push_back(box_of(e.a, e.b));
+    Grid edge_grid;
+    edge_grid.build(edge_boxes);
+
+    std::vector<double> cuts;
+    std::vector<std::uint32_t> near;
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+        const Vec2 a = edges[k].a, b = edges[k].b;
+        const Vec2 ab = b - a;
+        const double len2 = dot(ab, ab);
+        cuts.assign({0.0, 1.0});
+        near.clear();
+        Aabb q = edge_boxes[k];
+        q.min_x -= kOnEdge, q.min_y -= kOnEdge, q.max_x += kOnEdge, q.max_y += kOnEdge;
+        edge_grid.query(q, [&](std::uint32_t j) { near.push_back(j); });
+        std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
+        for (const std::uint32_t j : near) {
+            if (j == k)
+                continue;
+            const Vec2 c = edges[j].a, d = edges[j].b;
+            // Endpoints of the other edge on this one (collinear overlaps, T-joints).
+            for (const Vec2 p : {c, d}) {
+                const double t = dot(p - a, ab) / len2;
+                if (t > 0.0 && t < 1.0 && distance(a + t * ab, p) <= kOnEdge)
+                    cuts.push_back(t);
+            }
+            // A proper crossing.
+            const Vec2 cd = d - c;
+            const double den = cross(ab, cd);
+            if (den != 0.0) {
+                const double t = cross(c - a, cd) / den;
+                const double u = cross(c - a, ab) / den;
+                if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0)
+                    cuts.push_back(t);
+            }
+        }
+        std::sort(cuts.begin(), cuts.end());
+        const double n = std::sqrt(len2);
+        const Vec2 left{-ab.y * kSide / n, ab.x * kSide / n};
+        for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+            const Vec2 p0 = a + cuts[i] * ab, p1 = a + cuts[i + 1] * ab;
+            if (distance(p0, p1) <= 1e-12)
+                continue;
+            const Vec2 mid = 0.5 * (p0 + p1);
+            const bool road_left = impl->on_road(mid + left);
+            const bool road_right = impl->on_road(mid - left);
+            if (road_left && road_right)
+                continue;  // inside the road: shared by two lanelets
+            if (road_right) {
+                impl->segments.push_back({p1, p0});
+            } else {
+                impl->segments.push_back({p0, p1});
+            }
+            // Green's theorem over the oriented boundary; a sliver with road on neither side
+            // bounds no area.
+            if (road_left != road_right)
+                impl->area += 0.5 * cross(impl->segments.back().a, impl->segments.back().b);
+        }
+    }
+    std::vector<Aabb> segment_boxes;
+    segment_boxes.reserve(impl->segments.size());
+    for (const auto& sg : impl->segments)
+        segment_boxes.push_back(box_of(sg.a, sg.b));
+    impl->segment_grid.build(segment_boxes);
     return DrivableArea(std::move(impl));
 }
 
 bool DrivableArea::contains(Vec2 p) const {
-    return bg::covered_by(BgPoint(p.x, p.y), impl_->area);
+    return impl_->on_road(p);
 }
 
 bool DrivableArea::contains(const OrientedBox& box) const {
-    // Inside iff the centre is in the area and no boundary segment meets the box (a hole or a
-    // notch inside the box always has a boundary segment crossing or inside it).
+    // Inside iff the centre is on the road and no boundary piece meets the box (a hole or a
+    // notch inside the box always has a boundary piece crossing or inside it).
     const auto& c = box.corners();
     bool crossed = false;
-    impl_->for_cells(box.aabb(), [&](std::size_t cell) {
-        for (std::uint32_t k = impl_->start[cell]; k < impl_->start[cell + 1] && !crossed; ++k) {
-            const auto& sg = impl_->segments[impl_->items[k]];
-            if (box.contains(sg.a) || box.contains(sg.b)) {
-                crossed = true;
-                break;
-            }
-            for (int e = 0; e < 4 && !crossed; ++e) {
-                crossed = segments_intersect(sg.a, sg.b, c[static_cast<std::size_t>(e)],
-                                             c[static_cast<std::size_t>((e + 1) % 4)]);
-            }
+    impl_->segment_grid.query(box.aabb(), [&](std::uint32_t k) {
+        if (crossed)
+            return;
+        const auto& sg = impl_->segments[k];
+        if (box.contains(sg.a) || box.contains(sg.b)) {
+            crossed = true;
+            return;
+        }
+        for (int e = 0; e < 4 && !crossed; ++e) {
+            crossed = segments_intersect(sg.a, sg.b, c[static_cast<std::size_t>(e)],
+                                         c[static_cast<std::size_t>((e + 1) % 4)]);
         }
     });
     return !crossed && contains(box.center());
 }
 
 double DrivableArea::area() const {
-    return bg::area(impl_->area);
-}
-std::size_t DrivableArea::polygon_count() const {
-    return impl_->area.size();
+    return impl_->area;
 }
 std::size_t DrivableArea::boundary_segments() const {
     return impl_->segments.size();

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <queue>
@@ -19,6 +20,7 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
     RouteConfig c;
     c.lane_change_cost_m = node.real_in("lane_change_cost_m", 0.0, 1e6);
     c.max_continuation_m = node.real_in("max_continuation_m", 1.0, 1e6);
+    c.reach_accel_mps2 = node.real_in("reach_accel_mps2", 0.0, 100.0);
     c.lead_in_out_m = node.real_in("lead_in_out_m", 0.0, 1e4);
     c.excluded_types.clear();
     for (const auto& name : node.texts("excluded_types")) {
@@ -46,9 +48,58 @@ std::string join(const std::vector<int>& ids) {
     return os.str();
 }
 
+/// Whether every vertex of `a` lies within `tol` of the polyline `b`.
+bool vertices_on(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
+    for (const Vec2 p : a) {
+        double best = 1e300;
+        for (std::size_t i = 0; i + 1 < b.size(); ++i)
+            best = std::min(best, distance_to_segment(p, b[i], b[i + 1]));
+        if (best > tol)
+            return false;
+    }
+    return true;
+}
+
+/// Whether two bounds trace the same line: the same end points (1 mm) and every vertex of each
+/// within 1 cm of the other (the two sides of one marking may carry different vertices).
+bool same_bound(const scenario::Bound& a, const scenario::Bound& b) {
+    if (a.points.size() < 2 || b.points.size() < 2)
+        return false;
+    if (distance(a.points.front(), b.points.front()) > 1e-3 ||
+        distance(a.points.back(), b.points.back()) > 1e-3)
+        return false;
+    return vertices_on(a.points, b.points, 1e-2) && vertices_on(b.points, a.points, 1e-2);
+}
+
 class Planner {
   public:
-    Planner(const scenario::Scenario& s, const RouteConfig& c) : s_(s), c_(c) {}
+    Planner(const scenario::Scenario& s, const RouteConfig& c) : s_(s), c_(c) {
+        // Lanelets side by side on one shared bound are neighbours a vehicle can change to, even
+        // where the map declares no adjacency (2018b maps such as DEU_Muc-2 omit it). Found by
+        // bound end points, then confirmed point by point.
+        std::multimap<std::pair<long long, long long>, const Lanelet*> by_right_start;
+        auto key = [](Vec2 p) {
+            return std::pair<long long, long long>{std::llround(p.x * 100.0),
+                                                   std::llround(p.y * 100.0)};
+        };
+        for (const auto& l : s.lanelets()) {
+            if (!l.right.points.empty())
+                by_right_start.emplace(key(l.right.points.front()), &l);
+        }
+        for (const auto& l : s.lanelets()) {
+            if (l.adjacent_left || l.left.points.empty())
+                continue;
+            const auto [lo, hi] = by_right_start.equal_range(key(l.left.points.front()));
+            for (auto it = lo; it != hi; ++it) {
+                const Lanelet& m = *it->second;
+                if (m.id != l.id && !m.adjacent_right && same_bound(l.left, m.right)) {
+                    implicit_left_[l.id] = m.id;
+                    implicit_right_[m.id] = l.id;
+                    break;
+                }
+            }
+        }
+    }
 
     bool drivable(const Lanelet& l) const {
         return std::none_of(c_.excluded_types.begin(), c_.excluded_types.end(),
@@ -79,6 +130,10 @@ class Planner {
             drivable(l.adjacent_right->ref)) {
             f(l.adjacent_right->ref, Step::change_right, c_.lane_change_cost_m);
         }
+        if (auto it = implicit_left_.find(id); it != implicit_left_.end() && drivable(it->second))
+            f(it->second, Step::change_left, c_.lane_change_cost_m);
+        if (auto it = implicit_right_.find(id); it != implicit_right_.end() && drivable(it->second))
+            f(it->second, Step::change_right, c_.lane_change_cost_m);
     }
 
     Route to_goal(Route r) const {
@@ -128,9 +183,11 @@ class Planner {
                 }
             });
         }
-        r.reason = "goal lanelet(s) " + join(r.goal_lanelets) +
-                   " cannot be reached from start lanelet(s) " + join(r.start_lanelets) +
-                   " along successors and same-direction lane changes";
+        r.reason =
+            "goal lanelet(s) " + join(r.goal_lanelets) +
+            " cannot be reached from start lanelet(s) " + join(r.start_lanelets) +
+            " along successors and same-direction lane changes (declared, or across a shared "
+            "bound)";
         return r;
     }
 
@@ -161,13 +218,13 @@ class Planner {
         return total;
     }
 
-    /// The chain behind longest(), cut once it reaches max_continuation_m.
-    std::vector<int> longest_chain(int id,
-                                   const std::map<int, std::pair<double, int>>& memo) const {
+    /// The chain behind longest(), cut once it covers limit_m.
+    std::vector<int> longest_chain(int id, const std::map<int, std::pair<double, int>>& memo,
+                                   double limit_m) const {
         std::vector<int> chain;
         double covered = 0.0;
         std::set<int> seen;
-        while (id != 0 && seen.insert(id).second && covered < c_.max_continuation_m) {
+        while (id != 0 && seen.insert(id).second && covered < limit_m) {
             chain.push_back(id);
             covered += length(id);
             id = memo.at(id).second;
@@ -208,6 +265,7 @@ class Planner {
     double length_of(int id) const { return length(id); }
     const scenario::Scenario& s_;
     const RouteConfig& c_;
+    std::map<int, int> implicit_left_, implicit_right_;  // shared bound, no declared adjacency
 };
 
 }  // namespace
@@ -267,6 +325,16 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
     }
     // No goal position: the longest continuation ahead from the first start lanelet that gives
     // the longest one.
+    double limit = config.max_continuation_m;
+    if (!p.goal_states.empty()) {
+        int last = 0;
+        for (const auto& g : p.goal_states)
+            last = std::max(last, g.time.end);
+        const double t = std::max(0.0, last * s.dt());
+        const double v0 =
+            p.initial_state.velocity ? std::abs(p.initial_state.velocity->value()) : 0.0;
+        limit = std::min(limit, v0 * t + 0.5 * config.reach_accel_mps2 * t * t);
+    }
     double best_len = -1.0;
     std::map<int, std::pair<double, int>> memo;
     for (int id : r.start_lanelets) {
@@ -274,7 +342,7 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
         const double len = planner.longest(id, memo, on_stack);
         if (len > best_len) {
             best_len = len;
-            r.lanelets = planner.longest_chain(id, memo);
+            r.lanelets = planner.longest_chain(id, memo, limit);
         }
     }
     r.steps.assign(r.lanelets.size(), Step::successor);

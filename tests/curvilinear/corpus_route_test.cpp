@@ -21,11 +21,13 @@ TEST(CorpusRoutes, EveryPlanningProblemHasARouteAndADomainCoveringStartAndGoal) 
                         "../shared/scenarios";
     }
     const RouteSettings settings = load_route_settings(FRENETIX_TEST_CONFIG_DIR "/route.yaml");
-    int problems = 0;
+    std::size_t problems = 0;
     std::vector<std::string> exceptions;
     std::mt19937 rng(9);
     double worst_round_trip = 0.0;
+    std::size_t expected_problems = 0;
     for (const auto& row : scenario::read_manifest(*dir / "MANIFEST.tsv")) {
+        expected_problems += row.planning_problems;
         const auto s = scenario::read_scenario(row.scenario_file(*dir));
         for (const auto& p : s.planning_problems()) {
             ++problems;
@@ -54,7 +56,7 @@ TEST(CorpusRoutes, EveryPlanningProblemHasARouteAndADomainCoveringStartAndGoal) 
             }
         }
     }
-    EXPECT_EQ(problems, 74);  // 71 files; C-DEU_MONAWest-2_1_T-299 has 4 planning problems
+    EXPECT_EQ(problems, expected_problems);  // every problem of every manifest row was analysed
     // No exceptions are expected: every corpus goal is drivable. Any that appear are listed.
     EXPECT_TRUE(exceptions.empty()) << [&] {
         std::string all;

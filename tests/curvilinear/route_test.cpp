@@ -119,6 +119,56 @@ TEST(Route, ShapeGoalAndNoPositionGoal) {
     EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2, 3}));  // the longest continuation ahead
 }
 
+TEST(Route, LanesOnASharedBoundAreNeighboursWithoutDeclaredAdjacency) {
+    ScenarioData d = two_lane_road();
+    for (auto& l : d.lanelets) {
+        l.adjacent_left.reset();
+        l.adjacent_right.reset();
+    }
+    // The left lanes carry other vertices than the right lanes (one in two dropped, one moved
+    // along the line), so the shared marking is drawn twice with different points.
+    for (auto& l : d.lanelets) {
+        if (l.id < 11)
+            continue;
+        for (auto* b : {&l.left.points, &l.right.points}) {
+            std::vector<Vec2> thinned;
+            for (std::size_t i = 0; i < b->size(); i += 2)
+                thinned.push_back((*b)[i]);
+            if (thinned.back().x != b->back().x)
+                thinned.push_back(b->back());
+            thinned[1].x += 0.7;
+            *b = thinned;
+        }
+    }
+    auto s = scenario::Scenario::create(d);
+    const Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found) << r.reason;
+    EXPECT_EQ(r.lane_changes(), 1);
+    EXPECT_EQ(r.lanelets.back(), 13);
+
+    // A bound that leaves the marking by 5 cm is not the same line: no neighbour, no route.
+    d.lanelets[1].right.points[3].y += 0.05;  // lanelet 11
+    d.lanelets[3].right.points[3].y += 0.05;  // lanelet 12
+    d.lanelets[5].right.points[3].y += 0.05;  // lanelet 13
+    s = scenario::Scenario::create(d);
+    EXPECT_FALSE(plan_route(s, s.planning_problems()[0], RouteConfig{}).found);
+}
+
+TEST(Route, TimeOnlyGoalContinuationEndsWhereTheEgoCanReachByTheGoalTime) {
+    ScenarioData d = two_lane_road();
+    d.planning_problems[0].goal_states[0].position.reset();
+    d.planning_problems[0].goal_states[0].time = scenario::StepRange::between(0, 50);  // 5 s
+    auto s = scenario::Scenario::create(d);
+    RouteConfig c;
+    c.reach_accel_mps2 = 2.0;  // 10 m/s * 5 s + 2 * 25 / 2 = 75 m: lanelet 1 (0..100) suffices
+    Route r = plan_route(s, s.planning_problems()[0], c);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1}));
+    c.reach_accel_mps2 = 10.0;  // 175 m: from x = 0 that reaches into lanelet 2
+    r = plan_route(s, s.planning_problems()[0], c);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2}));
+}
+
 TEST(ReferencePath, LaneChangeIsSmoothAndStaysBetweenTheLanes) {
     const auto s = scenario::Scenario::create(two_lane_road());
     const Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});

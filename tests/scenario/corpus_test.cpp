@@ -1,5 +1,7 @@
 // Every scenario of the shared corpus loads, its counts match MANIFEST.tsv, and the 2020a writer
 // reproduces it exactly.
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include <frenetix/scenario/corpus.hpp>
@@ -39,8 +41,36 @@ TEST(CorpusManifest, IsPresentOrSkippedWithReason) {
         GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
                         "../shared/scenarios";
     }
+    // The manifest and the folders agree both ways: every row names a file (or folder) that
+    // exists, every scenario on disk has exactly one row, and no benchmark ID repeats. Nothing
+    // here knows how large the corpus is.
     const auto all = rows();
-    EXPECT_EQ(all.size(), 71u);  // the corpus README: 68 non-interactive + 3 interactive
+    ASSERT_FALSE(all.empty());
+    std::set<std::string> listed, ids;
+    for (const auto& row : all) {
+        EXPECT_TRUE(ids.insert(row.benchmark_id).second) << "duplicate row " << row.benchmark_id;
+        EXPECT_TRUE(std::filesystem::exists(row.scenario_file(*dir))) << row.path;
+        EXPECT_TRUE(row.kind == "noninteractive" || row.kind == "interactive") << row.path;
+        std::string path = row.path;
+        if (!path.empty() && path.back() == '/')
+            path.pop_back();
+        listed.insert(path);
+    }
+    std::set<std::string> on_disk;
+    for (const auto& e : std::filesystem::directory_iterator(*dir / "noninteractive")) {
+        if (e.path().extension() == ".xml")
+            on_disk.insert("noninteractive/" + e.path().filename().string());
+    }
+    if (std::filesystem::is_directory(*dir / "interactive")) {
+        for (const auto& e : std::filesystem::directory_iterator(*dir / "interactive")) {
+            if (e.is_directory())
+                on_disk.insert("interactive/" + e.path().filename().string());
+        }
+    }
+    for (const auto& f : on_disk)
+        EXPECT_TRUE(listed.count(f)) << f << " is in the corpus but not in MANIFEST.tsv";
+    for (const auto& f : listed)
+        EXPECT_TRUE(on_disk.count(f)) << f << " is in MANIFEST.tsv but not in the corpus";
 }
 
 TEST_P(Corpus, LoadsAndCountsMatchManifest) {

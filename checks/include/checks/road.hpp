@@ -18,8 +18,9 @@ struct RoadConfig {
     [[nodiscard]] static RoadConfig competition();
 };
 
-/// The union of the drivable lanelets (Boost.Geometry), with its boundary segments in a grid for
-/// fast box queries. Lanelet ends without a continuation are closed, as in the public checker.
+/// The union of the drivable lanelets as its boundary pieces (in a grid for fast box queries) and
+/// the lanelet outlines themselves (for point queries). Lanelet ends without a continuation are
+/// closed, as in the public checker.
 class DrivableArea {
   public:
     [[nodiscard]] static DrivableArea build(const scenario::Scenario& s, const RoadConfig& config);
@@ -31,8 +32,8 @@ class DrivableArea {
     /// leaving the road, as the checker treats contact with the off-road triangles).
     [[nodiscard]] bool contains(const OrientedBox& box) const;
     [[nodiscard]] bool contains(Vec2 p) const;
+    /// The road's area (m²), by Green's theorem over the oriented boundary pieces.
     [[nodiscard]] double area() const;
-    [[nodiscard]] std::size_t polygon_count() const;
     [[nodiscard]] std::size_t boundary_segments() const;
 
   private:

@@ -17,12 +17,16 @@ struct RouteConfig {
                                                          scenario::LaneletType::crosswalk};
     /// When the goal has no position: how far ahead the longest continuation may reach.
     double max_continuation_m = 2000.0;
+    /// ... and no farther than the ego can drive by the goal's last time step, v0 T + a T²/2
+    /// with this acceleration: a continuation that loops back past the start would make the
+    /// start ambiguous in the frame (ESP_Monzon-6).
+    double reach_accel_mps2 = 11.5;
     /// How far the reference continues along real lanes before the start lanelet and after the
     /// goal lanelet (lowest-ID drivable predecessor / successor), before the straight extension.
     double lead_in_out_m = 60.0;
 
     /// Reads the `route` mapping (keys lane_change_cost_m, excluded_types,
-    /// max_continuation_m, lead_in_out_m).
+    /// max_continuation_m, reach_accel_mps2, lead_in_out_m).
     [[nodiscard]] static RouteConfig from_config(ConfigNode node);
 };
 
