@@ -44,6 +44,8 @@ add_subdirectory(tools)
 
 if(FRENETIX_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  # verdicts.json of the public checker (tests only)
+  find_package(nlohmann_json 3.10 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()
