@@ -31,6 +31,7 @@ costs:
 loop:
   replan_every_steps: 1             # replan from the executed state after every step
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks
+  last_resort_margins_m: [0.1, 0.05, 0.0]  # tried in order when nothing clears with safety_margin_m
   steering_rate_factor: 4.0         # sampling levels check against the steering-rate bounds x this
   relaxed_steering_rate_factor: 16.0 # rung after the densest level: steering-rate bounds x this
   goal_search_level_max: 4          # goal due within the horizon: denser levels searched up to this

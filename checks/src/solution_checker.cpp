@@ -115,6 +115,9 @@ SolutionVerdict check_solution(const scenario::Scenario& s, const scenario::Solu
                                        std::to_string(hit->obstacle_id) + " at time step " +
                                        std::to_string(hit->step));
         }
+        if (const auto gap = min_clearance(world, first.time, x, y, th, {veh.length, veh.width})) {
+            v.min_clearance_m = v.min_clearance_m ? std::min(*v.min_clearance_m, *gap) : *gap;
+        }
         // 5. Road.
         for (const auto& st : pp.states) {
             if (!area.contains(OrientedBox({st.x, st.y}, st.orientation, veh.length, veh.width))) {

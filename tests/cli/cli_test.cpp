@@ -270,6 +270,10 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("\"status\": \"solved\""), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos);
+    // The smallest gap to another vehicle is reported: a number, positive for a valid solution.
+    const auto at = r.out.find("\"min_clearance_m\": ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_GT(std::stod(r.out.substr(at + 19)), 0.0) << r.out;
     const auto sol = dir.path() / "out" / "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml";
     ASSERT_TRUE(std::filesystem::exists(sol));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "ZAM_FrenetixDemo-1_1_T-1.svg"));

@@ -43,5 +43,22 @@ TEST(PlannerSettings, UnknownAndMissingKeysFail) {
     EXPECT_THROW((void)load_planner_settings(extra), ConfigError);
 }
 
+TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_EQ(s.loop.last_resort_margins_m, (std::vector<double>{0.1, 0.05, 0.0}));
+    test::TempDir dir;
+    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    for (const char* bad : {"[0.1, 0.2]", "[-0.01]"}) {
+        const auto f = dir.write("bad.yaml", test::replace_once(good, "[0.1, 0.05, 0.0]", bad));
+        try {
+            (void)load_planner_settings(f);
+            FAIL() << bad;
+        } catch (const ConfigError& e) {
+            EXPECT_NE(std::string(e.what()).find("last_resort_margins_m"), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 }  // namespace
 }  // namespace frenetix::planner

@@ -137,5 +137,30 @@ TEST(Collision, HitsReportStepAndObstacleAndRespectTouching) {
     EXPECT_EQ(side->step, 3);
 }
 
+TEST(Collision, ClearanceIsTheSmallestGapOverAllStepsAndZeroOnContact) {
+    const Occupancy w = Occupancy::build(fixture(), 0, 5, PredictionConfig{});
+    const EgoFootprint ego{4.0, 1.8};
+    // Car 31 (4 x 1.8, centred on y = 0) at x = 10, 11, 12 for steps 0..2.
+    std::vector<double> x{5.99, 6.5}, y{0.0, 0.0}, th{0.0, 0.0};
+    // Ego fronts 7.99 and 8.5 against car rears 8 and 9: gaps 0.01 and 0.5.
+    auto gap = checks::min_clearance(w, 0, x, y, th, ego);
+    ASSERT_TRUE(gap.has_value());
+    EXPECT_NEAR(*gap, 0.01, 1e-9);
+    x = {6.0};  // touching
+    EXPECT_EQ(*checks::min_clearance(w, 0, x, y, th, ego), 0.0);
+    // Beside the car at step 1: ego box y in [2.1, 3.9], car up to 0.9: 1.2 m.
+    x = {11.0};
+    y = {3.0};
+    th = {0.0};
+    EXPECT_NEAR(*checks::min_clearance(w, 1, x, y, th, ego), 1.2, 1e-9);
+    // Corner to corner: the ego moved 3 m ahead and 3 m aside of the car's front-left corner
+    // region: ego rear-right corner (13 + 1, 0.9 + 1) against the car's (13, 0.9): sqrt(2).
+    x = {16.0};
+    y = {2.8};
+    EXPECT_NEAR(*checks::min_clearance(w, 1, x, y, th, ego), std::sqrt(2.0), 1e-9);
+    // Outside the window no obstacle exists: nothing to measure.
+    EXPECT_FALSE(checks::min_clearance(w, 40, x, y, th, ego).has_value());
+}
+
 }  // namespace
 }  // namespace frenetix::prediction

@@ -43,7 +43,7 @@ struct Job {
 
 const char* const kHeader =
     "file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,lane_center,"
-    "steps,cycle_ms_median,cycle_ms_max,seconds,message";
+    "steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message";
 
 std::string last_line_of(const fs::path& file) {
     std::ifstream in(file);
@@ -58,7 +58,7 @@ std::string last_line_of(const fs::path& file) {
 /// One CSV row from the child's JSON line, or from how it ended when there is none.
 std::string summary_row(const Job& j, int wait_status, double seconds, bool& valid) {
     const std::string json = last_json_line(j.output);
-    std::vector<std::string> f(14);
+    std::vector<std::string> f(15);
     f[0] = j.file.string();
     valid = false;
     if (!json.empty()) {
@@ -66,31 +66,32 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         f[2] = json_field(json, "status");
         f[3] = json_field(json, "valid");
         valid = f[3] == "true";
-        const char* keys[] = {"TR1",         "jerk_lon", "steering_rate",   "distance_obstacles",
-                              "lane_center", "steps",    "cycle_ms_median", "cycle_ms_max"};
-        for (int k = 0; k < 8; ++k)
+        const char* keys[] = {
+            "TR1",   "jerk_lon",        "steering_rate", "distance_obstacles", "lane_center",
+            "steps", "cycle_ms_median", "cycle_ms_max",  "min_clearance_m"};
+        for (int k = 0; k < 9; ++k)
             f[static_cast<std::size_t>(4 + k)] = json_field(json, keys[k]);
-        f[13] = json_field(json, "message");
+        f[14] = json_field(json, "message");
     } else if (j.timed_out) {
         f[2] = "timeout";
-        f[13] = "no result within the time limit; the process was killed";
+        f[14] = "no result within the time limit; the process was killed";
     } else if (WIFSIGNALED(wait_status)) {
         f[2] = "crash";
-        f[13] = "killed by signal " + std::to_string(WTERMSIG(wait_status)) + " (" +
+        f[14] = "killed by signal " + std::to_string(WTERMSIG(wait_status)) + " (" +
                 strsignal(WTERMSIG(wait_status)) + ")";
     } else {
         f[2] = "input_error";
-        f[13] = last_line_of(j.log);
+        f[14] = last_line_of(j.log);
         if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 127) {
             f[2] = "crash";  // the child's exec failed: nothing was planned
-            f[13] = "could not start the planner process (exit 127)";
-        } else if (f[13].empty() && WIFEXITED(wait_status)) {
-            f[13] = "exited with status " + std::to_string(WEXITSTATUS(wait_status)) +
+            f[14] = "could not start the planner process (exit 127)";
+        } else if (f[14].empty() && WIFEXITED(wait_status)) {
+            f[14] = "exited with status " + std::to_string(WEXITSTATUS(wait_status)) +
                     " without a result line or a log";
         }
     }
-    if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 && f[13].empty()) {
-        f[13] = last_line_of(j.log);  // e.g. simulate's SUMO failure
+    if (!json.empty() && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 2 && f[14].empty()) {
+        f[14] = last_line_of(j.log);  // e.g. simulate's SUMO failure
     }
     for (auto& x : f)
         if (x == "null")
@@ -98,7 +99,7 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
     std::ostringstream os;
     os.precision(3);
     os << std::fixed << seconds;
-    f[12] = os.str();
+    f[13] = os.str();
     std::string row;
     for (std::size_t i = 0; i < f.size(); ++i)
         row += (i ? "," : "") + csv_field(f[i]);
@@ -133,7 +134,7 @@ void add_batch_command(CLI::App& app, Action& action) {
         "writing into DIR/<name>/, JOBS at a time, killed after the time limit. DIR/summary.csv "
         "gets one row per scenario as it finishes:\n"
         "  file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
-        "lane_center,steps,cycle_ms_median,cycle_ms_max,seconds,message\n"
+        "lane_center,steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message\n"
         "status is plan's, or timeout, crash, input_error. Scenarios already in summary.csv are "
         "skipped (resume). Progress on stderr. Exit 0 when every scenario is valid, 1 otherwise, "
         "2 on usage error.");

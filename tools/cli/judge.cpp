@@ -55,7 +55,9 @@ std::string run_json(const RunLine& r, const Judgement& j) {
     os << "{\"benchmark_id\": " << json_string(r.benchmark_id)
        << ", \"status\": " << json_string(r.status) << ", \"message\": " << json_string(r.message)
        << ", \"steps\": " << r.steps << ", \"valid\": " << (j.verdict.valid() ? "true" : "false")
-       << ", \"cost\": " << cost_json(j) << ", \"cycle_ms_median\": " << json_number(median)
+       << ", \"cost\": " << cost_json(j) << ", \"min_clearance_m\": "
+       << (j.verdict.min_clearance_m ? json_number(*j.verdict.min_clearance_m) : "null")
+       << ", \"cycle_ms_median\": " << json_number(median)
        << ", \"cycle_ms_max\": " << json_number(n == 0 ? 0.0 : ms.back())
        << ", \"cycles\": " << r.cycles << ", \"fallbacks\": " << r.fallbacks
        << (r.extra.empty() ? "" : ", " + r.extra) << "}";

@@ -42,7 +42,7 @@ void add_plan_command(CLI::App& app, Action& action) {
         "with the checker and print one JSON line:\n"
         "  {\"benchmark_id\", \"status\", \"message\", \"steps\", \"valid\", \"cost\": {\"TR1\", "
         "\"jerk_lon\", \"steering_rate\", \"distance_obstacles\", \"lane_center\"}, "
-        "\"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\"}\n"
+        "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\"}\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
         "time_limit, stuck. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();

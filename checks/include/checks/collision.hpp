@@ -34,4 +34,13 @@ struct EgoFootprint {
                                                           std::span<const double> theta,
                                                           const EgoFootprint& ego);
 
+/// The smallest distance between the ego box and any obstacle shape over the trajectory's steps
+/// (same stepping and shapes as first_collision): 0 on contact, nullopt when no obstacle exists
+/// at any of its steps.
+[[nodiscard]] std::optional<double> min_clearance(const prediction::Occupancy& world,
+                                                  int first_step, std::span<const double> x,
+                                                  std::span<const double> y,
+                                                  std::span<const double> theta,
+                                                  const EgoFootprint& ego);
+
 }  // namespace frenetix::checks

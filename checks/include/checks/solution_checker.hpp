@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct SolutionVerdict {
     bool on_road = false;
     bool feasible = false;
     std::vector<std::string> reasons;  ///< one per failed rule and problem, naming the step
+    /// The smallest gap between an ego box and an obstacle over all problems (0 on contact;
+    /// nullopt when no obstacle exists at any solution step). Reported, not judged.
+    std::optional<double> min_clearance_m;
     [[nodiscard]] bool valid() const {
         return all_problems_solved && initial_state && goal_reached && collision_free && on_road &&
                feasible;

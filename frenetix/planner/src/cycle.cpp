@@ -14,6 +14,8 @@ const char* to_string(Rung r) {
             return "sampling";
         case Rung::densified:
             return "densified";
+        case Rung::reduced_margin:
+            return "reduced_margin";
         case Rung::relaxed:
             return "relaxed";
         case Rung::emergency:
@@ -53,12 +55,28 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
     // collision box carries a safety margin for the tracking error between plan and execution;
     // the road box does not (lanes are narrow and the checker uses the bare box).
-    checks_.ego = {vehicle.length + loop.safety_margin_m, vehicle.width + loop.safety_margin_m,
-                   vehicle.b_r};
+    set_margin(loop.safety_margin_m);
     checks_.road = road;
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
     checks_.batch = 64;
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
+}
+
+void PlanningCycle::set_margin(double margin) {
+    checks_.ego = {vehicle_.length + margin, vehicle_.width + margin, vehicle_.b_r};
+}
+
+bool PlanningCycle::try_levels(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                               const sampling::SamplingConfig& grid_config, int level_min,
+                               int level_max, const prediction::Occupancy& world, int step,
+                               const std::string& suffix, CycleResult& out, bool goal_only) {
+    for (int l = level_min; l <= level_max; ++l) {
+        req.grid = sampling::level_grid(grid_config, l, arc.s_dot, arc.d, vehicle_);
+        if (try_rung(evaluator_, req, world, step, "level " + std::to_string(l) + suffix, out,
+                     goal_only))
+            return true;
+    }
+    return false;
 }
 
 void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int step) {
@@ -156,6 +174,8 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     }
     req.desired_speed = q.desired_speed;
     req.goal = q.goal;
+    out.margin_m = loop_.safety_margin_m;
+    set_margin(loop_.safety_margin_m);
     for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
         if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
@@ -164,21 +184,32 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
                 // The deadline is within the horizon and this choice misses the goal: a denser
                 // grid may hold a way into it (e.g. a quick lane change into a goal lanelet).
                 // The search may also speed up harder than the regular grid offers (end speeds up
-                // to v0 + a_max * horizon / 2): a deadline is worth the acceleration.
+                // to v0 + a_max * horizon / 2): a deadline is worth the acceleration. Last, the
+                // same search with the smaller margins: a valid solution with little clearance
+                // beats a missed goal.
                 CycleResult denser;
                 sampling::SamplingConfig reach = sampling_;
                 reach.accel_up_fraction = std::max(reach.accel_up_fraction, 0.5);
-                for (int l = level + 1; l <= loop_.goal_search_level_max; ++l) {
-                    req.grid = sampling::level_grid(reach, l, arc.s_dot, arc.d, vehicle_);
-                    if (try_rung(evaluator_, req, world, q.step,
-                                 "level " + std::to_string(l) + " (goal)", denser, true)) {
-                        denser.rung = Rung::densified;
+                std::vector<double> margins{loop_.safety_margin_m};
+                margins.insert(margins.end(), loop_.last_resort_margins_m.begin(),
+                               loop_.last_resort_margins_m.end());
+                for (std::size_t m = 0; m < margins.size(); ++m) {
+                    set_margin(margins[m]);
+                    const int first = m == 0 ? level + 1 : sampling_.level_min;
+                    const std::string suffix =
+                        m == 0 ? " (goal)" : " (goal, margin " + std::to_string(margins[m]) + ")";
+                    if (try_levels(req, arc, reach, first, loop_.goal_search_level_max, world,
+                                   q.step, suffix, denser, true)) {
+                        denser.rung = m == 0 ? Rung::densified : Rung::reduced_margin;
                         denser.reaches_goal = true;
+                        denser.margin_m = margins[m];
                         denser.rungs.insert(denser.rungs.begin(), out.rungs.begin(),
                                             out.rungs.end());
+                        set_margin(loop_.safety_margin_m);
                         return denser;
                     }
                 }
+                set_margin(loop_.safety_margin_m);
                 out.rungs.insert(out.rungs.end(), denser.rungs.begin(), denser.rungs.end());
             }
             return out;
@@ -192,6 +223,19 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
             return out;
         }
     }
+    // Nothing clears the obstacles with the normal margin, not even with relaxed steering: the
+    // sampling levels again with the smaller margins, before stopping.
+    for (double margin : loop_.last_resort_margins_m) {
+        set_margin(margin);
+        if (try_levels(req, arc, sampling_, sampling_.level_min, sampling_.level_max, world, q.step,
+                       " (margin " + std::to_string(margin) + ")", out, false)) {
+            out.rung = Rung::reduced_margin;
+            out.margin_m = margin;
+            set_margin(loop_.safety_margin_m);
+            return out;
+        }
+    }
+    set_margin(loop_.safety_margin_m);
     // Emergency: stopping profiles at the configured decelerations across the lateral bundle.
     req.grid = sampling::level_grid(sampling_, sampling_.level_min, arc.s_dot, arc.d, vehicle_);
     req.mode = LongitudinalMode::stopping;

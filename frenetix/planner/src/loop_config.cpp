@@ -6,6 +6,12 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     LoopConfig c;
     c.replan_every_steps = n.integer("replan_every_steps");
     c.safety_margin_m = n.real_in("safety_margin_m", 0.0, 5.0);
+    c.last_resort_margins_m = n.reals("last_resort_margins_m");
+    for (double m : c.last_resort_margins_m) {
+        if (!(m >= 0.0 && m < c.safety_margin_m))
+            throw ConfigError(
+                "loop.last_resort_margins_m: each margin must be in [0, safety_margin_m)");
+    }
     c.steering_rate_factor = n.real_in("steering_rate_factor", 0.1, 100.0);
     c.relaxed_steering_rate_factor = n.real_in("relaxed_steering_rate_factor", 0.0, 100.0);
     c.goal_search_level_max = n.integer("goal_search_level_max");

@@ -11,6 +11,7 @@
 
 #include <checks/road.hpp>
 #include <curvilinear/frame.hpp>
+#include <curvilinear/frenet_state.hpp>
 #include <frenetix/common/ks_model.hpp>
 #include <prediction/occupancy.hpp>
 
@@ -25,7 +26,7 @@ struct Plan {
 };
 
 /// Which rung of the fallback ladder produced the plan.
-enum class Rung { sampling, densified, relaxed, emergency, previous_plan, brake };
+enum class Rung { sampling, densified, reduced_margin, relaxed, emergency, previous_plan, brake };
 [[nodiscard]] const char* to_string(Rung r);
 
 /// One rung tried: what it sampled and why its candidates were rejected.
@@ -42,6 +43,7 @@ struct CycleResult {
     std::vector<RungLog> rungs;  ///< in the order tried
     bool start_in_frame = true;  ///< false: the ego's state has no Frenet form (out of domain)
     bool reaches_goal = false;   ///< the plan reaches the goal within the horizon
+    double margin_m = 0.0;       ///< the collision margin the plan was checked with
 };
 
 /// The one-step inputs of a planning cycle besides the world.
@@ -83,6 +85,13 @@ class PlanningCycle {
   private:
     /// Fills obstacles_ with the world's obstacle centres for the plan's steps.
     void locate_obstacles(const prediction::Occupancy& world, int step);
+    /// The collision box: the vehicle grown by `margin` in length and width.
+    void set_margin(double margin);
+    /// Sampling levels level_min..level_max (goal_only: only goal-reaching candidates).
+    bool try_levels(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                    const sampling::SamplingConfig& grid_config, int level_min, int level_max,
+                    const prediction::Occupancy& world, int step, const std::string& suffix,
+                    CycleResult& out, bool goal_only);
     bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
                   const prediction::Occupancy& world, int step, std::string name, CycleResult& out,
                   bool goal_only = false);

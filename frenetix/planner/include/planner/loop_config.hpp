@@ -10,6 +10,11 @@ namespace frenetix::planner {
 struct LoopConfig {
     int replan_every_steps = 1;    ///< replan after this many executed steps
     double safety_margin_m = 0.2;  ///< added to the ego box's length and width when planning
+    /// Last resort, when no candidate clears the obstacles with safety_margin_m (or, with the
+    /// goal's deadline in the horizon, none reaches the goal with it): the sampling levels are
+    /// tried again with these smaller margins, in order (0: the bare box; touching still counts
+    /// as a collision). The checker accepts any clearance above zero.
+    std::vector<double> last_resort_margins_m = {0.1, 0.05, 0.0};
     /// The steering-rate bounds the sampling levels check candidates against, as a multiple of the
     /// vehicle's (1: the real bounds).
     double steering_rate_factor = 1.0;
