@@ -7,6 +7,7 @@ add_library(frenetix_scenario
   src/model.cpp
   src/scenario.cpp
   src/scenario_error.cpp
+  src/shape.cpp
   src/solution.cpp
   src/summary.cpp
   src/validate.cpp

@@ -51,9 +51,99 @@ Vec2 transform(Vec2 local, const Pose& p) {
     return p.position + Vec2{c * local.x - s * local.y, s * local.x + c * local.y};
 }
 
+bool uncertain(const scenario::State& st) {
+    return st.position_region.has_value() || !st.orientation.exact;
+}
+
+/// Area centroid of a polygon (open ring); the vertex mean for a degenerate one.
+Vec2 centroid(const std::vector<Vec2>& v) {
+    double a = 0.0, cx = 0.0, cy = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 p = v[i], q = v[(i + 1) % v.size()];
+        const double c = cross(p, q);
+        a += c, cx += (p.x + q.x) * c, cy += (p.y + q.y) * c;
+    }
+    if (std::abs(a) < 1e-12) {
+        Vec2 m{};
+        for (const Vec2 p : v)
+            m = m + p;
+        return (1.0 / static_cast<double>(v.size())) * m;
+    }
+    return {cx / (3.0 * a), cy / (3.0 * a)};
+}
+
+/// The occupancy of a shape at a state whose position is a region or whose orientation is an
+/// interval, as commonroad-io's occupancy_shape_from_state builds it (Althoff & Dolan 2014,
+/// IV.C): one rectangle at the middle orientation psi_d, as long as the region's extent along
+/// psi_d plus the shape's plus what turning by half the interval adds (and as wide). Two
+/// differences, both making it larger: commonroad-io centres the box on the region's `center`
+/// (a polygon's centroid) with the extents of its bounds, which can leave part of an asymmetric
+/// polygon outside; here the box is widened so that it covers both the whole region and
+/// commonroad-io's box. A region of several shapes (commonroad-io fails on it) is covered by
+/// their joint bounds. `shift` moves the region (for predictions from the state).
+OrientedBox enclosing_box(const scenario::Shape& shape, const scenario::State& st, Vec2 shift,
+                          double psi_d, double grow) {
+    const Aabb local = scenario::bounds_in_frame(shape, 0.0);
+    // The shape is placed relative to the state position: extents measured from it.
+    const double l_v = 2.0 * std::max(std::abs(local.min_x), std::abs(local.max_x));
+    const double w_v = 2.0 * std::max(std::abs(local.min_y), std::abs(local.max_y));
+    const double delta =
+        st.orientation.exact ? 0.0 : 0.5 * (st.orientation.end - st.orientation.start);
+    double l_s = 0.0, w_s = 0.0;
+    Vec2 center = st.position + shift;
+    if (st.position_region) {
+        const auto& region = *st.position_region;
+        const Aabb b = scenario::bounds_in_frame(region, psi_d);
+        const double c = std::cos(psi_d), s = std::sin(psi_d);
+        const Vec2 mid_f{0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y)};
+        l_s = b.max_x - b.min_x;
+        w_s = b.max_y - b.min_y;
+        if (region.size() == 1) {
+            // commonroad-io's centre: the rectangle's or circle's centre, a polygon's centroid.
+            Vec2 ref{};
+            if (const auto* r = std::get_if<scenario::Rectangle>(&region[0]))
+                ref = r->center;
+            else if (const auto* ci = std::get_if<scenario::Circle>(&region[0]))
+                ref = ci->center;
+            else
+                ref = centroid(std::get<scenario::Polygon>(region[0]).vertices);
+            const Vec2 ref_f{c * ref.x + s * ref.y, -s * ref.x + c * ref.y};
+            l_s += 2.0 * std::abs(ref_f.x - mid_f.x);
+            w_s += 2.0 * std::abs(ref_f.y - mid_f.y);
+        }
+        center = Vec2{c * mid_f.x - s * mid_f.y, s * mid_f.x + c * mid_f.y} + shift;
+    }
+    const double d_l = l_v > 0.0 ? std::min(delta, std::atan(w_v / l_v)) : delta;
+    const double d_w = w_v > 0.0 ? std::min(delta, std::atan(l_v / w_v)) : delta;
+    const double l_psi = std::abs((1.0 - std::cos(d_l)) * l_v - std::sin(d_l) * w_v);
+    const double w_psi = std::abs((1.0 - std::cos(d_w)) * w_v - std::sin(d_w) * l_v);
+    return OrientedBox(center, psi_d, l_s + l_v + l_psi + grow, w_s + w_v + w_psi + grow);
+}
+
 class Builder {
   public:
     Builder(int first, int steps) : first_(first), per_step_(static_cast<std::size_t>(steps)) {}
+
+    /// Every shape of an obstacle at a state moved to `pose`: the shapes placed exactly for a
+    /// certain state, the enclosing box of each for an uncertain one.
+    void add_state(int step, const Obstacle& o, const scenario::State& st, const Pose& pose,
+                   double grow) {
+        for (const auto& shape : o.shape) {
+            if (!uncertain(st)) {
+                add_shape(step, o.id, shape, pose, grow);
+                continue;
+            }
+            const int k = step - first_;
+            if (k < 0 || k >= static_cast<int>(per_step_.size()))
+                continue;
+            OccupancyShape occ;
+            occ.obstacle_id = o.id;
+            occ.kind = OccupancyShape::Kind::box;
+            occ.box = enclosing_box(shape, st, pose.position - st.position, pose.theta, grow);
+            occ.aabb = occ.box.aabb();
+            per_step_[static_cast<std::size_t>(k)].push_back(occ);
+        }
+    }
 
     void add_shape(int step, int id, const scenario::Shape& shape, const Pose& pose, double grow) {
         const int k = step - first_;
@@ -134,10 +224,8 @@ Occupancy Occupancy::build(const scenario::Scenario& s, int first_step, int step
         Builder one(first_step, steps);
         if (o.role == ObstacleRole::static_obstacle) {
             const Pose pose{o.initial_state->position, o.initial_state->orientation.value()};
-            for (int k = first_step; k < first_step + steps; ++k) {
-                for (const auto& shape : o.shape)
-                    one.add_shape(k, o.id, shape, pose, 0.0);
-            }
+            for (int k = first_step; k < first_step + steps; ++k)
+                one.add_state(k, o, *o.initial_state, pose, 0.0);
         } else if (!o.occupancy_set.empty()) {
             // Set-based prediction: the given regions, in world coordinates, over their times.
             const Pose identity{{0.0, 0.0}, 0.0};
@@ -152,8 +240,7 @@ Occupancy Occupancy::build(const scenario::Scenario& s, int first_step, int step
             for (int k = first_step; k < first_step + steps; ++k) {
                 if (const scenario::State* st = state_at(o, k)) {
                     const Pose pose{st->position, st->orientation.value()};
-                    for (const auto& shape : o.shape)
-                        one.add_shape(k, o.id, shape, pose, 0.0);
+                    one.add_state(k, o, *st, pose, 0.0);
                 }
             }
         } else {
@@ -162,9 +249,7 @@ Occupancy Occupancy::build(const scenario::Scenario& s, int first_step, int step
             for (int k = std::max(first_step, st.time.start); k < first_step + steps; ++k) {
                 const double t = (k - st.time.start) * dt;
                 const Pose pose = ctrv(st, t, config.use_turn_rate);
-                for (const auto& shape : o.shape) {
-                    one.add_shape(k, o.id, shape, pose, config.inflation_per_s * t);
-                }
+                one.add_state(k, o, st, pose, config.inflation_per_s * t);
             }
         }
         auto parts = std::move(one).per_step_shapes();

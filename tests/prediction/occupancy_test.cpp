@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <checks/collision.hpp>
+#include <frenetix/common/polygon.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <prediction/occupancy.hpp>
@@ -148,18 +149,66 @@ TEST(Collision, ClearanceIsTheSmallestGapOverAllStepsAndZeroOnContact) {
     EXPECT_NEAR(*gap, 0.01, 1e-9);
     x = {6.0};  // touching
     EXPECT_EQ(*checks::min_clearance(w, 0, x, y, th, ego), 0.0);
-    // Beside the car at step 1: ego box y in [2.1, 3.9], car up to 0.9: 1.2 m.
-    x = {11.0};
+    // Beside the car at step 0: ego box y in [2.1, 3.9], car up to 0.9: 1.2 m.
+    x = {10.0};
     y = {3.0};
     th = {0.0};
-    EXPECT_NEAR(*checks::min_clearance(w, 1, x, y, th, ego), 1.2, 1e-9);
-    // Corner to corner: the ego moved 3 m ahead and 3 m aside of the car's front-left corner
-    // region: ego rear-right corner (13 + 1, 0.9 + 1) against the car's (13, 0.9): sqrt(2).
-    x = {16.0};
+    EXPECT_NEAR(*checks::min_clearance(w, 0, x, y, th, ego), 1.2, 1e-9);
+    // Corner to corner: the ego's rear-right corner (13, 1.9) against the car's front-left
+    // corner (12, 0.9): sqrt(2).
+    x = {15.0};
     y = {2.8};
-    EXPECT_NEAR(*checks::min_clearance(w, 1, x, y, th, ego), std::sqrt(2.0), 1e-9);
+    EXPECT_NEAR(*checks::min_clearance(w, 0, x, y, th, ego), std::sqrt(2.0), 1e-9);
     // Outside the window no obstacle exists: nothing to measure.
     EXPECT_FALSE(checks::min_clearance(w, 40, x, y, th, ego).has_value());
+}
+
+TEST(Occupancy, UncertainOrientationIsTheEnclosingRectangleOfCommonroadIo) {
+    // Car 31 (4 x 1.8) at step 1 has orientation [-0.1, 0.1]: one box at the middle orientation,
+    // 4 + |(1 - cos 0.1) 4 - sin 0.1 * 1.8| long and 1.8 + |(1 - cos 0.1) 1.8 - sin 0.1 * 4| wide
+    // (Althoff & Dolan 2014, as commonroad-io's occupancy_shape_from_state).
+    const Occupancy w = Occupancy::build(fixture(), 0, 3, PredictionConfig{});
+    const OccupancyShape* car = nullptr;
+    for (const auto& s : w.at(1))
+        car = s.obstacle_id == 31 ? &s : car;
+    ASSERT_NE(car, nullptr);
+    ASSERT_EQ(car->kind, OccupancyShape::Kind::box);
+    const double l = 4.0 + std::abs((1.0 - std::cos(0.1)) * 4.0 - std::sin(0.1) * 1.8);
+    const double wd = 1.8 + std::abs((1.0 - std::cos(0.1)) * 1.8 - std::sin(0.1) * 4.0);
+    EXPECT_NEAR(2.0 * car->box.half_length(), l, 1e-12);
+    EXPECT_NEAR(2.0 * car->box.half_width(), wd, 1e-12);
+    EXPECT_NEAR(car->box.center().x, 11.0, 1e-12);
+    // The box covers the car turned anywhere in the interval.
+    for (double a : {-0.1, -0.05, 0.05, 0.1}) {
+        for (const Vec2 c : rectangle_corners({11.0, 0.0}, 4.0, 1.8, a))
+            EXPECT_TRUE(car->box.contains(c)) << a;
+    }
+}
+
+TEST(Occupancy, RegionPositionCoversEveryPlaceTheRegionAllows) {
+    // Car 31 at step 1 somewhere in a triangle (centroid (11.33, 0.67), bounds centre (11, 1)),
+    // orientation [-0.1, 0.1]: the box covers the car at every vertex of the region at every
+    // orientation of the interval, and commonroad-io's box (centred on the centroid).
+    const auto s = scenario::read_scenario_from_string(test::replace_once(
+        test::small_scenario_xml(), "<position><point><x>11.0</x><y>0.0</y></point></position>",
+        "<position><polygon><point><x>10</x><y>0</y></point><point><x>12</x><y>0</y></point>"
+        "<point><x>12</x><y>2</y></point></polygon></position>"));
+    const Occupancy w = Occupancy::build(s, 0, 3, PredictionConfig{});
+    const OccupancyShape* car = nullptr;
+    for (const auto& sh : w.at(1))
+        car = sh.obstacle_id == 31 ? &sh : car;
+    ASSERT_NE(car, nullptr);
+    for (const Vec2 p : {Vec2{10, 0}, Vec2{12, 0}, Vec2{12, 2}, Vec2{11.5, 1.0}}) {
+        for (double a : {-0.1, 0.0, 0.1}) {
+            for (const Vec2 c : rectangle_corners(p, 4.0, 1.8, a))
+                EXPECT_TRUE(car->box.contains(c)) << p.x << "," << p.y << " " << a;
+        }
+    }
+    const double l_v = 4.0 + std::abs((1.0 - std::cos(0.1)) * 4.0 - std::sin(0.1) * 1.8);
+    const double w_v = 1.8 + std::abs((1.0 - std::cos(0.1)) * 1.8 - std::sin(0.1) * 4.0);
+    for (const Vec2 c :
+         rectangle_corners({34.0 / 3.0, 2.0 / 3.0}, 2.0 + l_v - 1e-9, 2.0 + w_v - 1e-9, 0.0))
+        EXPECT_TRUE(car->box.contains(c)) << "commonroad-io's box corner " << c.x << "," << c.y;
 }
 
 }  // namespace

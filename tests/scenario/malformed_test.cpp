@@ -128,8 +128,8 @@ TEST(Malformed, MissingRequiredElements) {
         {"    <shape><rectangle><length>4.0</length><width>1.8</width></rectangle></shape>\n", "",
          "dynamicObstacle[id=31]", "<shape>"},
         {"<length>4.0</length>", "", "rectangle", "<length>"},
-        {"      <yawRate><exact>0.0</exact></yawRate>\n", "", "planningProblem[id=40]/initialState",
-         "<yawRate>"},
+        {"      <velocity><exact>8.0</exact></velocity>\n", "",
+         "planningProblem[id=40]/initialState", "<velocity>"},
         {"      <time><intervalStart>70</intervalStart><intervalEnd>80</intervalEnd></time>\n", "",
          "goalState", "<time>"},
         {"<orientation><exact>0.0</exact></orientation>\n      <time><exact>0</exact></time>\n     "

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/scenario/scenario_error.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
 
 #include "../support/test_support.hpp"
 
@@ -187,6 +189,77 @@ TEST(ReaderPlanningProblem, InitialStateAndGoals) {
     const auto& time_only = p->goal_states[2];
     EXPECT_FALSE(time_only.position.has_value());  // a goal without position is valid
     EXPECT_EQ(time_only.time, StepRange::between(70, 80));
+}
+
+TEST(ReaderPlanningProblem, MissingYawRateAndSlipAngleAreZeroWithAWarning) {
+    // commonroad-io fills both with 0; the XSD requires them, so we say that we did.
+    std::string xml = test::replace_once(test::small_scenario_xml(),
+                                         "      <yawRate><exact>0.0</exact></yawRate>\n"
+                                         "      <slipAngle><exact>0.0</exact></slipAngle>\n",
+                                         "");
+    const Scenario s = read_scenario_from_string(xml, "no_yaw.xml");
+    const State& init = s.planning_problems()[0].initial_state;
+    ASSERT_TRUE(init.yaw_rate && init.slip_angle);
+    EXPECT_EQ(*init.yaw_rate, RealRange::of(0.0));
+    EXPECT_EQ(*init.slip_angle, RealRange::of(0.0));
+    ASSERT_EQ(s.warnings().size(), 2u);
+    EXPECT_NE(s.warnings()[0].find("no <yawRate>; taken as 0"), std::string::npos)
+        << s.warnings()[0];
+    EXPECT_NE(s.warnings()[1].find("no <slipAngle>; taken as 0"), std::string::npos);
+    EXPECT_NE(s.warnings()[0].find("planningProblem[id=40]"), std::string::npos);
+}
+
+/// The fixture with car 31's first trajectory state positioned by `region` instead of a point.
+std::string with_region_position(const std::string& region) {
+    return test::replace_once(test::small_scenario_xml(),
+                              "<position><point><x>11.0</x><y>0.0</y></point></position>",
+                              "<position>" + region + "</position>");
+}
+
+TEST(ReaderObstacle, PositionAsARegionOfEachShapeKind) {
+    const std::string rect =
+        "<rectangle><length>2.0</length><width>1.0</width><orientation>0.0</orientation>"
+        "<center><x>11.0</x><y>0.5</y></center></rectangle>";
+    const std::string circle =
+        "<circle><radius>0.5</radius><center><x>12.0</x><y>0.0</y></center>"
+        "</circle>";
+    const std::string poly =
+        "<polygon><point><x>10</x><y>0</y></point><point><x>12</x><y>0</y>"
+        "</point><point><x>12</x><y>2</y></point></polygon>";
+    struct Case {
+        std::string xml;
+        std::size_t shapes;
+        Vec2 centre;  // the bounding box's centre
+    };
+    for (const Case& c : {Case{rect, 1, {11.0, 0.5}}, Case{circle, 1, {12.0, 0.0}},
+                          Case{poly, 1, {11.0, 1.0}}, Case{rect + circle, 2, {11.25, 0.25}}}) {
+        SCOPED_TRACE(c.xml);
+        const Scenario s = read_scenario_from_string(with_region_position(c.xml), "region.xml");
+        const State& st = s.find_obstacle(31)->trajectory[0];
+        ASSERT_TRUE(st.position_region.has_value());
+        EXPECT_EQ(st.position_region->size(), c.shapes);
+        EXPECT_NEAR(st.position.x, c.centre.x, 1e-12);
+        EXPECT_NEAR(st.position.y, c.centre.y, 1e-12);
+        // The 2020a writer keeps the region.
+        const Scenario again = read_scenario_from_string(to_xml_string(s), "rewritten.xml");
+        EXPECT_EQ(again.find_obstacle(31)->trajectory[0], st);
+    }
+    // In a planning problem's initial state: the ego starts at the centre, with a warning.
+    const Scenario p = read_scenario_from_string(
+        test::replace_once(test::small_scenario_xml(),
+                           "<position><point><x>2.0</x><y>0.0</y></point></position>",
+                           "<position>" + rect + "</position>"),
+        "ego_region.xml");
+    EXPECT_EQ(p.planning_problems()[0].initial_state.position, (Vec2{11.0, 0.5}));
+    ASSERT_EQ(p.warnings().size(), 1u);
+    EXPECT_NE(p.warnings()[0].find("the position is a region"), std::string::npos);
+    // A point beside shapes, or something else, is an error naming the element.
+    EXPECT_THROW((void)read_scenario_from_string(
+                     with_region_position("<point><x>1</x><y>2</y></point>" + circle), "bad.xml"),
+                 ScenarioError);
+    EXPECT_THROW(
+        (void)read_scenario_from_string(with_region_position("<lanelet ref=\"1\"/>"), "bad.xml"),
+        ScenarioError);
 }
 
 TEST(ReaderVersion2018b, ObstacleRoleTagsAttributeAndSpeedLimit) {

@@ -499,17 +499,33 @@ class ScenarioReader {
         return c ? std::optional<RealRange>(real_range(c)) : std::nullopt;
     }
 
-    /// A state whose position must be a single point (obstacle states, initial states).
+    /// A state of an obstacle or an initial state. Its position is a `<point>` or, as the XSD
+    /// allows and commonroad-io reads, a region: one or more of rectangle, circle, polygon.
     State read_state(const XMLElement* e) {
         State s;
         const auto* pos = x_.child(e, "position");
-        const auto* pt = x_.opt_child(pos, "point");
-        if (!pt) {
-            x_.fail(pos,
-                    "expected <point> (uncertain positions in obstacle and initial states "
-                    "are not supported)");
+        if (const auto* pt = x_.opt_child(pos, "point")) {
+            if (pos->FirstChildElement() != pt || pt->NextSiblingElement()) {
+                x_.fail(pos, "a state position holds one <point> or shapes, not both");
+            }
+            s.position = x_.point(pt);
+        } else {
+            ShapeGroup region;
+            for (const XMLElement* c = pos->FirstChildElement(); c; c = c->NextSiblingElement()) {
+                if (!is_shape_name(c->Name())) {
+                    x_.fail(c,
+                            "a state position holds <point>, <rectangle>, <circle> or "
+                            "<polygon>, not <" +
+                                std::string(c->Name()) + ">");
+                }
+                region.push_back(read_one_shape(c));
+            }
+            if (region.empty()) {
+                x_.fail(pos, "an empty <position>: expected <point> or a region");
+            }
+            s.position = region_center(region);
+            s.position_region = std::move(region);
         }
-        s.position = x_.point(pt);
         s.orientation = real_range(x_.child(e, "orientation"));
         s.time = step_range(x_.child(e, "time"));
         s.velocity = opt_real_range(e, "velocity");
@@ -623,9 +639,24 @@ class ScenarioReader {
         }
         const auto* init = x_.child(e, "initialState");
         p.initial_state = read_state(init);
-        // The XSD requires these for the ego's initial state (the checker compares them).
-        for (const char* required : {"velocity", "yawRate", "slipAngle"}) {
-            (void)x_.child(init, required);
+        // The XSD requires these for the ego's initial state. Velocity is compared by the
+        // checker and stays required; commonroad-io fills a missing yaw rate or slip angle with
+        // 0, and so do we, with a warning.
+        (void)x_.child(init, "velocity");
+        for (const char* name : {"yawRate", "slipAngle"}) {
+            if (x_.opt_child(init, name))
+                continue;
+            warnings_.push_back(x_.file() + ":" + std::to_string(init->GetLineNum()) +
+                                ": <planningProblem[id=" + std::to_string(p.id) +
+                                "]/initialState>: no <" + name + ">; taken as 0");
+            (name[0] == 'y' ? p.initial_state.yaw_rate : p.initial_state.slip_angle) =
+                RealRange::of(0.0);
+        }
+        if (p.initial_state.position_region) {
+            warnings_.push_back(x_.file() + ":" + std::to_string(init->GetLineNum()) +
+                                ": <planningProblem[id=" + std::to_string(p.id) +
+                                "]/initialState>: the position is a region; the ego starts at its "
+                                "centre");
         }
         for_each(e, "goalState", [&](const XMLElement* g) {
             GoalState gs;

@@ -354,7 +354,12 @@ class Writer {
     void state(const char* name, const State& s) {
         p_.OpenElement(name);
         p_.OpenElement("position");
-        point("point", s.position);
+        if (s.position_region) {
+            for (const auto& sh : *s.position_region)
+                shape(sh);
+        } else {
+            point("point", s.position);
+        }
         p_.CloseElement();
         range("orientation", s.orientation);
         range("time", s.time);

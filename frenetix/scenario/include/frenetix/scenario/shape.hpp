@@ -3,6 +3,7 @@
 #include <variant>
 #include <vector>
 
+#include <frenetix/common/oriented_box.hpp>
 #include <frenetix/common/vec2.hpp>
 
 namespace frenetix::scenario {
@@ -34,5 +35,15 @@ using Shape = std::variant<Rectangle, Circle, Polygon>;
 
 /// One `<shape>` element: one or more shapes that together form the occupied region.
 using ShapeGroup = std::vector<Shape>;
+
+/// The bounds of a shape (in its stored coordinates) seen in a frame turned by `angle`: the
+/// axis-aligned box of its points after rotating them by -angle.
+[[nodiscard]] Aabb bounds_in_frame(const Shape& s, double angle);
+/// bounds_in_frame over every shape of a group (the group must not be empty).
+[[nodiscard]] Aabb bounds_in_frame(const ShapeGroup& g, double angle);
+
+/// The centre of a region's axis-aligned bounding box: the representative point of a position
+/// given as a region.
+[[nodiscard]] Vec2 region_center(const ShapeGroup& g);
 
 }  // namespace frenetix::scenario

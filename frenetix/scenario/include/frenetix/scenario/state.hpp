@@ -14,6 +14,10 @@ namespace frenetix::scenario {
 /// kept as intervals; `value()` gives the representative number.
 struct State {
     Vec2 position{};
+    /// Set when the file gives the position as a region (`<position>` holding shapes instead of a
+    /// `<point>`): the object is somewhere in it. `position` is then the region's centre (the
+    /// centre of its bounding box) so that code needing one point has one.
+    std::optional<ShapeGroup> position_region;
     RealRange orientation{};
     StepRange time{};
     std::optional<RealRange> velocity;
