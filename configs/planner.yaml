@@ -38,6 +38,11 @@ loop:
   emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval
+  # Desired speed = factor x current speed, raised to what the goal's deadline needs. `plan` runs
+  # once per factor and keeps the valid solution with the lowest TR1: a slower approach keeps larger
+  # gaps (TR1's D), a quicker one a shorter run (less lane-centre offset integrated). Corpus: TR1
+  # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note).
+  approach_speed_factors: [1.0, 0.5]
   goal_position_margin_m: 2.0       # aim this far inside the goal region
   goal_miss_weight: 5.0             # per m^2 short of the goal region at its deadline
   max_extra_steps: 0                # stop at the goal's last time step

@@ -274,6 +274,11 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     const auto at = r.out.find("\"min_clearance_m\": ");
     ASSERT_NE(at, std::string::npos) << r.out;
     EXPECT_GT(std::stod(r.out.substr(at + 19)), 0.0) << r.out;
+    // The run kept is one of the configured approach-speed factors' (1.0 or 0.5).
+    const auto fa = r.out.find("\"approach_speed_factor\": ");
+    ASSERT_NE(fa, std::string::npos) << r.out;
+    const double factor = std::stod(r.out.substr(fa + 25));
+    EXPECT_TRUE(factor == 1.0 || factor == 0.5) << r.out;
     const auto sol = dir.path() / "out" / "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml";
     ASSERT_TRUE(std::filesystem::exists(sol));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "ZAM_FrenetixDemo-1_1_T-1.svg"));

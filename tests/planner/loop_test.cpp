@@ -147,6 +147,24 @@ TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
     EXPECT_NEAR(desired_speed(aim, 90.0, 5.0, 0, 0.1, 40.0, 3.0, c), 21.0, 1e-9);
 }
 
+TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
+    GoalAim aim;
+    aim.has_position = true;
+    aim.s_lo = 100.0;
+    aim.s_hi = 120.0;
+    aim.t_lo = 50;
+    aim.t_hi = 100;
+    LoopConfig c;
+    c.approach_speed_factor = 0.5;
+    // 15 m/s wishes 7.5, but entering 102 m by 9 s needs 11.33 m/s.
+    EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 30.0, 3.0, c), 102.0 / 9.0, 1e-9);
+    // 30 m/s wishes 15, which meets both deadlines (11.33 .. 19.67).
+    EXPECT_NEAR(desired_speed(aim, 0.0, 30.0, 0, 0.1, 40.0, 3.0, c), 15.0, 1e-9);
+    // Without a goal position nothing bounds it: half the current speed.
+    GoalAim free;
+    EXPECT_NEAR(desired_speed(free, 0.0, 12.0, 0, 0.1, 30.0, 3.0, c), 6.0, 1e-9);
+}
+
 TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
     GoalAim aim;
     aim.has_position = true;

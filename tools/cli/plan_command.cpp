@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
+#include "json.hpp"
 #include "judge.hpp"
 #include "plan_setup.hpp"
 #include "svg_render.hpp"
@@ -42,7 +44,10 @@ void add_plan_command(CLI::App& app, Action& action) {
         "with the checker and print one JSON line:\n"
         "  {\"benchmark_id\", \"status\", \"message\", \"steps\", \"valid\", \"cost\": {\"TR1\", "
         "\"jerk_lon\", \"steering_rate\", \"distance_obstacles\", \"lane_center\"}, "
-        "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\"}\n"
+        "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
+        "\"approach_speed_factor\"}\n"
+        "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
+        "lowest TR1 is kept (cycle figures are its run's).\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
         "time_limit, stuck. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();
@@ -59,11 +64,31 @@ void add_plan_command(CLI::App& app, Action& action) {
                 std::cerr << "warning: " << w << "\n";
             if (s.planning_problems().empty())
                 throw std::invalid_argument(s.origin() + ": the scenario has no planning problem");
-            const planner::ScenarioRun run = planner::plan_scenario(s, cfg.setup);
+            // One run per approach-speed factor; the valid solution with the lowest TR1 wins
+            // (the first factor's run when none is valid).
+            std::optional<planner::ScenarioRun> best;
+            std::optional<Judgement> best_j;
+            double best_factor = 0.0;
+            for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
+                planner::PlannerSetup setup = cfg.setup;
+                setup.planner.loop.approach_speed_factor = f;
+                planner::ScenarioRun r = planner::plan_scenario(s, setup);
+                Judgement jr = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+                const bool better =
+                    !best || (jr.verdict.valid() && !best_j->verdict.valid()) ||
+                    (jr.verdict.valid() && best_j->verdict.valid() && jr.cost_computed &&
+                     (!best_j->cost_computed || jr.cost.total < best_j->cost.total));
+                if (better) {
+                    best = std::move(r);
+                    best_j = std::move(jr);
+                    best_factor = f;
+                }
+            }
+            const planner::ScenarioRun& run = *best;
+            const Judgement& j = *best_j;
             const std::filesystem::path dir(*out);
             std::filesystem::create_directories(dir);
             scenario::write_solution(run.solution, dir / run.solution.file_name());
-            const Judgement j = judge(s, run.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (s.meta().benchmark_id + ".svg"),
                                   render_svg(s, &run.solution, 0, cfg.vehicles));
             RunLine line;
@@ -81,6 +106,7 @@ void add_plan_command(CLI::App& app, Action& action) {
             }
             for (const auto& r : j.reasons)
                 line.message += (line.message.empty() ? "" : "; ") + r;
+            line.extra = "\"approach_speed_factor\": " + json_number(best_factor);
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

@@ -127,10 +127,13 @@ double desired_speed(const GoalAim& aim, double s, double v, int step, double dt
         }
         near_goal = enter < std::max(v, 1.0) * horizon_s + 10.0 + change;
     }
-    // The speed closest to the current one that meets both deadlines (the planner cannot change
-    // speed instantly; replanning every cycle corrects the lag), the speed limit unless the
-    // deadline needs more.
-    double target = lo <= hi ? std::clamp(v, lo, hi) : 0.5 * (lo + hi);
+    // The speed closest to approach_speed_factor x the current one that meets both deadlines
+    // (the planner cannot change speed instantly; replanning every cycle corrects the lag), the
+    // speed limit unless the deadline needs more. A factor below 1 slows the ego as far as the
+    // deadline allows (for a goal without position: as long as the run lasts): TR1's distance
+    // term integrates exp(-0.2 gap) over the run, and a slower ego keeps larger gaps.
+    const double wish = c.approach_speed_factor * v;
+    double target = lo <= hi ? std::clamp(wish, lo, hi) : 0.5 * (lo + hi);
     target = std::min(target, std::max(v_cap, lo));
     if (aim.velocity && near_goal) {
         const double w = aim.velocity->end - aim.velocity->start;

@@ -22,6 +22,14 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     }
     c.default_speed_mps = n.real_in("default_speed_mps", 0.0, 100.0);
     c.goal_time_margin_s = n.real_in("goal_time_margin_s", 0.0, 100.0);
+    c.approach_speed_factors = n.reals("approach_speed_factors");
+    if (c.approach_speed_factors.empty())
+        throw ConfigError("loop.approach_speed_factors: at least one factor");
+    for (double f : c.approach_speed_factors) {
+        if (!(f >= 0.0 && f <= 1.0))
+            throw ConfigError("loop.approach_speed_factors: each factor must be in [0, 1]");
+    }
+    c.approach_speed_factor = c.approach_speed_factors.front();
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
     c.goal_miss_weight = n.real_in("goal_miss_weight", 0.0, 1e6);
     c.max_extra_steps = n.integer("max_extra_steps");

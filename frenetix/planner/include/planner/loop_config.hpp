@@ -31,6 +31,12 @@ struct LoopConfig {
     /// Goal timing: arrive no later than this long before the goal's last time step and leave the
     /// region no earlier than this long after its first (seconds).
     double goal_time_margin_s = 1.0;
+    /// Desired speed: this times the current speed, raised to what the goal's deadline needs
+    /// (1: keep the current speed). See desired_speed(). One run of the loop uses one factor.
+    double approach_speed_factor = 1.0;
+    /// `frenetix plan` runs the loop once per factor and keeps the valid solution with the lowest
+    /// TR1 (the first factor's when none is valid). The first is approach_speed_factor.
+    std::vector<double> approach_speed_factors = {1.0, 0.5};
     /// Goal position: aim this far inside the region along the reference (metres, capped at a
     /// quarter of the region's length).
     double goal_position_margin_m = 2.0;
