@@ -43,7 +43,7 @@ loop:
   # gaps (TR1's D), a quicker one a shorter run (less lane-centre offset integrated). Corpus: TR1
   # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note).
   approach_speed_factors: [1.0, 0.5]
-  goal_position_margin_m: 2.0       # aim this far inside the goal region
+  goal_position_margin_m: 5.0       # aim this far inside the goal region (capped at a quarter of it; 2.0 -> 5.0: USA_Peach-3_4 solved, no loss)
   goal_miss_weight: 5.0             # per m^2 short of the goal region at its deadline
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
