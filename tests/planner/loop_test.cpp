@@ -123,13 +123,19 @@ TEST(Tracking, ExecutedStatesAreKsFeasibleForRandomTargets) {
     EXPECT_TRUE(v.feasible) << v.reason << " at " << v.first_infeasible_time;
 }
 
-TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
+/// A goal region from s = 100 to 120 m along the reference, open from step 50 to 100.
+GoalAim region_100_to_120_m_steps_50_to_100() {
     GoalAim aim;
     aim.has_position = true;
     aim.s_lo = 100.0;
     aim.s_hi = 120.0;
     aim.t_lo = 50;
     aim.t_hi = 100;
+    return aim;
+}
+
+TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
+    GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;  // margins 1 s and 2 m
     // Enter 102 m by 9 s (11.33 m/s); do not pass 118 m before 6 s (19.67 m/s).
     EXPECT_NEAR(desired_speed(aim, 0.0, 10.0, 0, 0.1, 30.0, 3.0, c), 102.0 / 9.0, 1e-9);
@@ -148,12 +154,7 @@ TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
 }
 
 TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
-    GoalAim aim;
-    aim.has_position = true;
-    aim.s_lo = 100.0;
-    aim.s_hi = 120.0;
-    aim.t_lo = 50;
-    aim.t_hi = 100;
+    GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;
     c.approach_speed_factor = 0.5;
     // 15 m/s wishes 7.5, but entering 102 m by 9 s needs 11.33 m/s.
@@ -166,12 +167,7 @@ TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
 }
 
 TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
-    GoalAim aim;
-    aim.has_position = true;
-    aim.s_lo = 100.0;
-    aim.s_hi = 120.0;
-    aim.t_lo = 50;
-    aim.t_hi = 100;
+    GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;
     const GoalWindow w = goal_window(aim, 20, 0.1, 1.5, c);
     EXPECT_EQ(w.weight, c.goal_miss_weight);

@@ -43,41 +43,35 @@ TEST(PlannerSettings, UnknownAndMissingKeysFail) {
     EXPECT_THROW((void)load_planner_settings(extra), ConfigError);
 }
 
+/// Loading the shipped planner.yaml with `from` replaced by `to` fails with an error naming `key`.
+void expect_config_error(const std::string& from, const std::string& to, const std::string& key) {
+    test::TempDir dir;
+    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    const auto f = dir.write("bad.yaml", test::replace_once(good, from, to));
+    try {
+        (void)load_planner_settings(f);
+        FAIL() << to;
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+}
+
 TEST(PlannerSettings, ApproachSpeedFactorsAreFractionsAndTheFirstIsTheLoops) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.approach_speed_factors, (std::vector<double>{1.0, 0.5}));
     EXPECT_DOUBLE_EQ(s.loop.approach_speed_factor, 1.0);
-    test::TempDir dir;
-    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     for (const char* bad : {"[]", "[1.0, 1.5]", "[-0.5]"}) {
-        const auto f = dir.write(
-            "bad.yaml", test::replace_once(good, "approach_speed_factors: [1.0, 0.5]",
-                                           std::string("approach_speed_factors: ") + bad));
-        try {
-            (void)load_planner_settings(f);
-            FAIL() << bad;
-        } catch (const ConfigError& e) {
-            EXPECT_NE(std::string(e.what()).find("approach_speed_factors"), std::string::npos)
-                << e.what();
-        }
+        expect_config_error("approach_speed_factors: [1.0, 0.5]",
+                            std::string("approach_speed_factors: ") + bad,
+                            "approach_speed_factors");
     }
 }
 
 TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.last_resort_margins_m, (std::vector<double>{0.1, 0.05, 0.0}));
-    test::TempDir dir;
-    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
-    for (const char* bad : {"[0.1, 0.2]", "[-0.01]"}) {
-        const auto f = dir.write("bad.yaml", test::replace_once(good, "[0.1, 0.05, 0.0]", bad));
-        try {
-            (void)load_planner_settings(f);
-            FAIL() << bad;
-        } catch (const ConfigError& e) {
-            EXPECT_NE(std::string(e.what()).find("last_resort_margins_m"), std::string::npos)
-                << e.what();
-        }
-    }
+    for (const char* bad : {"[0.1, 0.2]", "[-0.01]"})
+        expect_config_error("[0.1, 0.05, 0.0]", bad, "last_resort_margins_m");
 }
 
 }  // namespace
