@@ -47,7 +47,8 @@ target_compile_definitions(curvilinear_tests PRIVATE
 frenetix_add_test(checks_tests checks/goal_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
   checks/ks_feasibility_test.cpp
   checks/solution_checker_test.cpp
-  checks/checker_verdicts_test.cpp)
+  checks/checker_verdicts_test.cpp
+  checks/unsolvable_test.cpp)
 target_link_libraries(checks_tests PRIVATE frenetix::checks frenetix::costs nlohmann_json::nlohmann_json)
 target_compile_definitions(checks_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
