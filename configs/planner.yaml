@@ -36,6 +36,10 @@ loop:
   relaxed_steering_rate_factor: 16.0 # rung after the densest level: steering-rate bounds x this
   goal_search_level_max: 4          # goal due within the horizon: denser levels searched up to this
   emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
+  # Last rung before keeping the previous plan: open-loop KS manoeuvres (constant acceleration,
+  # steering driven to a target and held), for starts the Frenet bundle cannot leave.
+  manoeuvre_accelerations: [-1.0, -0.6, -0.3, 0.0, 0.3]   # fractions of a_max
+  manoeuvre_steering_angles: 9      # steering targets across [-delta_max, delta_max] (0: no rung)
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval
   # Desired speed = factor x current speed, raised to what the goal's deadline needs. `plan` runs
@@ -52,3 +56,9 @@ prediction:
   use_turn_rate: true
 road:
   excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker
+retry:
+  # Only when no run of loop.approach_speed_factors is valid: `plan` plans again with each variant
+  # (each alone, then both), keeping the first valid solution. Session 6 on the corpus failures:
+  # 0.5 solves DEU_Lohmar-58 (a deadline needing a quicker start), a 5 m span USA_US101-15.
+  accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
+  lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)

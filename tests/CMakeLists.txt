@@ -63,7 +63,7 @@ frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/obstacles_ahead
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
 
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp
-  planner/loop_test.cpp)
+  planner/loop_test.cpp planner/rollout_test.cpp)
 target_link_libraries(planner_tests PRIVATE frenetix::planner frenetix_test_support)
 target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 

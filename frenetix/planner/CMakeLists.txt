@@ -6,6 +6,8 @@ add_library(frenetix_planner
   src/goal_aim.cpp
   src/loop_config.cpp
   src/receding_horizon.cpp
+  src/retry.cpp
+  src/rollout.cpp
   src/selection.cpp
   src/settings.cpp
   src/tracking.cpp)

@@ -176,23 +176,37 @@ TEST(Evaluator, ReusesItsArenaAcrossRequestsOfDifferentSize) {
     EXPECT_EQ(e->evaluate(request(11, 34, 34)).ranking, big);
 }
 
-TEST(Evaluator, StoppingModeComesToRestAtTheStopPoint) {
+TEST(Evaluator, StoppingModeComesToRestWithinTheDecelerationsDistance) {
     auto e = evaluator(1);
-    EvaluationRequest r = request(8, 1, 5);
+    EvaluationRequest r = request(8, 1, 5, 8.0);
     r.mode = LongitudinalMode::stopping;
-    r.stop_position = 30.0;  // 20 m ahead at 10 m/s
-    // Keep the current offset among the end offsets (as the level grids do): moving sideways
-    // while coming to rest needs unbounded curvature (d' = d_dot / s_dot), so only the
-    // straight stops can be feasible.
-    r.grid.end_offsets.push_back(0.5);
+    r.stop_deceleration = 5.0;
+    r.grid.end_offsets.push_back(0.5);  // the current offset, as the level grids add it
+    // v(t) = v0 (1 - 3 tau^2 + 2 tau^3) over T = 1.5 v0 / 5 = 2.4 s, moved to the next step (2.5 s)
+    // so that the peak 1.5 v0 / T at tau = 1/2 stays inside a deceleration given as exactly
+    // a_max: 4.8 m/s^2; distance v0 T / 2 = 10 m. The offsets are reached along it.
     const EvaluationResult& res = e->evaluate(r);
-    EXPECT_EQ(res.sampled, 8u * 6u);
+    EXPECT_EQ(res.sampled, 6u);  // one end time, not the grid's 8
+    EXPECT_TRUE(res.low_velocity_mode);
+    // At the vehicle's own steering-rate bound only the straight stop is feasible over 10 m (a
+    // 1 m shift needs about 1.3 rad/s); the cycle checks emergencies with the relaxed bounds.
     ASSERT_GT(res.feasible, 0u);
     for (std::size_t k = 0; k < res.feasible; ++k) {
         const auto c = res.ranking[k];
+        const double T = e->end_time(c);
+        EXPECT_NEAR(T, 2.5, 1e-12);
+        double peak = 0.0;
+        for (std::size_t i = 0; i < e->steps(); ++i) {
+            const auto f = e->frenet_at(c, i);
+            peak = std::max(peak, -f.s_ddot);
+            EXPECT_GE(f.s_dot, -1e-9);
+        }
+        EXPECT_LE(peak, 4.8 + 1e-9);
+        EXPECT_GT(peak, 4.79);  // sampled at 0.1 s, next to the peak at T / 2 = 1.25 s
         const auto end = e->frenet_at(c, e->steps() - 1);
-        EXPECT_NEAR(end.s, 30.0, 1e-9);
+        EXPECT_NEAR(end.s, 20.0, 1e-9);
         EXPECT_NEAR(end.s_dot, 0.0, 1e-9);
+        EXPECT_NEAR(end.d, e->end_offset(c), 1e-9);
     }
 }
 

@@ -74,5 +74,36 @@ TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
         expect_config_error("[0.1, 0.05, 0.0]", bad, "last_resort_margins_m");
 }
 
+TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    const auto v = s.retry.variants(s.sampling);
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
+    EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
+    EXPECT_EQ(v[1].name, "lateral_span_m 5");
+    EXPECT_DOUBLE_EQ(v[1].sampling.d_min, -5.0);
+    EXPECT_DOUBLE_EQ(v[1].sampling.d_max, 5.0);
+    EXPECT_DOUBLE_EQ(v[1].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
+    EXPECT_DOUBLE_EQ(v[2].sampling.accel_up_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(v[2].sampling.d_min, -5.0);
+    // An option no wider than the regular sampling is no variant.
+    RetryConfig narrow{0.0, 2.0};
+    EXPECT_TRUE(narrow.variants(s.sampling).empty());
+    expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
+    expect_config_error("  accel_up_fraction: 0.5 ", "  accel_up_fraction: 1.5 ",
+                        "accel_up_fraction");
+}
+
+TEST(PlannerSettings, ManoeuvreAccelerationsAreFractionsOfAMax) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_EQ(s.loop.manoeuvre_accelerations.size(), 5u);
+    EXPECT_EQ(s.loop.manoeuvre_steering_angles, 9);
+    expect_config_error("manoeuvre_accelerations: [-1.0,", "manoeuvre_accelerations: [-1.5,",
+                        "manoeuvre_accelerations");
+    expect_config_error("manoeuvre_steering_angles: 9", "manoeuvre_steering_angles: -1",
+                        "manoeuvre_steering_angles");
+}
+
 }  // namespace
 }  // namespace frenetix::planner

@@ -45,9 +45,10 @@ void add_plan_command(CLI::App& app, Action& action) {
         "  {\"benchmark_id\", \"status\", \"message\", \"steps\", \"valid\", \"cost\": {\"TR1\", "
         "\"jerk_lon\", \"steering_rate\", \"distance_obstacles\", \"lane_center\"}, "
         "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
-        "\"approach_speed_factor\"}\n"
+        "\"approach_speed_factor\", \"retry\"}\n"
         "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
-        "lowest TR1 is kept (cycle figures are its run's).\n"
+        "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
+        "section's sampling variants run in turn until one is (retry names it; \"none\").\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
         "time_limit, stuck. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();
@@ -84,6 +85,24 @@ void add_plan_command(CLI::App& app, Action& action) {
                     best_factor = f;
                 }
             }
+            // Second chances, only when nothing so far is valid: the retry section's sampling
+            // variants with the first factor, the first valid one kept.
+            std::string retry = "none";
+            for (const auto& variant :
+                 cfg.setup.planner.retry.variants(cfg.setup.planner.sampling)) {
+                if (best_j->verdict.valid())
+                    break;
+                planner::PlannerSetup setup = cfg.setup;
+                setup.planner.sampling = variant.sampling;
+                planner::ScenarioRun r = planner::plan_scenario(s, setup);
+                Judgement jr = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+                if (jr.verdict.valid()) {
+                    best = std::move(r);
+                    best_j = std::move(jr);
+                    best_factor = setup.planner.loop.approach_speed_factor;
+                    retry = variant.name;
+                }
+            }
             const planner::ScenarioRun& run = *best;
             const Judgement& j = *best_j;
             const std::filesystem::path dir(*out);
@@ -106,7 +125,8 @@ void add_plan_command(CLI::App& app, Action& action) {
             }
             for (const auto& r : j.reasons)
                 line.message += (line.message.empty() ? "" : "; ") + r;
-            line.extra = "\"approach_speed_factor\": " + json_number(best_factor);
+            line.extra = "\"approach_speed_factor\": " + json_number(best_factor) +
+                         ", \"retry\": \"" + retry + "\"";
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

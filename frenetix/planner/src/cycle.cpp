@@ -2,6 +2,8 @@
 #include <cmath>
 
 #include <planner/cycle.hpp>
+#include <planner/rollout.hpp>
+#include <planner/tracking.hpp>
 #include <spdlog/spdlog.h>
 
 #include <curvilinear/frenet_state.hpp>
@@ -20,6 +22,8 @@ const char* to_string(Rung r) {
             return "relaxed";
         case Rung::emergency:
             return "emergency";
+        case Rung::manoeuvre:
+            return "manoeuvre";
         case Rung::previous_plan:
             return "previous_plan";
         case Rung::brake:
@@ -60,6 +64,7 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
     checks_.batch = 64;
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
+    manoeuvres_ = manoeuvre_grid(loop.manoeuvre_accelerations, loop.manoeuvre_steering_angles);
 }
 
 void PlanningCycle::set_margin(double margin) {
@@ -242,16 +247,90 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     req.desired_speed = 0.0;
     req.goal = GoalWindow{};
     for (double f : loop_.emergency_decelerations) {
-        const double v0 = std::max(arc.s_dot, 0.0);
-        req.stop_position = arc.s + v0 * v0 / (2.0 * f * vehicle_.a_max) + 1e-3;
+        req.stop_deceleration = f * vehicle_.a_max;
         if (try_rung(relaxed_ ? *relaxed_ : evaluator_, req, world, q.step,
                      "emergency " + std::to_string(f), out)) {
             out.rung = Rung::emergency;
             return out;
         }
     }
+    if (try_manoeuvres(q, world, out)) {
+        out.rung = Rung::manoeuvre;
+        return out;
+    }
     out.rung = Rung::previous_plan;  // the loop decides whether a previous plan exists
     return out;
+}
+
+bool PlanningCycle::try_manoeuvres(const CycleRequest& q, const prediction::Occupancy& world,
+                                   CycleResult& out) {
+    if (manoeuvres_.empty())
+        return false;
+    const std::size_t n = static_cast<std::size_t>(sampling_.horizon_steps()) + 1;
+    std::vector<double> margins{loop_.safety_margin_m};
+    margins.insert(margins.end(), loop_.last_resort_margins_m.begin(),
+                   loop_.last_resort_margins_m.end());
+    std::vector<double> sx(n), sy(n), st(n), sv(n);
+    for (double margin : margins) {
+        set_margin(margin);
+        RungLog log{"manoeuvre (margin " + std::to_string(margin) + ")"};
+        // Reaching the goal first (earliest), then progress along the reference.
+        std::optional<std::size_t> best;
+        double best_score = -1e300;
+        for (std::size_t k = 0; k < manoeuvres_.size(); ++k) {
+            drive_manoeuvre(vehicle_, q.ego, manoeuvres_[k], sampling_.dt, n, manoeuvre_plan_);
+            ++log.sampled;
+            ++log.feasible;
+            simulate_tracking(vehicle_, q.ego, manoeuvre_plan_.v, manoeuvre_plan_.kappa,
+                              sampling_.dt, sx, sy, st, sv);
+            std::size_t len = n;
+            bool goal = false;
+            if (checks_.reaches_goal) {
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (checks_.reaches_goal(q.step + static_cast<int>(i), sx[i], sy[i], st[i],
+                                             sv[i])) {
+                        len = i + 1;
+                        goal = true;
+                        break;
+                    }
+                }
+            }
+            const std::span<const double> x{sx.data(), len}, y{sy.data(), len}, th{st.data(), len};
+            if (checks::first_collision(world, q.step, x, y, th, checks_.ego)) {
+                ++log.colliding;
+                continue;
+            }
+            if (checks_.road != nullptr &&
+                !stays_on_road(*checks_.road, x, y, th, checks_.road_box)) {
+                ++log.off_road;
+                continue;
+            }
+            double score = 0.0;
+            if (goal) {
+                score = 1e12 - static_cast<double>(len);
+            } else {
+                const auto f = frame_.to_frenet({sx[n - 1], sy[n - 1]});
+                score = f.status == curvilinear::FrameStatus::ok ? f.s - start_.frenet.s : -1e6;
+            }
+            if (score > best_score) {
+                best_score = score;
+                best = k;
+                out.reaches_goal = goal;
+            }
+        }
+        log.chosen = best.has_value();
+        spdlog::debug("step {}: {}: sampled {}, colliding {}, off road {}{}", q.step, log.name,
+                      log.sampled, log.colliding, log.off_road, log.chosen ? " -> chosen" : "");
+        out.rungs.push_back(std::move(log));
+        if (best) {
+            drive_manoeuvre(vehicle_, q.ego, manoeuvres_[*best], sampling_.dt, n, out.plan);
+            out.margin_m = margin;
+            set_margin(loop_.safety_margin_m);
+            return true;
+        }
+    }
+    set_margin(loop_.safety_margin_m);
+    return false;
 }
 
 }  // namespace frenetix::planner

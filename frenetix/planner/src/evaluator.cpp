@@ -65,11 +65,16 @@ void Evaluator::generate(const EvaluationRequest& req) {
     request_ = req;
     result_ = EvaluationResult{};
     const auto& st = req.start.frenet;
-    low_velocity_ = st.s_dot < sampling_.low_velocity_threshold;
+    const bool stopping = req.mode == LongitudinalMode::stopping;
+    low_velocity_ = stopping || st.s_dot < sampling_.low_velocity_threshold;
     result_.low_velocity_mode = low_velocity_;
     const double dt = sampling_.dt;
-    const auto& times = req.grid.end_times;
-    const bool stopping = req.mode == LongitudinalMode::stopping;
+    // Stopping: one end time, the cubic speed profile's (peak deceleration 1.5 v0 / T), on the
+    // step grid and past the exact value, so that the ego is at rest at a step and the peak stays
+    // strictly inside a deceleration given as exactly a_max.
+    const double t_stop = 1.5 * std::max(st.s_dot, 0.0) / std::max(req.stop_deceleration, 1e-6);
+    const std::vector<double> stop_time{(std::floor(t_stop / dt + 1e-9) + 1.0) * dt};
+    const auto& times = stopping ? stop_time : req.grid.end_times;
     const std::size_t n_lon_per_T = stopping ? 1 : req.grid.end_speeds.size();
     const std::size_t n_lat_per_T = req.grid.end_offsets.size();
 
@@ -80,14 +85,10 @@ void Evaluator::generate(const EvaluationRequest& req) {
     for (double T : times) {
         for (std::size_t k = 0; k < n_lon_per_T; ++k) {
             sampling::Quintic p;
-            if (stopping) {
-                p = sampling::quintic_boundary(st.s, st.s_dot, st.s_ddot, req.stop_position, 0.0,
-                                               0.0, T);
-            } else {
-                const auto q = sampling::quartic_velocity_keeping(st.s, st.s_dot, st.s_ddot,
-                                                                  req.grid.end_speeds[k], 0.0, T);
-                std::copy(q.c.begin(), q.c.end(), p.c.begin());  // c5 stays 0
-            }
+            const double v_end = stopping ? 0.0 : req.grid.end_speeds[k];
+            const auto q =
+                sampling::quartic_velocity_keeping(st.s, st.s_dot, st.s_ddot, v_end, 0.0, T);
+            std::copy(q.c.begin(), q.c.end(), p.c.begin());  // c5 stays 0
             Infeasibility reject = Infeasibility::none;
             const auto last = static_cast<std::size_t>(std::floor(T / dt + 1e-9));
             for (std::size_t i = 0; i <= last && reject == Infeasibility::none; ++i) {

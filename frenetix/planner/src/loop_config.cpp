@@ -20,6 +20,15 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
         if (!(v > 0.0 && v <= 1.0))
             throw ConfigError("loop.emergency_decelerations: fractions of a_max must be in (0, 1]");
     }
+    c.manoeuvre_accelerations = n.reals("manoeuvre_accelerations");
+    for (double a : c.manoeuvre_accelerations) {
+        if (!(a >= -1.0 && a <= 1.0))
+            throw ConfigError(
+                "loop.manoeuvre_accelerations: fractions of a_max must be in [-1, 1]");
+    }
+    c.manoeuvre_steering_angles = n.integer("manoeuvre_steering_angles");
+    if (c.manoeuvre_steering_angles < 0)
+        throw ConfigError("loop.manoeuvre_steering_angles must be >= 0");
     c.default_speed_mps = n.real_in("default_speed_mps", 0.0, 100.0);
     c.goal_time_margin_s = n.real_in("goal_time_margin_s", 0.0, 100.0);
     c.approach_speed_factors = n.reals("approach_speed_factors");

@@ -11,6 +11,7 @@ PlannerSettings load_planner_settings(const std::filesystem::path& file) {
     s.loop = LoopConfig::from_config(root.child("loop"));
     s.prediction = prediction::PredictionConfig::from_config(root.child("prediction"));
     s.road = checks::RoadConfig::from_config(root.child("road"));
+    s.retry = RetryConfig::from_config(root.child("retry"));
     root.finish();
     return s;
 }

@@ -7,6 +7,8 @@
 
 #include <planner/evaluator.hpp>
 #include <planner/loop_config.hpp>
+#include <planner/plan.hpp>
+#include <planner/rollout.hpp>
 #include <planner/selection.hpp>
 
 #include <checks/road.hpp>
@@ -17,16 +19,17 @@
 
 namespace frenetix::planner {
 
-/// A chosen trajectory of the KS reference point (rear axle), one value per step from the cycle's
-/// start state (index 0) on.
-struct Plan {
-    std::vector<double> x, y, theta, v, a, kappa;
-    [[nodiscard]] std::size_t size() const { return x.size(); }
-    [[nodiscard]] bool empty() const { return x.empty(); }
-};
-
 /// Which rung of the fallback ladder produced the plan.
-enum class Rung { sampling, densified, reduced_margin, relaxed, emergency, previous_plan, brake };
+enum class Rung {
+    sampling,
+    densified,
+    reduced_margin,
+    relaxed,
+    emergency,
+    manoeuvre,
+    previous_plan,
+    brake
+};
 [[nodiscard]] const char* to_string(Rung r);
 
 /// One rung tried: what it sampled and why its candidates were rejected.
@@ -92,6 +95,10 @@ class PlanningCycle {
                     const sampling::SamplingConfig& grid_config, int level_min, int level_max,
                     const prediction::Occupancy& world, int step, const std::string& suffix,
                     CycleResult& out, bool goal_only);
+    /// Input-space rung: the manoeuvre grid driven with the KS model from the ego's state, judged
+    /// like any candidate (tracked path, collision with each margin in turn, road, goal).
+    bool try_manoeuvres(const CycleRequest& q, const prediction::Occupancy& world,
+                        CycleResult& out);
     bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
                   const prediction::Occupancy& world, int step, std::string name, CycleResult& out,
                   bool goal_only = false);
@@ -108,6 +115,8 @@ class PlanningCycle {
     bool obstacle_cost_ = false;              ///< the distance-to-obstacles weight is set
     costs::ObstaclesAlongPlan obstacles_;     ///< this cycle's obstacle centres in the frame
     std::vector<costs::FrenetObstacle> row_;  ///< one step's, while building obstacles_
+    std::vector<Manoeuvre> manoeuvres_;       ///< the input-space rung's grid
+    Plan manoeuvre_plan_;                     ///< scratch for the manoeuvre being judged
 };
 
 }  // namespace frenetix::planner

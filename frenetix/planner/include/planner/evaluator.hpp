@@ -35,7 +35,11 @@ struct StartState {
 /// Longitudinal end condition of the sampled profiles.
 enum class LongitudinalMode {
     velocity_keeping,  ///< quartic to an end speed (the grid's end_speeds)
-    stopping,          ///< quintic to standstill at stop_position
+    /// To standstill: the speed falls as a smooth cubic from the start's to 0 within
+    /// T = 1.5 v0 / stop_deceleration (its peak deceleration), the offsets reached along the
+    /// stopping distance (over arc length, as in low-velocity mode: a sideways move needs forward
+    /// motion). One end time; the grid's end times are not used.
+    stopping,
 };
 
 /// The goal's arc-length interval and time interval relative to the plan's start, as the planner
@@ -54,7 +58,7 @@ struct EvaluationRequest {
     sampling::SamplingGrid grid;
     double desired_speed = 0.0;
     LongitudinalMode mode = LongitudinalMode::velocity_keeping;
-    double stop_position = 0.0;  ///< s of the stop point, stopping mode only
+    double stop_deceleration = 0.0;  ///< peak deceleration (m/s^2), stopping mode only
     /// Obstacle centres per plan step for the distance-to-obstacles cost (not owned; may be null).
     const costs::ObstaclesAlongPlan* obstacles = nullptr;
     double centre_offset = 0.0;  ///< ego box centre ahead of the planned point (b_r), metres
@@ -62,7 +66,7 @@ struct EvaluationRequest {
 };
 
 struct EvaluationResult {
-    std::size_t sampled = 0;      ///< |T| x |v| x |d| (stopping: |T| x |d|)
+    std::size_t sampled = 0;      ///< |T| x |v| x |d| (stopping: |d|)
     std::size_t prefiltered = 0;  ///< pairs removed by the 1-D longitudinal prefilter
     std::size_t evaluated = 0;    ///< pairs converted and checked
     std::size_t feasible = 0;

@@ -27,6 +27,12 @@ struct LoopConfig {
     int goal_search_level_max = 4;
     /// Emergency rung: stopping profiles braking at these fractions of a_max, tried in order.
     std::vector<double> emergency_decelerations = {0.5, 0.8, 1.0};
+    /// Input-space rung, after the emergency profiles: open-loop KS manoeuvres, every
+    /// acceleration (fraction of a_max) with manoeuvre_steering_angles steering targets across
+    /// the steering range (0 disables the rung). For starts the Frenet bundle cannot leave, e.g.
+    /// heading far off a tightly curved reference.
+    std::vector<double> manoeuvre_accelerations = {-1.0, -0.5, 0.0};
+    int manoeuvre_steering_angles = 9;
     double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
     /// Goal timing: arrive no later than this long before the goal's last time step and leave the
     /// region no earlier than this long after its first (seconds).

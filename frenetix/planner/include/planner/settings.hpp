@@ -4,6 +4,7 @@
 
 #include <planner/evaluator.hpp>
 #include <planner/loop_config.hpp>
+#include <planner/retry.hpp>
 
 #include <checks/road.hpp>
 #include <costs/planner_costs.hpp>
@@ -13,8 +14,8 @@
 namespace frenetix::planner {
 
 /// The sections of configs/planner.yaml: `sampling`, `evaluator`, `costs` (one cycle), `loop`
-/// (receding horizon), `prediction` (obstacles known only by their state) and `road` (what the
-/// planner treats as drivable).
+/// (receding horizon), `prediction` (obstacles known only by their state), `road` (what the
+/// planner treats as drivable) and `retry` (sampling variants for scenarios it failed).
 struct PlannerSettings {
     sampling::SamplingConfig sampling;
     EvaluatorConfig evaluator;
@@ -22,6 +23,7 @@ struct PlannerSettings {
     LoopConfig loop;
     prediction::PredictionConfig prediction;
     checks::RoadConfig road;
+    RetryConfig retry;
 };
 
 /// Throws ConfigError naming the file and key on a missing or unknown key.

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <frenetix/common/config.hpp>
+#include <sampling/grid.hpp>
+
+namespace frenetix::planner {
+
+/// A sampling variant to plan a scenario again with.
+struct RetryVariant {
+    std::string name;  ///< e.g. "accel_up_fraction 0.5", reported by `plan`
+    sampling::SamplingConfig sampling;
+};
+
+/// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
+/// gives a valid solution, `plan` plans the scenario again with each variant in turn (first
+/// approach factor) and keeps the first valid one. Each costs a run only where the regular
+/// sampling has already failed, so a solved scenario's solution and cost do not change.
+struct RetryConfig {
+    /// End speeds sampled up to v0 + this x a_max x horizon (0: no such retry): goals whose
+    /// deadline needs a quicker start than the regular grid's gentle acceleration.
+    double accel_up_fraction = 0.0;
+    /// End offsets sampled over [-span, span] (0: no such retry): a lane change across two lanes,
+    /// or one begun from an offset.
+    double lateral_span_m = 0.0;
+
+    [[nodiscard]] static RetryConfig from_config(ConfigNode node);
+    /// The variants of `base` in the order tried: each set option alone, then both together.
+    [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base) const;
+};
+
+}  // namespace frenetix::planner

@@ -1,0 +1,48 @@
+#include <algorithm>
+#include <sstream>
+
+#include <planner/retry.hpp>
+
+namespace frenetix::planner {
+
+RetryConfig RetryConfig::from_config(ConfigNode n) {
+    RetryConfig c;
+    c.accel_up_fraction = n.real_in("accel_up_fraction", 0.0, 1.0);
+    c.lateral_span_m = n.real_in("lateral_span_m", 0.0, 20.0);
+    n.finish();
+    return c;
+}
+
+namespace {
+std::string number(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+}  // namespace
+
+std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& base) const {
+    std::vector<RetryVariant> out;
+    const bool accel = accel_up_fraction > base.accel_up_fraction;
+    const bool lateral = lateral_span_m > std::max(-base.d_min, base.d_max);
+    auto with_accel = [&](sampling::SamplingConfig c) {
+        c.accel_up_fraction = accel_up_fraction;
+        return c;
+    };
+    auto with_lateral = [&](sampling::SamplingConfig c) {
+        c.d_min = -lateral_span_m;
+        c.d_max = lateral_span_m;
+        return c;
+    };
+    const std::string a = "accel_up_fraction " + number(accel_up_fraction);
+    const std::string l = "lateral_span_m " + number(lateral_span_m);
+    if (accel)
+        out.push_back({a, with_accel(base)});
+    if (lateral)
+        out.push_back({l, with_lateral(base)});
+    if (accel && lateral)
+        out.push_back({a + ", " + l, with_accel(with_lateral(base))});
+    return out;
+}
+
+}  // namespace frenetix::planner
