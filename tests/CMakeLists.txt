@@ -80,12 +80,13 @@ target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:fr
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(sim_tests frenetix)
 
-# The whole-corpus regression (about 6 minutes on 2 cores: every scenario is planned once per
-# approach-speed factor): its own program for a longer timeout.
+# The whole-corpus regression (about 13 minutes on 2 cores: every scenario is planned once per
+# approach-speed factor, the failures again per retry variant): its own program for a longer
+# timeout.
 add_executable(corpus_regression_tests corpus/corpus_regression_test.cpp)
 target_link_libraries(corpus_regression_tests PRIVATE frenetix_test_support GTest::gtest_main)
 frenetix_target_defaults(corpus_regression_tests)
 target_compile_definitions(corpus_regression_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(corpus_regression_tests frenetix)
-gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
