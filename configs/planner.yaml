@@ -13,6 +13,7 @@ sampling:
   velocity_floor_mps: 0.001
   velocity_cap_mps: 36.0
   accel_up_fraction: 0.1666667      # end speeds up to v0 + a_max * horizon / 6
+  lateral_delays_s: []              # lateral moves that begin late (see retry); none regularly
 evaluator:
   threads: 2
   block_size: 64                    # candidates per parallel task
@@ -58,7 +59,8 @@ road:
   excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker
 retry:
   # Only when no run of loop.approach_speed_factors is valid: `plan` plans again with each variant
-  # (each alone, then both), keeping the first valid solution. Session 6 on the corpus failures:
+  # (acceleration, span, both, then the delays with the span), keeping the first valid solution. Session 6 on the corpus failures:
   # 0.5 solves DEU_Lohmar-58 (a deadline needing a quicker start), a 5 m span USA_US101-15.
   accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
   lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)
+  lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)

@@ -24,6 +24,11 @@ SamplingConfig SamplingConfig::from_config(ConfigNode n) {
     c.velocity_floor = n.real_in("velocity_floor_mps", 0.0, 10.0);
     c.velocity_cap = n.real_in("velocity_cap_mps", 0.1, 100.0);
     c.accel_up_fraction = n.real_in("accel_up_fraction", 0.0, 1.0);
+    c.lateral_delays = n.reals("lateral_delays_s");
+    for (double d : c.lateral_delays) {
+        if (!(d > 0.0 && d < c.horizon))
+            throw ConfigError("sampling.lateral_delays_s: each delay must be in (0, horizon_s)");
+    }
     n.finish();
     if (c.t_min > c.horizon)
         throw ConfigError("sampling.t_min_s is longer than horizon_s");
@@ -94,6 +99,8 @@ SamplingGrid level_grid(const SamplingConfig& c, int level, double v0, double d0
         {v0 + c.accel_up_fraction * vehicle.a_max * c.horizon, c.velocity_cap, vehicle.v_max});
     g.end_speeds = with(linspace(v_lo, std::max(v_lo, v_hi), n), std::max(0.0, v0));
     g.end_offsets = with(linspace(c.d_min, c.d_max, n), d0);
+    g.lateral_delays = c.lateral_delays;
+    g.min_move_time = c.t_min;
     return g;
 }
 

@@ -78,6 +78,7 @@ TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
     for (std::size_t k = 0; k < r.feasible; k += 7) {
         const std::size_t c = r.ranking[k];
         const double T = e->end_time(c);
+        ASSERT_EQ(e->lateral_delay(c), 0.0);  // the regular grid has no delayed moves
         for (std::size_t i = 0; i < e->steps(); ++i) {
             // Independent: the time-domain state straight from the two polynomials.
             const double t = static_cast<double>(i) * dt;
@@ -208,6 +209,56 @@ TEST(Evaluator, StoppingModeComesToRestWithinTheDecelerationsDistance) {
         EXPECT_NEAR(end.s_dot, 0.0, 1e-9);
         EXPECT_NEAR(end.d, e->end_offset(c), 1e-9);
     }
+}
+
+TEST(Evaluator, DelayedLateralMovesSettleThenMoveAsTheirTwoQuinticsSay) {
+    auto e = evaluator(1);
+    EvaluationRequest r = request(8, 4, 5);
+    r.start.frenet.d_dot = 0.2;  // moving sideways at the start: the hold must settle first
+    r.grid.lateral_delays = {1.0};
+    r.grid.min_move_time = 1.1;
+    const EvaluationResult& res = e->evaluate(r);
+    // End times 1.1 .. 3.0 (8): the delayed move needs T >= 2.1, which the last three have.
+    std::size_t expected = 0;
+    for (double T : r.grid.end_times)
+        expected += 4 * 5 * (T >= 2.1 - 1e-9 ? 2 : 1);
+    EXPECT_EQ(res.sampled, expected);
+    EXPECT_EQ(r.grid.size(), expected);
+    int delayed = 0;
+    const double dt = 0.1;
+    for (std::size_t k = 0; k < res.feasible; ++k) {
+        const std::size_t c = res.ranking[k];
+        if (e->lateral_delay(c) == 0.0)
+            continue;
+        ++delayed;
+        EXPECT_DOUBLE_EQ(e->lateral_delay(c), 1.0);
+        const double T = e->end_time(c);
+        const auto& st = r.start.frenet;
+        const auto settle = sampling::quintic_boundary(st.d, st.d_dot, st.d_ddot, st.d, 0, 0, 1.0);
+        const auto move = sampling::quintic_boundary(st.d, 0, 0, e->end_offset(c), 0, 0, T - 1.0);
+        for (std::size_t i = 0; i < e->steps(); ++i) {
+            const double t = static_cast<double>(i) * dt;
+            const auto lat = t <= 1.0 ? settle.eval(t) : move.eval(std::min(t, T) - 1.0);
+            const auto lon = e->longitudinal(c).eval(std::min(t, T));
+            curvilinear::FrenetState fs{lon.x + (t > T ? lon.dx * (t - T) : 0.0),
+                                        lon.dx,
+                                        t > T ? 0.0 : lon.ddx,
+                                        t > T ? e->end_offset(c) : lat.x,
+                                        t > T ? 0.0 : lat.dx,
+                                        t > T ? 0.0 : lat.ddx};
+            curvilinear::CartesianState cs{};
+            ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), fs, cs),
+                      curvilinear::StateStatus::ok);
+            ASSERT_NEAR(e->x(c)[i], cs.x, 1e-9) << c << " " << i;
+            ASSERT_NEAR(e->y(c)[i], cs.y, 1e-9);
+            ASSERT_NEAR(e->theta(c)[i], cs.theta, 1e-9);
+            ASSERT_NEAR(e->kappa(c)[i], cs.kappa, 1e-9);
+            ASSERT_NEAR(e->frenet_at(c, i).d, fs.d, 1e-12);
+        }
+        // Held: back at the start offset (at rest sideways) when the move begins.
+        EXPECT_NEAR(e->frenet_at(c, 10).d, st.d, 1e-12);
+    }
+    EXPECT_GT(delayed, 0);
 }
 
 TEST(Evaluator, LowVelocityModePlansLaterallyOverArcLength) {

@@ -76,7 +76,6 @@ void Evaluator::generate(const EvaluationRequest& req) {
     const std::vector<double> stop_time{(std::floor(t_stop / dt + 1e-9) + 1.0) * dt};
     const auto& times = stopping ? stop_time : req.grid.end_times;
     const std::size_t n_lon_per_T = stopping ? 1 : req.grid.end_speeds.size();
-    const std::size_t n_lat_per_T = req.grid.end_offsets.size();
 
     // Longitudinal set: one profile per (T, end speed), checked in 1-D before pairing.
     lon_poly_.clear();
@@ -108,31 +107,54 @@ void Evaluator::generate(const EvaluationRequest& req) {
     // low-velocity mode the lateral motion is a quintic over arc length whose length depends on
     // the longitudinal profile, so it is built per candidate instead.
     lat_poly_.clear();
+    lat_second_.clear();
     lat_T_.clear();
     lat_d1_.clear();
+    lat_split_.clear();
+    lat_begin_.clear();
+    std::size_t lat_total = 0;
     for (double T : times) {
+        lat_begin_.push_back(lat_poly_.size());
         for (double d1 : req.grid.end_offsets) {
             lat_poly_.push_back(low_velocity_ ? sampling::Quintic{}
                                               : sampling::quintic_boundary(
                                                     st.d, st.d_dot, st.d_ddot, d1, 0.0, 0.0, T));
+            lat_second_.push_back({});
+            lat_split_.push_back(T);
             lat_T_.push_back(T);
             lat_d1_.push_back(d1);
+            // Delayed moves (time domain only): settle at the current offset, then move.
+            if (low_velocity_ || stopping)
+                continue;
+            for (double delay : req.grid.lateral_delays) {
+                if (!(delay > 0.0 && T - delay >= req.grid.min_move_time - 1e-9))
+                    continue;
+                lat_poly_.push_back(
+                    sampling::quintic_boundary(st.d, st.d_dot, st.d_ddot, st.d, 0.0, 0.0, delay));
+                lat_second_.push_back(
+                    sampling::quintic_boundary(st.d, 0.0, 0.0, d1, 0.0, 0.0, T - delay));
+                lat_split_.push_back(delay);
+                lat_T_.push_back(T);
+                lat_d1_.push_back(d1);
+            }
         }
+        lat_total += (lat_poly_.size() - lat_begin_.back()) * n_lon_per_T;
     }
-    // Pairs with the same T, in (T, speed, offset) order.
+    lat_begin_.push_back(lat_poly_.size());
+    // Pairs with the same T, in (T, speed, lateral profile) order.
     pairs_.clear();
-    result_.sampled = times.size() * n_lon_per_T * n_lat_per_T;
+    result_.sampled = lat_total;
     for (std::size_t t = 0; t < times.size(); ++t) {
+        const std::size_t n_lat = lat_begin_[t + 1] - lat_begin_[t];
         for (std::size_t k = 0; k < n_lon_per_T; ++k) {
             const std::size_t lon = t * n_lon_per_T + k;
             if (lon_reject_[lon] != Infeasibility::none) {
-                result_.prefiltered += n_lat_per_T;
-                result_.rejections[static_cast<std::size_t>(lon_reject_[lon])] += n_lat_per_T;
+                result_.prefiltered += n_lat;
+                result_.rejections[static_cast<std::size_t>(lon_reject_[lon])] += n_lat;
                 continue;
             }
-            for (std::size_t j = 0; j < n_lat_per_T; ++j) {
-                pairs_.push_back({static_cast<std::uint32_t>(lon),
-                                  static_cast<std::uint32_t>(t * n_lat_per_T + j)});
+            for (std::size_t j = lat_begin_[t]; j < lat_begin_[t + 1]; ++j) {
+                pairs_.push_back({static_cast<std::uint32_t>(lon), static_cast<std::uint32_t>(j)});
             }
         }
     }
@@ -144,6 +166,14 @@ void Evaluator::generate(const EvaluationRequest& req) {
     }
     cost_.resize(pairs_.size());
     reason_.resize(pairs_.size());
+}
+
+void Evaluator::lateral_at(std::size_t l, double t, double& d, double& d_dot,
+                           double& d_ddot) const {
+    if (t <= lat_split_[l])
+        lat_poly_[l].eval2(t, d, d_dot, d_ddot);
+    else
+        lat_second_[l].eval2(t - lat_split_[l], d, d_dot, d_ddot);
 }
 
 FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
@@ -168,12 +198,8 @@ FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
     }
     if (!low_velocity_) {
         double d = d1, d_dot = 0.0, d_ddot = 0.0;
-        if (t <= T) {
-            const auto e = lat_poly_[pairs_[c].lat].eval(t);
-            d = e.x;
-            d_dot = e.dx;
-            d_ddot = e.ddx;
-        }
+        if (t <= T)
+            lateral_at(pairs_[c].lat, t, d, d_dot, d_ddot);
         f.d = d;
         if (f.s_dot > kMinSpeed) {
             f.d_prime = d_dot / f.s_dot;
@@ -216,6 +242,8 @@ void Evaluator::evaluate_one(std::size_t c) {
     const double d1 = lat_d1_[pairs_[c].lat];
     const auto& lon = lon_poly_[pairs_[c].lon];
     const auto& lat = lat_poly_[pairs_[c].lat];
+    const auto& second = lat_second_[pairs_[c].lat];
+    const double split = lat_split_[pairs_[c].lat];
     double sT = 0.0, vT = 0.0, aT = 0.0;
     lon.eval2(T, sT, vT, aT);
     for (std::size_t i = 0; i < n; ++i) {
@@ -227,7 +255,10 @@ void Evaluator::evaluate_one(std::size_t c) {
             double d = d1, d_dot = 0.0, d_ddot = 0.0;
             if (t <= T) {
                 lon.eval2(t, f.s, f.s_dot, f.s_ddot);
-                lat.eval2(t, d, d_dot, d_ddot);
+                if (t <= split)
+                    lat.eval2(t, d, d_dot, d_ddot);
+                else
+                    second.eval2(t - split, d, d_dot, d_ddot);
             } else {
                 f.s = sT + vT * (t - T);
                 f.s_dot = vT;
@@ -294,7 +325,9 @@ void Evaluator::evaluate_one(std::size_t c) {
     costs::CostInputs in;
     in.longitudinal_jerk_integral = lon_poly_[pairs_[c].lon].squared_jerk_integral(T);
     in.lateral_jerk_integral =
-        low_velocity_ ? 0.0 : lat_poly_[pairs_[c].lat].squared_jerk_integral(T);
+        low_velocity_ ? 0.0
+                      : lat.squared_jerk_integral(std::min(split, T)) +
+                            (split < T ? second.squared_jerk_integral(T - split) : 0.0);
     in.v = {v_.data() + base, n};
     in.a = {a_.data() + base, n};
     in.d = {d_scratch.data(), n};

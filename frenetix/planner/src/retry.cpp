@@ -9,6 +9,11 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     RetryConfig c;
     c.accel_up_fraction = n.real_in("accel_up_fraction", 0.0, 1.0);
     c.lateral_span_m = n.real_in("lateral_span_m", 0.0, 20.0);
+    c.lateral_delays_s = n.reals("lateral_delays_s");
+    for (double d : c.lateral_delays_s) {
+        if (!(d > 0.0 && d < 30.0))
+            throw ConfigError("retry.lateral_delays_s: each delay must be in (0, 30) s");
+    }
     n.finish();
     return c;
 }
@@ -42,6 +47,14 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
         out.push_back({l, with_lateral(base)});
     if (accel && lateral)
         out.push_back({a + ", " + l, with_accel(with_lateral(base))});
+    if (!lateral_delays_s.empty()) {
+        sampling::SamplingConfig c = lateral ? with_lateral(base) : base;
+        c.lateral_delays = lateral_delays_s;
+        std::string name = "lateral_delays_s";
+        for (double d : lateral_delays_s)
+            name += " " + number(d);
+        out.push_back({lateral ? name + ", " + l : name, c});
+    }
     return out;
 }
 

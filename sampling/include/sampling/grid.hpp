@@ -22,6 +22,10 @@ struct SamplingConfig {
     double velocity_cap = 36.0;           ///< highest end speed, m/s (also <= vehicle v_max)
     /// End speeds reach v0 + up_fraction * a_max * horizon upwards and v0 - a_max * horizon down.
     double accel_up_fraction = 1.0 / 6.0;
+    /// Lateral moves that begin late: besides the move that starts at once, each end offset is
+    /// also reached by one that holds the current offset for each of these delays (s) and then
+    /// moves, where at least t_min is left for the move. Empty: none (the regular grid).
+    std::vector<double> lateral_delays;
 
     [[nodiscard]] int horizon_steps() const;
     /// Reads the `sampling` mapping; every key required.
@@ -30,11 +34,26 @@ struct SamplingConfig {
 
 /// End conditions to sample: every candidate is one (T, end speed, end offset) triple.
 struct SamplingGrid {
-    std::vector<double> end_times;    ///< s, ascending
-    std::vector<double> end_speeds;   ///< m/s, ascending
-    std::vector<double> end_offsets;  ///< m, ascending
+    std::vector<double> end_times;       ///< s, ascending
+    std::vector<double> end_speeds;      ///< m/s, ascending
+    std::vector<double> end_offsets;     ///< m, ascending
+    std::vector<double> lateral_delays;  ///< s (SamplingConfig::lateral_delays)
+    double min_move_time = 0.0;          ///< a delayed move keeps at least this long to move
+    /// The lateral profiles per end time: every offset at once, and once per delay that leaves
+    /// min_move_time.
+    [[nodiscard]] std::size_t lateral_count(double end_time) const {
+        std::size_t n = 1;
+        for (double delay : lateral_delays) {
+            if (delay > 0.0 && end_time - delay >= min_move_time - 1e-9)
+                ++n;
+        }
+        return n * end_offsets.size();
+    }
     [[nodiscard]] std::size_t size() const {
-        return end_times.size() * end_speeds.size() * end_offsets.size();
+        std::size_t n = 0;
+        for (double t : end_times)
+            n += end_speeds.size() * lateral_count(t);
+        return n;
     }
 };
 

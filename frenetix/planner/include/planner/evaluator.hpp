@@ -66,7 +66,7 @@ struct EvaluationRequest {
 };
 
 struct EvaluationResult {
-    std::size_t sampled = 0;      ///< |T| x |v| x |d| (stopping: |d|)
+    std::size_t sampled = 0;      ///< grid.size() (stopping: |d|)
     std::size_t prefiltered = 0;  ///< pairs removed by the 1-D longitudinal prefilter
     std::size_t evaluated = 0;    ///< pairs converted and checked
     std::size_t feasible = 0;
@@ -118,8 +118,14 @@ class Evaluator {
     [[nodiscard]] const sampling::Quintic& longitudinal(std::size_t c) const {
         return lon_poly_[pairs_[c].lon];
     }
+    /// Candidate c's lateral quintic (the settling one up to the delay for a delayed move).
     [[nodiscard]] const sampling::Quintic& lateral(std::size_t c) const {
         return lat_poly_[pairs_[c].lat];
+    }
+    /// When candidate c's lateral move starts (0 unless it was sampled with a delay).
+    [[nodiscard]] double lateral_delay(std::size_t c) const {
+        const auto l = pairs_[c].lat;
+        return lat_split_[l] < lat_T_[l] ? lat_split_[l] : 0.0;
     }
     [[nodiscard]] double end_offset(std::size_t c) const { return lat_d1_[pairs_[c].lat]; }
 
@@ -136,6 +142,8 @@ class Evaluator {
         return {ch.data() + c * steps_, steps_};
     }
     void evaluate_one(std::size_t c);
+    /// Lateral profile l at time t (t <= its T).
+    void lateral_at(std::size_t l, double t, double& d, double& d_dot, double& d_ddot) const;
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;
@@ -152,8 +160,12 @@ class Evaluator {
     std::vector<sampling::Quintic> lon_poly_;
     std::vector<double> lon_T_;
     std::vector<checks::Infeasibility> lon_reject_;
-    std::vector<sampling::Quintic> lat_poly_;
-    std::vector<double> lat_T_, lat_d1_;
+    // Lateral profiles: lat_poly_ up to lat_split_ (T for a move that starts at once), then, for
+    // a delayed move, lat_second_ (in time since the split) up to T. lat_begin_[t]..[t + 1] are
+    // end time t's.
+    std::vector<sampling::Quintic> lat_poly_, lat_second_;
+    std::vector<double> lat_T_, lat_d1_, lat_split_;
+    std::vector<std::size_t> lat_begin_;
     std::vector<Pair> pairs_;
     // Arena: channel x candidate x step, grown on demand, never shrunk.
     std::vector<double> x_, y_, theta_, v_, a_, kappa_, kappa_dot_;

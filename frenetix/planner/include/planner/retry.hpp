@@ -25,9 +25,13 @@ struct RetryConfig {
     /// End offsets sampled over [-span, span] (0: no such retry): a lane change across two lanes,
     /// or one begun from an offset.
     double lateral_span_m = 0.0;
+    /// Lateral moves that may also begin after these delays (s; empty: no such retry): a lane
+    /// change into a gap that opens only after a car has passed.
+    std::vector<double> lateral_delays_s;
 
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
-    /// The variants of `base` in the order tried: each set option alone, then both together.
+    /// The variants of `base` in the order tried: acceleration and span alone, then both, then
+    /// the delays (with the span when set).
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base) const;
 };
 
