@@ -51,4 +51,34 @@ std::vector<int> lanelets_containing(const scenario::Scenario& s, Vec2 p) {
     return ids;
 }
 
+namespace {
+/// Unit direction of the polyline segment nearest to p.
+Vec2 nearest_direction(const std::vector<Vec2>& line, Vec2 p) {
+    double best = 1e300;
+    Vec2 dir{1.0, 0.0};
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec2 a = line[i], b = line[i + 1];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double len2 = dx * dx + dy * dy;
+        if (len2 <= 0.0)
+            continue;
+        const double u = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
+        const double ex = a.x + u * dx - p.x, ey = a.y + u * dy - p.y;
+        const double d2 = ex * ex + ey * ey;
+        if (d2 < best) {
+            best = d2;
+            const double len = std::sqrt(len2);
+            dir = {dx / len, dy / len};
+        }
+    }
+    return dir;
+}
+}  // namespace
+
+double lanelet_heading_at(const scenario::Lanelet& l, Vec2 p) {
+    const Vec2 left = nearest_direction(l.left.points, p);
+    const Vec2 right = nearest_direction(l.right.points, p);
+    return std::atan2(left.y + right.y, left.x + right.x);
+}
+
 }  // namespace frenetix::curvilinear

@@ -8,6 +8,7 @@
 
 #include <curvilinear/lanelet_geometry.hpp>
 #include <curvilinear/route.hpp>
+#include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
 
@@ -280,6 +281,17 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
         if (planner.drivable(id))
             r.start_lanelets.push_back(id);
     }
+    // Where lanes of both directions overlap under the start (e.g. a junction's turning lanes),
+    // only those the ego faces along (within 90 degrees) can start its route; when none does,
+    // all of them stay.
+    std::vector<int> facing;
+    for (int id : r.start_lanelets) {
+        const double heading = lanelet_heading_at(*s.find_lanelet(id), start);
+        if (std::abs(wrap_to_pi(heading - p.initial_state.orientation.value())) < kPi / 2)
+            facing.push_back(id);
+    }
+    if (!facing.empty())
+        r.start_lanelets = std::move(facing);
     if (r.start_lanelets.empty()) {
         std::ostringstream os;
         os << "no drivable lanelet under the initial position (" << start.x << ", " << start.y

@@ -1,12 +1,15 @@
 // Route search and reference path on hand-built lanelet networks.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include <curvilinear/frame.hpp>
+#include <curvilinear/lanelet_geometry.hpp>
 #include <curvilinear/reference_path.hpp>
 #include <curvilinear/route.hpp>
 #include <curvilinear/route_report.hpp>
+#include <frenetix/common/angle.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
@@ -99,6 +102,31 @@ TEST(Route, ExcludedTypesAreAvoidedAndReasonsGiven) {
     EXPECT_FALSE(none.found);
     EXPECT_NE(none.reason.find("no drivable lanelet under the initial position"),
               std::string::npos);
+}
+
+TEST(Route, StartsOnlyOnLanesTheEgoFacesAlong) {
+    // Lane 21 runs against lanes 1-2-3 over lane 1 (as a junction's turning lanes overlap), and
+    // the goal region touches both: heading +x the route starts on 1, heading -x on 21.
+    ScenarioData d = two_lane_road();
+    Lanelet back = lane(21, 0.0, 100.0, 0.0);
+    std::reverse(back.left.points.begin(), back.left.points.end());
+    std::reverse(back.right.points.begin(), back.right.points.end());
+    std::swap(back.left, back.right);
+    d.lanelets.push_back(back);
+    d.planning_problems[0].initial_state.orientation = scenario::RealRange::of(0.1);
+    d.planning_problems[0].goal_states[0].position =
+        scenario::GoalRegion{{}, {scenario::Circle{1.0, {50.0, 0.0}}}, {}};
+    auto s = scenario::Scenario::create(d);
+    Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found) << r.reason;
+    EXPECT_EQ(r.start_lanelets, (std::vector<int>{1}));
+    EXPECT_EQ(r.lanelets.front(), 1);
+    EXPECT_NEAR(lanelet_heading_at(*s.find_lanelet(21), {10.0, 0.0}), kPi, 1e-12);
+    d.planning_problems[0].initial_state.orientation = scenario::RealRange::of(3.0);
+    s = scenario::Scenario::create(d);
+    r = plan_route(s, s.planning_problems()[0], RouteConfig{});
+    ASSERT_TRUE(r.found) << r.reason;
+    EXPECT_EQ(r.start_lanelets, (std::vector<int>{21}));
 }
 
 TEST(Route, ShapeGoalAndNoPositionGoal) {

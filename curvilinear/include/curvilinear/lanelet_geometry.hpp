@@ -17,6 +17,10 @@ namespace frenetix::curvilinear {
 /// Whether a point lies inside a shape (boundary included), as the CommonRoad goal check decides.
 [[nodiscard]] bool shape_contains(const scenario::Shape& shape, Vec2 p);
 
+/// The lanelet's driving direction near p: the mean of its two bounds' directions at their
+/// segments nearest to p (rad).
+[[nodiscard]] double lanelet_heading_at(const scenario::Lanelet& l, Vec2 p);
+
 /// IDs (ascending) of the lanelets whose polygon contains p.
 [[nodiscard]] std::vector<int> lanelets_containing(const scenario::Scenario& s, Vec2 p);
 
