@@ -41,6 +41,7 @@ loop:
   # steering driven to a target and held), for starts the Frenet bundle cannot leave.
   manoeuvre_accelerations: [-1.0, -0.6, -0.3, 0.0, 0.3]   # fractions of a_max
   manoeuvre_steering_angles: 9      # steering targets across [-delta_max, delta_max] (0: no rung)
+  initial_steering_from_reference: false  # start steered as the reference curves (see retry)
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval
   # Desired speed = factor x current speed, raised to what the goal's deadline needs. `plan` runs
@@ -64,3 +65,4 @@ retry:
   accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
   lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)
   lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)
+  initial_steering: true            # then start steered as the reference curves (no angle given)

@@ -77,7 +77,7 @@ TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
 TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     const auto v = s.retry.variants(s.sampling);
-    ASSERT_EQ(v.size(), 4u);
+    ASSERT_EQ(v.size(), 5u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
     EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
@@ -92,8 +92,13 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_EQ(v[3].sampling.lateral_delays, (std::vector<double>{0.5, 1.0, 1.5}));
     EXPECT_DOUBLE_EQ(v[3].sampling.d_max, 5.0);
     EXPECT_DOUBLE_EQ(v[3].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
+    EXPECT_FALSE(v[3].initial_steering_from_reference);
+    EXPECT_EQ(v[4].name, "initial_steering");
+    EXPECT_TRUE(v[4].initial_steering_from_reference);
+    EXPECT_DOUBLE_EQ(v[4].sampling.d_max, s.sampling.d_max);
+    EXPECT_FALSE(s.loop.initial_steering_from_reference);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}};
+    RetryConfig narrow{0.0, 2.0, {}, false};
     EXPECT_TRUE(narrow.variants(s.sampling).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  accel_up_fraction: 0.5 ", "  accel_up_fraction: 1.5 ",

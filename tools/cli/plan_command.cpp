@@ -94,6 +94,8 @@ void add_plan_command(CLI::App& app, Action& action) {
                     break;
                 planner::PlannerSetup setup = cfg.setup;
                 setup.planner.sampling = variant.sampling;
+                setup.planner.loop.initial_steering_from_reference =
+                    variant.initial_steering_from_reference;
                 planner::ScenarioRun r = planner::plan_scenario(s, setup);
                 Judgement jr = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
                 if (jr.verdict.valid()) {

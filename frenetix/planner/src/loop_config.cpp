@@ -29,6 +29,7 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.manoeuvre_steering_angles = n.integer("manoeuvre_steering_angles");
     if (c.manoeuvre_steering_angles < 0)
         throw ConfigError("loop.manoeuvre_steering_angles must be >= 0");
+    c.initial_steering_from_reference = n.boolean("initial_steering_from_reference");
     c.default_speed_mps = n.real_in("default_speed_mps", 0.0, 100.0);
     c.goal_time_margin_s = n.real_in("goal_time_margin_s", 0.0, 100.0);
     c.approach_speed_factors = n.reals("approach_speed_factors");

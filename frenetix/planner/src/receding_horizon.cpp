@@ -128,6 +128,23 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         return run;
     }
     const curvilinear::CurvilinearFrame& frame = *report.frame;
+    if (loop.initial_steering_from_reference && !p.initial_state.steering_angle) {
+        // The problem gives no steering angle (the checker compares none): start with the wheels
+        // turned as the reference curves under the ego, no more than the friction circle allows
+        // at the initial speed.
+        double cx = 0.0, cy = 0.0;
+        rear_to_centre(veh, ego, cx, cy);
+        const auto f = frame.to_frenet({cx, cy});
+        if (f.status == curvilinear::FrameStatus::ok) {
+            const double wanted = std::atan(veh.wheelbase() * frame.at(f.s).kappa);
+            const double friction =
+                ego.v > 1e-6 ? std::atan(0.99 * veh.a_max * veh.wheelbase() / (ego.v * ego.v))
+                             : veh.delta_max;
+            const double limit = std::min({friction, 0.99 * veh.delta_max, -0.99 * veh.delta_min});
+            ego.delta = std::clamp(wanted, -limit, limit);
+            run.states[0].steering_angle = ego.delta;
+        }
+    }
     const GoalAim aim = make_goal_aim(s, p, frame);
     int last_step = std::numeric_limits<int>::min();
     for (const auto& g : p.goal_states)

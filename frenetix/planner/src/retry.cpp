@@ -14,6 +14,7 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
         if (!(d > 0.0 && d < 30.0))
             throw ConfigError("retry.lateral_delays_s: each delay must be in (0, 30) s");
     }
+    c.initial_steering = n.boolean("initial_steering");
     n.finish();
     return c;
 }
@@ -55,6 +56,8 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
             name += " " + number(d);
         out.push_back({lateral ? name + ", " + l : name, c});
     }
+    if (initial_steering)
+        out.push_back({"initial_steering", base, true});
     return out;
 }
 

@@ -33,6 +33,9 @@ struct LoopConfig {
     /// heading far off a tightly curved reference.
     std::vector<double> manoeuvre_accelerations = {-1.0, -0.5, 0.0};
     int manoeuvre_steering_angles = 9;
+    /// Start with the steering angle the reference's curvature under the ego asks (within the
+    /// friction circle) where the problem gives none, instead of 0 (a retry variant).
+    bool initial_steering_from_reference = false;
     double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
     /// Goal timing: arrive no later than this long before the goal's last time step and leave the
     /// region no earlier than this long after its first (seconds).

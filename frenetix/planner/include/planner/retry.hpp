@@ -12,6 +12,7 @@ namespace frenetix::planner {
 struct RetryVariant {
     std::string name;  ///< e.g. "accel_up_fraction 0.5", reported by `plan`
     sampling::SamplingConfig sampling;
+    bool initial_steering_from_reference = false;  ///< LoopConfig's, for this variant
 };
 
 /// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
@@ -28,10 +29,14 @@ struct RetryConfig {
     /// Lateral moves that may also begin after these delays (s; empty: no such retry): a lane
     /// change into a gap that opens only after a car has passed.
     std::vector<double> lateral_delays_s;
+    /// A last variant with the regular sampling that starts with the wheels turned as the
+    /// reference curves (LoopConfig::initial_steering_from_reference): the problem gives no
+    /// steering angle and the checker compares none.
+    bool initial_steering = false;
 
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
-    /// the delays (with the span when set).
+    /// the delays (with the span when set), then the initial steering.
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base) const;
 };
 
