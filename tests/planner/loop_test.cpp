@@ -279,5 +279,37 @@ TEST(Planner, SolvesCorpusScenarios) {
     }
 }
 
+// ESP_Ceuta-11 starts 0.16 rad off a connector that curves at radius 4 m, 8.6 m/s, no steering
+// angle given: from delta0 = 0 every plan leaves the road; starting steered as the reference
+// curves (as far as the friction circle allows at 8.6 m/s) it stays on.
+TEST(Planner, StartsSteeredAsTheReferenceCurvesWhenAsked) {
+    const auto dir = test::corpus_dir();
+    if (!dir) {
+        GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
+                        "../shared/scenarios";
+    }
+    const auto s = scenario::read_scenario(*dir / "noninteractive" / "ESP_Ceuta-11_1_T-1.xml");
+    PlannerSetup steered = setup();
+    steered.planner.loop.initial_steering_from_reference = true;
+    const ScenarioRun run = plan_scenario(s, steered);
+    const auto v = judge(s, run);
+    EXPECT_TRUE(v.valid()) << reasons(v);
+    const auto& p = ford();
+    const double v0 = s.planning_problems()[0].initial_state.velocity->value();
+    const double friction = std::atan(0.99 * p.a_max * p.wheelbase() / (v0 * v0));
+    const auto& problem = s.planning_problems()[0];
+    const auto r = curvilinear::analyze_route(s, problem, steered.route.route,
+                                              steered.route.reference_path, steered.route.frame);
+    ASSERT_TRUE(r.frame);
+    const auto f = r.frame->to_frenet(problem.initial_state.position);
+    const double wanted = std::atan(p.wheelbase() * r.frame->at(f.s).kappa);
+    EXPECT_GT(wanted, 0.3);  // a left curve, radius about 7 m where the ego stands
+    ASSERT_FALSE(run.problems[0].states.empty());
+    EXPECT_NEAR(run.problems[0].states[0].steering_angle, std::min(wanted, friction), 1e-9);
+    const ScenarioRun straight = plan_scenario(s, setup());
+    EXPECT_DOUBLE_EQ(straight.problems[0].states[0].steering_angle, 0.0);
+    EXPECT_FALSE(judge(s, straight).on_road);
+}
+
 }  // namespace
 }  // namespace frenetix::planner
