@@ -80,7 +80,7 @@ target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:fr
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(sim_tests frenetix)
 
-# The whole-corpus regression (about 12 minutes on 2 cores: every scenario is planned once per
+# The whole-corpus regression (about 13 minutes on 2 cores: every scenario is planned once per
 # approach-speed factor, the failures again per retry variant): its own program for a longer
 # timeout.
 add_executable(corpus_regression_tests corpus/corpus_regression_test.cpp)
