@@ -70,6 +70,34 @@ TEST(Evaluator, CountsAddUpAndRankingIsOrdered) {
     EXPECT_LT(std::abs(e->end_offset(best)), 1.0);
 }
 
+/// Candidate c's Frenet state at time t built straight from its longitudinal profile and the
+/// given lateral value (position, speed, acceleration at t), both held past T.
+template <class LateralEval>
+curvilinear::FrenetState independent_state(const Evaluator& e, std::size_t c, double t,
+                                           const LateralEval& lat) {
+    const double T = e.end_time(c);
+    const auto lon = e.longitudinal(c).eval(std::min(t, T));
+    return {lon.x + (t > T ? lon.dx * (t - T) : 0.0),
+            lon.dx,
+            t > T ? 0.0 : lon.ddx,
+            t > T ? e.end_offset(c) : lat.x,
+            t > T ? 0.0 : lat.dx,
+            t > T ? 0.0 : lat.ddx};
+}
+
+/// Candidate c's Cartesian channels at step i equal the single-point conversion of fs.
+void expect_channels_match(const Evaluator& e, std::size_t c, std::size_t i,
+                           const curvilinear::FrenetState& fs) {
+    curvilinear::CartesianState cs{};
+    ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), fs, cs), curvilinear::StateStatus::ok);
+    ASSERT_NEAR(e.x(c)[i], cs.x, 1e-9) << c << " " << i;
+    ASSERT_NEAR(e.y(c)[i], cs.y, 1e-9);
+    ASSERT_NEAR(e.theta(c)[i], cs.theta, 1e-9);
+    ASSERT_NEAR(e.v(c)[i], cs.v, 1e-9);
+    ASSERT_NEAR(e.a(c)[i], cs.a, 1e-9);
+    ASSERT_NEAR(e.kappa(c)[i], cs.kappa, 1e-9);
+}
+
 TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
     auto e = evaluator(1);
     const EvaluationResult& r = e->evaluate(request(8, 10, 10));
@@ -82,23 +110,10 @@ TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
         for (std::size_t i = 0; i < e->steps(); ++i) {
             // Independent: the time-domain state straight from the two polynomials.
             const double t = static_cast<double>(i) * dt;
-            const auto lon = e->longitudinal(c).eval(std::min(t, T));
-            const auto lat = e->lateral(c).eval(std::min(t, T));
-            curvilinear::FrenetState fs{lon.x + (t > T ? lon.dx * (t - T) : 0.0),
-                                        lon.dx,
-                                        t > T ? 0.0 : lon.ddx,
-                                        t > T ? e->end_offset(c) : lat.x,
-                                        t > T ? 0.0 : lat.dx,
-                                        t > T ? 0.0 : lat.ddx};
-            curvilinear::CartesianState cs{};
-            ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), fs, cs),
-                      curvilinear::StateStatus::ok);
-            ASSERT_NEAR(e->x(c)[i], cs.x, 1e-9) << c << " " << i;
-            ASSERT_NEAR(e->y(c)[i], cs.y, 1e-9);
-            ASSERT_NEAR(e->theta(c)[i], cs.theta, 1e-9);
-            ASSERT_NEAR(e->v(c)[i], cs.v, 1e-9);
-            ASSERT_NEAR(e->a(c)[i], cs.a, 1e-9);
-            ASSERT_NEAR(e->kappa(c)[i], cs.kappa, 1e-9);
+            const auto fs = independent_state(*e, c, t, e->lateral(c).eval(std::min(t, T)));
+            expect_channels_match(*e, c, i, fs);
+            if (testing::Test::HasFatalFailure())
+                return;
             Vec2 p{};
             ASSERT_EQ(arc().to_cartesian(fs.s, fs.d, p), curvilinear::FrameStatus::ok);
             ASSERT_NEAR(e->x(c)[i], p.x, 1e-9);
@@ -239,20 +254,10 @@ TEST(Evaluator, DelayedLateralMovesSettleThenMoveAsTheirTwoQuinticsSay) {
         for (std::size_t i = 0; i < e->steps(); ++i) {
             const double t = static_cast<double>(i) * dt;
             const auto lat = t <= 1.0 ? settle.eval(t) : move.eval(std::min(t, T) - 1.0);
-            const auto lon = e->longitudinal(c).eval(std::min(t, T));
-            curvilinear::FrenetState fs{lon.x + (t > T ? lon.dx * (t - T) : 0.0),
-                                        lon.dx,
-                                        t > T ? 0.0 : lon.ddx,
-                                        t > T ? e->end_offset(c) : lat.x,
-                                        t > T ? 0.0 : lat.dx,
-                                        t > T ? 0.0 : lat.ddx};
-            curvilinear::CartesianState cs{};
-            ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), fs, cs),
-                      curvilinear::StateStatus::ok);
-            ASSERT_NEAR(e->x(c)[i], cs.x, 1e-9) << c << " " << i;
-            ASSERT_NEAR(e->y(c)[i], cs.y, 1e-9);
-            ASSERT_NEAR(e->theta(c)[i], cs.theta, 1e-9);
-            ASSERT_NEAR(e->kappa(c)[i], cs.kappa, 1e-9);
+            const auto fs = independent_state(*e, c, t, lat);
+            expect_channels_match(*e, c, i, fs);
+            if (testing::Test::HasFatalFailure())
+                return;
             ASSERT_NEAR(e->frenet_at(c, i).d, fs.d, 1e-12);
         }
         // Held: back at the start offset (at rest sideways) when the move begins.
