@@ -5,6 +5,7 @@ add_library(frenetix_costs
   src/tr1.cpp
   src/tr1_cost.cpp
   src/tr1_frames.cpp
+  src/clcs_frame.cpp
   src/lanelet_route_match.cpp)
 add_library(frenetix::costs ALIAS frenetix_costs)
 target_include_directories(frenetix_costs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -59,7 +59,7 @@ target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PR
 
 frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/obstacles_ahead_test.cpp
                   costs/lanelet_route_match_test.cpp
-                  costs/tr1_test.cpp)
+                  costs/tr1_test.cpp costs/clcs_frame_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
 
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp

@@ -16,7 +16,6 @@ namespace frenetix::costs {
 
 namespace {
 
-using curvilinear::CurvilinearFrame;
 using curvilinear::FrameStatus;
 
 /// A candidate path. The checker starts paths with a placeholder (None) or with the last
@@ -141,7 +140,7 @@ class Matcher {
                     const auto f = frame->to_frenet({states_[i].x, states_[i].y});
                     if (f.status != FrameStatus::ok)
                         continue;
-                    const double e = wrap_to_pi(states_[i].orientation - frame->at(f.s).theta);
+                    const double e = wrap_to_pi(states_[i].orientation - frame->tangent_angle(f.s));
                     sum += e * e;
                     ++count;
                 }
@@ -169,7 +168,7 @@ class Matcher {
     std::map<int, std::vector<Vec2>> polygons_;
     std::vector<std::vector<int>> touching_;
     std::map<int, std::vector<std::size_t>> on_lanelet_;
-    std::map<int, std::optional<CurvilinearFrame>> lanelet_frames_;
+    std::map<int, std::optional<ClcsFrame>> lanelet_frames_;
 };
 
 void commit(std::vector<int>& sequence, const Path& p) {

@@ -30,7 +30,6 @@ Tr1Weights Tr1Weights::from_config(ConfigNode n) {
 
 namespace {
 
-using curvilinear::CurvilinearFrame;
 using curvilinear::FrameStatus;
 
 }  // namespace
@@ -52,7 +51,7 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         return out;
     }
     // 2. Runs of successors merged, one frame per run.
-    std::vector<CurvilinearFrame> frames;
+    std::vector<ClcsFrame> frames;
     std::vector<int> run{sequence.front()};
     auto flush = [&] {
         if (auto f = lanelet_run_frame(s, run))
@@ -77,7 +76,7 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
     std::size_t cur = 0;
     double offset = 0.0;
     auto heading_error = [&](std::size_t f, const curvilinear::FrenetPoint& p, double psi) {
-        return std::abs(wrap_to_pi(psi - frames[f].at(p.s).theta));
+        return std::abs(wrap_to_pi(psi - frames[f].tangent_angle(p.s)));
     };
     for (std::size_t k = 0; k < n; ++k) {
         const Vec2 p{states[k].x, states[k].y};

@@ -60,32 +60,43 @@ std::optional<std::vector<Vec2>> smoothed(std::vector<Vec2> line, double offset,
     return resample(line, std::max(n, 3));
 }
 
-std::optional<curvilinear::CurvilinearFrame> frame_of(std::vector<Vec2> line) {
+std::optional<ClcsFrame> frame_of(const std::vector<Vec2>& line) {
     try {
-        return curvilinear::CurvilinearFrame(std::move(line), curvilinear::FrameConfig{20.0, 0.01});
+        return ClcsFrame(line);
     } catch (const std::invalid_argument&) {
         return std::nullopt;
     }
 }
 
+/// numpy.isclose(a, b).all() with its defaults (rtol 1e-5 of |b|, atol 1e-8).
+bool is_close(Vec2 a, Vec2 b) {
+    return std::abs(a.x - b.x) <= 1e-8 + 1e-5 * std::abs(b.x) &&
+           std::abs(a.y - b.y) <= 1e-8 + 1e-5 * std::abs(b.y);
+}
+
 }  // namespace
 
-std::optional<curvilinear::CurvilinearFrame> lanelet_run_frame(const scenario::Scenario& s,
-                                                               const std::vector<int>& lanes) {
+std::optional<ClcsFrame> lanelet_run_frame(const scenario::Scenario& s,
+                                           const std::vector<int>& lanes) {
+    // Joined as commonroad-io's Lanelet.merge_lanelets joins them: a successor's first centre
+    // vertex is dropped when its first left vertex is numpy-close to the predecessor's last.
     std::vector<Vec2> line;
+    const scenario::Lanelet* prev = nullptr;
     for (int id : lanes) {
-        for (const Vec2 p : s.find_lanelet(id)->center) {
-            if (line.empty() || distance(line.back(), p) > 1e-6)
-                line.push_back(p);
-        }
+        const scenario::Lanelet* l = s.find_lanelet(id);
+        const bool joined = prev != nullptr && !prev->left.points.empty() &&
+                            !l->left.points.empty() &&
+                            is_close(prev->left.points.back(), l->left.points.front());
+        line.insert(line.end(), l->center.begin() + (joined ? 1 : 0), l->center.end());
+        prev = l;
     }
     auto smooth = smoothed(std::move(line), 10.0, 2.5);
     if (!smooth)
         return std::nullopt;
-    return frame_of(std::move(*smooth));
+    return frame_of(*smooth);
 }
 
-std::optional<curvilinear::CurvilinearFrame> alignment_frame(std::vector<Vec2> vertices) {
+std::optional<ClcsFrame> alignment_frame(std::vector<Vec2> vertices) {
     auto smooth = smoothed(std::move(vertices), 2.0, 2.0);
     if (!smooth || smooth->size() < 2)
         return std::nullopt;
@@ -94,7 +105,7 @@ std::optional<curvilinear::CurvilinearFrame> alignment_frame(std::vector<Vec2> v
         p.insert(p.begin(), 2.0 * p[0] - p[1]);
         p.push_back(2.0 * p.back() - p[p.size() - 2]);
     }
-    return frame_of(std::move(p));
+    return frame_of(p);
 }
 
 }  // namespace frenetix::costs

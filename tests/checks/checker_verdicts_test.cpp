@@ -159,23 +159,34 @@ std::map<std::string, int> allowed_disagreements() {
 
 TEST_F(CheckerVerdicts, Tr1TermsAgreeWithinOneMillionthOrTheRatchetHolds) {
     const auto allowed = allowed_disagreements();
-    ASSERT_EQ(allowed.size(), 5u)
-        << "tests/data/checker_tr1_disagreements.tsv needs Jlon, SR, D, LC, uncomputed";
+    ASSERT_EQ(allowed.size(), 6u) << "tests/data/checker_tr1_disagreements.tsv needs Jlon, SR, D, "
+                                     "LC, uncomputed, overcomputed";
     std::map<std::string, int> differing;
     std::map<std::string, std::string> worst;
     std::map<std::string, double> worst_rel;
     int compared = 0;
     for (const auto& j : judged()) {
         const auto& raw = j.ref.at("partial_costs_raw");
-        if (raw.is_null())
-            continue;
-        // Where the public checker computes TR1, we must too (counted against the ratchet; the
-        // public checker's projection domain is wider than ours).
-        if (!j.cost_computed) {
+        // The public checker records a cost it could not compute as null, an empty object or
+        // an object of nulls.
+        bool public_computed = false;
+        if (raw.is_object()) {
+            for (const auto& [name, v] : raw.items())
+                public_computed = public_computed || !v.is_null();
+        }
+        // Computable exactly where the public checker computes it: both directions count.
+        if (public_computed && !j.cost_computed) {
             ++differing["uncomputed"];
             worst["uncomputed"] = j.file + ": " + j.cost_reason;
             continue;
         }
+        if (!public_computed && j.cost_computed) {
+            ++differing["overcomputed"];
+            worst["overcomputed"] = j.file;
+            continue;
+        }
+        if (!public_computed)
+            continue;
         ++compared;
         const std::pair<const char*, double> terms[] = {{"Jlon", j.cost.jerk_lon},
                                                         {"SR", j.cost.steering_rate},

@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include <curvilinear/frame.hpp>
+#include <costs/clcs_frame.hpp>
 #include <frenetix/common/vec2.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
@@ -19,14 +19,13 @@ namespace frenetix::costs {
 
 /// The frame of a run of lanelets (their centre lines joined): extended 10 m at both ends, three
 /// Chaikin passes, resampled at <= 2.5 m. nullopt when it cannot be built.
-[[nodiscard]] std::optional<curvilinear::CurvilinearFrame> lanelet_run_frame(
-    const scenario::Scenario& s, const std::vector<int>& lanes);
+[[nodiscard]] std::optional<ClcsFrame> lanelet_run_frame(const scenario::Scenario& s,
+                                                         const std::vector<int>& lanes);
 
 /// The frame the matcher judges a candidate lanelet path's alignment with: the centre-line
 /// vertices as given (joints repeated), extended 2 m at both ends, three Chaikin passes,
 /// resampled at <= 2 m and lengthened by three points at each end. nullopt when it cannot be
 /// built.
-[[nodiscard]] std::optional<curvilinear::CurvilinearFrame> alignment_frame(
-    std::vector<Vec2> vertices);
+[[nodiscard]] std::optional<ClcsFrame> alignment_frame(std::vector<Vec2> vertices);
 
 }  // namespace frenetix::costs
