@@ -28,15 +28,19 @@ std::span<const OccupancyShape> Occupancy::at(int step) const {
 const scenario::State* state_at(const Obstacle& o, int step) {
     if (!o.initial_state)
         return nullptr;
-    // The trajectory overrides a repeated initial step (see the reader's note on ZAM_Zip).
-    const auto it =
-        std::lower_bound(o.trajectory.begin(), o.trajectory.end(), step,
-                         [](const scenario::State& s, int k) { return s.time.start < k; });
-    if (it != o.trajectory.end() && it->time.start == step)
-        return &*it;
-    if (o.initial_state->time.start == step)
+    // The public checker's collision objects hold the initial state's shape at the initial time
+    // step and then one shape per trajectory state, at consecutive steps whatever time the
+    // states carry (commonroad-drivability-checker create_collision_object_dynamic_obstacle).
+    // For a trajectory starting one step after the initial state, as the format intends, that
+    // is the state carrying the step's time. ZAM_Zip-2_1_T-1's trajectory repeats the initial
+    // step 0, so there the obstacle at step k is the state stamped k - 1, and it lasts a step
+    // longer: the checker collides with that obstacle, so the planner avoids and TR1 measures it.
+    const int k = step - o.initial_state->time.start;
+    if (k == 0)
         return &*o.initial_state;
-    return nullptr;
+    if (k < 0 || k > static_cast<int>(o.trajectory.size()))
+        return nullptr;
+    return &o.trajectory[static_cast<std::size_t>(k - 1)];
 }
 
 namespace {

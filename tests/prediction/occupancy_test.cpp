@@ -62,6 +62,35 @@ TEST(Occupancy, GroundTruthExistsOnlyBetweenFirstAndLastState) {
     }
 }
 
+TEST(Occupancy, TrajectoryStatesFollowTheInitialStateStepByStepAsInThePublicChecker) {
+    // The public checker's collision object holds the initial state, then one trajectory state
+    // per step, whatever time the states carry. A trajectory that repeats the initial step 0
+    // (as ZAM_Zip-2_1_T-1's does) is therefore one step late and one step longer.
+    scenario::Obstacle o;
+    o.role = scenario::ObstacleRole::dynamic_obstacle;
+    scenario::State init;
+    init.time = {0, 0};
+    init.position = {0.0, 0.0};
+    o.initial_state = init;
+    for (int k = 0; k < 3; ++k) {
+        scenario::State st;
+        st.time = {k, k};
+        st.position = {10.0 * k + 1.0, 0.0};
+        o.trajectory.push_back(st);
+    }
+    EXPECT_EQ(state_at(o, -1), nullptr);
+    ASSERT_NE(state_at(o, 0), nullptr);
+    EXPECT_EQ(state_at(o, 0)->position.x, 0.0);   // the initial state
+    EXPECT_EQ(state_at(o, 1)->position.x, 1.0);   // the state stamped 0
+    EXPECT_EQ(state_at(o, 3)->position.x, 21.0);  // the state stamped 2, at step 3
+    EXPECT_EQ(state_at(o, 4), nullptr);
+    // A regular trajectory (times 1, 2, 3): the state stamped k at step k.
+    for (int k = 0; k < 3; ++k)
+        o.trajectory[static_cast<std::size_t>(k)].time = {k + 1, k + 1};
+    for (int k = 1; k <= 3; ++k)
+        EXPECT_EQ(state_at(o, k)->time.start, k);
+}
+
 TEST(Occupancy, ConstantVelocityAndTurnRateWithInflation) {
     std::string xml = test::small_scenario_xml();
     const auto begin = xml.find("    <trajectory>");

@@ -69,8 +69,9 @@ class Occupancy {
     std::size_t obstacles_ = 0, filtered_ = 0;
 };
 
-/// The pose of a dynamic obstacle at an absolute time step from its ground truth: nullopt before
-/// its first and after its last state (it does not exist then).
+/// The state of a dynamic obstacle at an absolute time step from its ground truth, indexed as the
+/// public checker indexes it (the initial state, then the trajectory's states at consecutive
+/// steps); nullptr before its first and after its last state (it does not exist then).
 [[nodiscard]] const scenario::State* state_at(const scenario::Obstacle& o, int step);
 
 }  // namespace frenetix::prediction
