@@ -50,12 +50,18 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         out.reason = "no state touches a lanelet: the route cannot be matched";
         return out;
     }
-    // 2. Runs of successors merged, one frame per run.
+    // 2. Runs of successors merged, one frame per run; each run's length is the s its last
+    // centre vertex projects to (the checker's cosy_length).
     std::vector<ClcsFrame> frames;
+    std::vector<std::optional<double>> run_length;
     std::vector<int> run{sequence.front()};
     auto flush = [&] {
-        if (auto f = lanelet_run_frame(s, run))
+        if (auto f = lanelet_run_frame(s, run)) {
+            const auto end = f->to_frenet(s.find_lanelet(run.back())->center.back());
+            run_length.push_back(end.status == FrameStatus::ok ? std::optional(end.s)
+                                                               : std::nullopt);
             frames.push_back(std::move(*f));
+        }
         run.clear();
     };
     for (std::size_t i = 1; i < sequence.size(); ++i) {
@@ -69,47 +75,93 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         out.reason = "no curvilinear frame could be built for the matched route";
         return out;
     }
-    // 3. Project every state, switching frames as the checker does.
-    std::vector<double> sv(n), dv(n);
+    // 3. Project every state as compute_curvilinear_coordinates does: switch to the next frame
+    // once it is laterally closer and not more than 0.1 rad worse in heading (or the current one
+    // cannot project), keep s continuous across the switch, and mirror s while the vehicle
+    // points against the frame ("ghost driving": heading more than 90 degrees off the tangent).
+    std::vector<double> sv(n), dv(n), s_raw(n);
     std::vector<std::size_t> frame_of(n);
-    std::vector<double> offset_of(n);
     std::size_t cur = 0;
-    double offset = 0.0;
-    auto heading_error = [&](std::size_t f, const curvilinear::FrenetPoint& p, double psi) {
-        return std::abs(wrap_to_pi(psi - frames[f].tangent_angle(p.s)));
+    double ds = 0.0;
+    // While ghost driving, s is mirrored about s_return (returning says one is set; a ghost
+    // state always has one).
+    double s_return = 0.0;
+    bool returning = false;
+    bool ghost = false;
+    auto delta_of = [&](std::size_t f, double s_local, double psi) {
+        return subtract_orientations(psi, frames[f].tangent_angle(s_local));
     };
     for (std::size_t k = 0; k < n; ++k) {
         const Vec2 p{states[k].x, states[k].y};
+        const double psi = states[k].orientation;
         curvilinear::FrenetPoint fp = frames[cur].to_frenet(p);
+        bool have = fp.status == FrameStatus::ok;
+        std::optional<double> delta;
         if (cur + 1 < frames.size()) {
             const auto np = frames[cur + 1].to_frenet(p);
-            const bool next_ok = np.status == FrameStatus::ok;
-            const bool switch_now =
-                next_ok && (fp.status != FrameStatus::ok ||
-                            (std::abs(np.d) < std::abs(fp.d) &&
-                             heading_error(cur + 1, np, states[k].orientation) -
-                                     heading_error(cur, fp, states[k].orientation) <
-                                 0.1));
-            if (switch_now) {
-                // Keep s continuous: the new frame's s at this state continues the old one's.
-                const double s_old = fp.status == FrameStatus::ok
-                                         ? fp.s + offset
-                                         : (k > 0 ? sv[k - 1] + states[k - 1].velocity * dt : 0.0);
-                offset = s_old - np.s;
-                ++cur;
+            const bool have_next = np.status == FrameStatus::ok;
+            if (!have && !have_next) {
+                out.reason = "the state at time step " + std::to_string(states[k].time) +
+                             " cannot be projected onto the matched route (" +
+                             std::string(curvilinear::to_string(fp.status)) + ")";
+                return out;
+            }
+            std::optional<double> delta_next;
+            double ori_diff = 0.0;
+            if (have && have_next) {
+                delta = delta_of(cur, fp.s, psi);
+                delta_next = delta_of(cur + 1, np.s, psi);
+                ori_diff = subtract_orientations(std::abs(*delta_next), std::abs(*delta));
+            }
+            if (!have || (have_next && std::abs(np.d) < std::abs(fp.d) && ori_diff < 0.1)) {
+                if (delta_next && *delta_next != 0.0)
+                    delta = delta_next;
+                if (!have) {
+                    if (!ghost) {
+                        if (!run_length[cur]) {
+                            out.reason = "the end of a matched lanelet run cannot be projected";
+                            return out;
+                        }
+                        ds += *run_length[cur];
+                    } else {
+                        ds += s_return - np.s;
+                    }
+                } else if (!ghost) {
+                    ds += fp.s - np.s;
+                } else {
+                    ds += s_return - fp.s;
+                    if (!run_length[cur + 1]) {
+                        out.reason = "the end of a matched lanelet run cannot be projected";
+                        return out;
+                    }
+                    s_return = *run_length[cur + 1];
+                }
                 fp = np;
+                have = true;
+                ++cur;
             }
         }
-        if (fp.status != FrameStatus::ok) {
+        if (!have) {
             out.reason = "the state at time step " + std::to_string(states[k].time) +
                          " cannot be projected onto the matched route (" +
                          std::string(curvilinear::to_string(fp.status)) + ")";
             return out;
         }
-        sv[k] = fp.s + offset;
+        if (!delta || *delta == 0.0)
+            delta = delta_of(cur, fp.s, psi);
+        ghost = subtract_orientations(*delta, kPi / 2.0) > 0.0 ||
+                subtract_orientations(-kPi / 2.0, *delta) > 0.0;
+        if (!returning && ghost) {
+            s_return = fp.s;
+            returning = true;
+            ds += fp.s;
+        } else if (returning && !ghost) {
+            returning = false;
+        }
+        sv[k] = returning ? ds + s_return - fp.s : fp.s + ds;
         dv[k] = fp.d;
+        s_raw[k] = fp.s;
         frame_of[k] = cur;
-        offset_of[k] = offset;
     }
     // 4. Partial costs.
     out.jerk_lon = longitudinal_jerk_cost(sv, states[0].velocity, dt);
@@ -141,10 +193,10 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
             const auto op = f.to_frenet(c);
             if (op.status != FrameStatus::ok)
                 continue;
-            const double so = op.s + offset_of[k];
-            if (std::abs(dv[k] - op.d) < 2.8 && so - sv[k] > 0.0) {
-                nearest[k] = std::min(nearest[k], so - sv[k] - r);
-            }
+            // Both in the state's frame, without the run offsets (as the checker measures it).
+            const double ahead = op.s - s_raw[k];
+            if (std::abs(dv[k] - op.d) < 2.8 && ahead > 0.0)
+                nearest[k] = std::min(nearest[k], ahead - r);
         }
     }
     out.distance_obstacles = distance_to_obstacles_cost(nearest, dt, w.w_dist);

@@ -18,6 +18,16 @@ TEST(Angle, WrapToPiHandValues) {
     EXPECT_NEAR(wrap_to_pi(-7.0), -7.0 + kTwoPi, 1e-15);
 }
 
+TEST(Angle, SubtractOrientationsAsCommonroadIo) {
+    // [-pi, pi): a half turn is -pi, not pi (unlike wrap_to_pi).
+    EXPECT_NEAR(subtract_orientations(kPi, 0.0), -kPi, 1e-15);
+    EXPECT_NEAR(subtract_orientations(0.5, 0.2), 0.3, 1e-15);
+    EXPECT_NEAR(subtract_orientations(3.0, -3.0), 6.0 - kTwoPi, 1e-12);
+    EXPECT_NEAR(subtract_orientations(-3.0, 3.0), kTwoPi - 6.0, 1e-12);
+    // Below -3 pi fmod keeps the sign: -3.5 pi + 3 pi = -0.5 pi, minus pi.
+    EXPECT_NEAR(subtract_orientations(-3.5 * kPi, 0.0), -1.5 * kPi, 1e-12);
+}
+
 TEST(Angle, WrapIsIdempotentAndPreservesDirection) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(-100.0, 100.0);

@@ -30,10 +30,12 @@ struct Tr1Cost {
 
 /// TR1 of one solution trajectory, following the drivability checker's partial cost functions:
 /// route matching (match_lanelet_route, disc radius w/2.5); runs of successors merged, one
-/// curvilinear frame per run (lanelet_run_frame); switching to the next frame when it is closer
-/// laterally and not more than 0.1 rad worse in heading, s kept continuous; then Jlon, SR, D
-/// (obstacles with a centre within 200 m, |d_e - d_o| < 2.8 m, ahead, distance s_o - s_e - w/2.5)
-/// and LC (raw lateral offset), each integrated with scipy's Simpson rule.
+/// curvilinear frame per run in the checker's own projection (lanelet_run_frame, ClcsFrame);
+/// switching to the next frame when it is closer laterally and not more than 0.1 rad worse in
+/// heading, s kept continuous, and mirrored while the vehicle points more than 90 degrees off
+/// the tangent (the checker's "ghost driving"); then Jlon, SR, D (obstacles with a centre within
+/// 200 m, |d_e - d_o| < 2.8 m, ahead, distance s_o - s_e - w/2.5) and LC (raw lateral offset),
+/// each integrated with scipy's Simpson rule.
 [[nodiscard]] Tr1Cost compute_tr1(const scenario::Scenario& s,
                                   std::span<const scenario::SolutionState> states,
                                   double vehicle_width, const Tr1Weights& w);

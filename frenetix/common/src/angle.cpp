@@ -12,6 +12,10 @@ double wrap_to_pi(double angle) {
     return r;
 }
 
+double subtract_orientations(double lhs, double rhs) {
+    return std::fmod((lhs - rhs) + kPi * 3.0, 2.0 * kPi) - kPi;
+}
+
 double wrap_to_two_pi(double angle) {
     double r = std::fmod(angle, kTwoPi);
     if (r < 0.0) {
