@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include <costs/clcs_frame.hpp>
 
@@ -9,7 +11,9 @@ namespace frenetix::costs {
 
 namespace {
 
-constexpr double kEps2 = 0.01;  // the checker's reference extension step
+constexpr double kEps2 = 0.01;   // the checker's reference extension step
+constexpr double kLimit = 20.0;  // default projection domain limit
+constexpr double kEps = 0.1;     // margin kept to the nearest normal crossing
 
 /// sqrt(x^2 + y^2) as Eigen's norm() computes it (std::hypot may round differently).
 double eigen_norm(Vec2 a) {
@@ -36,12 +40,70 @@ std::vector<Vec2> extended(const std::vector<Vec2>& in) {
     return out;
 }
 
+/// numpy-style gradient over non-uniform abscissae as the checker's C++ util computes it
+/// (one-sided at the ends).
+std::vector<double> gradient_over(const std::vector<double>& v, const std::vector<double>& s) {
+    const std::size_t n = v.size();
+    std::vector<double> g(n);
+    g[0] = (v[1] - v[0]) / (s[1] - s[0]);
+    g[n - 1] = (v[n - 1] - v[n - 2]) / (s[n - 1] - s[n - 2]);
+    for (std::size_t j = 1; j + 1 < n; ++j)
+        g[j] = (v[j + 1] - v[j - 1]) / (s[j + 1] - s[j - 1]);
+    return g;
+}
+
+/// Curvature at every vertex, rounded to 8 decimals (computeAndSetCurvature's default).
+std::vector<double> vertex_curvature(const std::vector<Vec2>& p) {
+    const std::size_t n = p.size();
+    std::vector<double> s(n, 0.0), x(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = p[i].x;
+        y[i] = p[i].y;
+        if (i > 0) {
+            const double dx = x[i] - x[i - 1], dy = y[i] - y[i - 1];
+            s[i] = s[i - 1] + std::sqrt(dx * dx + dy * dy);
+        }
+    }
+    const auto xd = gradient_over(x, s), yd = gradient_over(y, s);
+    const auto xdd = gradient_over(xd, s), ydd = gradient_over(yd, s);
+    std::vector<double> k(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double c =
+            (xd[i] * ydd[i] - xdd[i] * yd[i]) / std::pow(xd[i] * xd[i] + yd[i] * yd[i], 1.5);
+        k[i] = std::round(c * 1e8) / 1e8;
+    }
+    return k;
+}
+
+/// The intersection of the lines through a-b and c-d (nullopt when nearly parallel, with the
+/// checker's threshold on the unnormalised determinant).
+std::optional<Vec2> line_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+    const double det = (a.x - b.x) * (c.y - d.y) - (a.y - b.y) * (c.x - d.x);
+    if (std::abs(det) <= 10e-8)
+        return std::nullopt;
+    const double ab = a.x * b.y - a.y * b.x, cd = c.x * d.y - c.y * d.x;
+    return Vec2{((c.x - d.x) * ab - (a.x - b.x) * cd) / det,
+                ((c.y - d.y) * ab - (a.y - b.y) * cd) / det};
+}
+
+/// Whether p lies on the segment a-b.
+bool on_segment(Vec2 p, Vec2 a, Vec2 b) {
+    if (cross(b - a, p - a) != 0.0)
+        return false;
+    return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+           p.y <= std::max(a.y, b.y);
+}
+
 }  // namespace
 
-ClcsFrame::ClcsFrame(const std::vector<Vec2>& reference)
-    : domain_(reference, curvilinear::FrameConfig{20.0, 0.01}) {
+ClcsFrame::ClcsFrame(const std::vector<Vec2>& reference) {
     const std::vector<Vec2> p = extended(reference);
     const std::size_t n = p.size();
+    for (std::size_t i = 1; i < n; ++i) {
+        if (!(eigen_norm(p[i] - p[i - 1]) > 0.0))
+            throw std::invalid_argument("reference points " + std::to_string(i - 1) + " and " +
+                                        std::to_string(i) + " coincide");
+    }
     seg_s_.push_back(0.0);
     auto add = [&](Vec2 a, Vec2 b, Vec2 ta, Vec2 tb) {
         Segment g;
@@ -64,12 +126,84 @@ ClcsFrame::ClcsFrame(const std::vector<Vec2>& reference)
     for (std::size_t i = 1; i + 2 < n; ++i)
         add(p[i], p[i + 1], p[i + 1] - p[i - 1], p[i + 2] - p[i]);
     add(p[n - 2], p[n - 1], p[n - 1] - p[n - 3], p[n - 1] - p[n - 2]);
+    build_domain(vertex_curvature(p));
+}
+
+void ClcsFrame::build_domain(const std::vector<double>& curvature) {
+    // The normal at each segment's end vertex, as long as the curvature allows on the inner
+    // side; the crossings of consecutive normals bound the band on each side.
+    auto normal_end = [&](std::size_t i) {
+        const Vec2 t = segments_[i].t2;
+        return Vec2{-t.y, t.x};
+    };
+    auto normal_line = [&](std::size_t i, Vec2& lo, Vec2& hi) {
+        const double k = curvature[i + 1];
+        const double radius = std::abs(k) <= 1e-8 ? 1e8 : 1.0 / std::abs(k);
+        const double inner = std::min(radius, kLimit) + kEps, outer = kLimit + kEps;
+        const double pos = k >= 0.0 ? inner : outer, neg = k >= 0.0 ? outer : inner;
+        lo = segments_[i].p2 - neg * normal_end(i);
+        hi = segments_[i].p2 + pos * normal_end(i);
+    };
+    double left = kLimit, right = -kLimit;
+    for (std::size_t i = 0; i + 1 < segments_.size(); ++i) {
+        Vec2 a, b, c, d;
+        normal_line(i, a, b);
+        normal_line(i + 1, c, d);
+        const auto x = line_intersection(a, b, c, d);
+        if (!x)
+            continue;
+        const Vec2 to = *x - segments_[i].p2;
+        const double dist = std::copysign(1.0, dot(normal_end(i), to)) * eigen_norm(to);
+        if (dist > 0.0 && dist < left)
+            left = dist - kEps > 0.0 ? dist - kEps : dist;
+        else if (dist < 0.0 && dist > right)
+            right = dist + kEps < 0.0 ? dist + kEps : dist;
+    }
+    std::vector<Vec2> upper, lower;
+    for (std::size_t i = 0; i + 1 < segments_.size(); ++i) {
+        upper.push_back(segments_[i].p2 + left * normal_end(i));
+        lower.push_back(segments_[i].p2 + right * normal_end(i));
+    }
+    domain_ = upper;
+    domain_.insert(domain_.end(), lower.rbegin(), lower.rend());
+    min_x_ = max_x_ = domain_[0].x;
+    min_y_ = max_y_ = domain_[0].y;
+    for (const Vec2 q : domain_) {
+        min_x_ = std::min(min_x_, q.x);
+        max_x_ = std::max(max_x_, q.x);
+        min_y_ = std::min(min_y_, q.y);
+        max_y_ = std::max(max_y_, q.y);
+    }
+}
+
+bool ClcsFrame::contains(Vec2 p) const {
+    if (p.x < min_x_ || p.x > max_x_ || p.y < min_y_ || p.y > max_y_)
+        return false;
+    // Covered by the border ring: on an edge, or a nonzero winding number (Boost.Geometry's
+    // default point-in-polygon strategy). Where the band of a sharply bent reference overlaps
+    // itself the ring crosses itself, and a point there winds twice: inside, although the
+    // crossing (even-odd) rule would call it outside.
+    int winding = 0;
+    for (std::size_t i = 0; i < domain_.size(); ++i) {
+        const Vec2 a = domain_[i], b = domain_[(i + 1) % domain_.size()];
+        if (on_segment(p, a, b))
+            return true;
+        const double side = cross(b - a, p - a);
+        if (a.y <= p.y) {
+            if (b.y > p.y && side > 0.0)
+                ++winding;
+        } else if (b.y <= p.y && side < 0.0) {
+            --winding;
+        }
+    }
+    return winding != 0;
 }
 
 curvilinear::FrenetPoint ClcsFrame::to_frenet(Vec2 p) const {
-    curvilinear::FrenetPoint f = domain_.to_frenet(p);
-    if (f.status != curvilinear::FrameStatus::ok)
-        return f;
+    if (!is_finite(p))
+        return {0.0, 0.0, curvilinear::FrameStatus::not_finite};
+    if (!contains(p))
+        return {0.0, 0.0, curvilinear::FrameStatus::too_far_lateral};
     double best_d = std::numeric_limits<double>::infinity();
     double best_s = 0.0;
     for (std::size_t i = 0; i < segments_.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <string>
 #include <variant>
 
 #include <costs/lanelet_route_match.hpp>
@@ -51,15 +52,22 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         return out;
     }
     // 2. Runs of successors merged, one frame per run; each run's length is the s its last
-    // centre vertex projects to (the checker's cosy_length).
+    // centre vertex projects to (the checker's cosy_length, computed for every run up front: a
+    // run it cannot build or measure leaves TR1 uncomputed).
     std::vector<ClcsFrame> frames;
-    std::vector<std::optional<double>> run_length;
+    std::vector<double> run_length;
     std::vector<int> run{sequence.front()};
+    std::string failed;
     auto flush = [&] {
-        if (auto f = lanelet_run_frame(s, run)) {
-            const auto end = f->to_frenet(s.find_lanelet(run.back())->center.back());
-            run_length.push_back(end.status == FrameStatus::ok ? std::optional(end.s)
-                                                               : std::nullopt);
+        auto f = lanelet_run_frame(s, run);
+        if (!f) {
+            failed = "no curvilinear frame can be built for lanelet " + std::to_string(run.back());
+        } else if (const auto end = f->to_frenet(s.find_lanelet(run.back())->center.back());
+                   end.status != FrameStatus::ok) {
+            failed = "the end of lanelet " + std::to_string(run.back()) +
+                     " lies outside its own frame's projection domain";
+        } else {
+            run_length.push_back(end.s);
             frames.push_back(std::move(*f));
         }
         run.clear();
@@ -71,8 +79,8 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         run.push_back(sequence[i]);
     }
     flush();
-    if (frames.empty()) {
-        out.reason = "no curvilinear frame could be built for the matched route";
+    if (!failed.empty()) {
+        out.reason = failed;
         return out;
     }
     // 3. Project every state as compute_curvilinear_coordinates does: switch to the next frame
@@ -118,11 +126,7 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
                     delta = delta_next;
                 if (!have) {
                     if (!ghost) {
-                        if (!run_length[cur]) {
-                            out.reason = "the end of a matched lanelet run cannot be projected";
-                            return out;
-                        }
-                        ds += *run_length[cur];
+                        ds += run_length[cur];
                     } else {
                         ds += s_return - np.s;
                     }
@@ -130,11 +134,7 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
                     ds += fp.s - np.s;
                 } else {
                     ds += s_return - fp.s;
-                    if (!run_length[cur + 1]) {
-                        out.reason = "the end of a matched lanelet run cannot be projected";
-                        return out;
-                    }
-                    s_return = *run_length[cur + 1];
+                    s_return = run_length[cur + 1];
                 }
                 fp = np;
                 have = true;

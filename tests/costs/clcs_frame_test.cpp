@@ -92,9 +92,36 @@ TEST(ClcsFrame, EveryProjectionLiesOnItsSegmentsInterpolatedNormal) {
     EXPECT_EQ(checked, 500);
 }
 
+TEST(ClcsFrame, ProjectionDomainIsABandAsWideAsTheTightestTurnAllows) {
+    // Straight: no two vertex normals cross, so the band is the default 20 m on both sides.
+    const ClcsFrame straight({{0, 0}, {1, 0}, {2, 0}, {3, 0}});
+    EXPECT_EQ(straight.to_frenet({1.5, 19.9}).status, FrameStatus::ok);
+    EXPECT_EQ(straight.to_frenet({1.5, -19.9}).status, FrameStatus::ok);
+    EXPECT_NE(straight.to_frenet({1.5, 20.1}).status, FrameStatus::ok);
+    EXPECT_NE(straight.to_frenet({1.5, -20.1}).status, FrameStatus::ok);
+    // The domain ends at the second extension point past each end (0.01 m beyond the end).
+    EXPECT_NE(straight.to_frenet({3.05, 0.0}).status, FrameStatus::ok);
+    EXPECT_NE(straight.to_frenet({-0.025, 0.0}).status, FrameStatus::ok);
+    // A left turn of radius 8 m (vertices on the circle every 0.1 rad): consecutive normals
+    // cross at the centre, 8 m to the left, so the band is 8 - 0.1 m on the left everywhere,
+    // even far from the turn, and 20 m on the right.
+    std::vector<Vec2> ref;
+    for (int i = -20; i <= 0; ++i)
+        ref.push_back({0.5 * i, 0.0});  // 10 m straight
+    for (int i = 1; i <= 10; ++i) {
+        const double a = 0.1 * i;
+        ref.push_back({8.0 * std::sin(a), 8.0 - 8.0 * std::cos(a)});
+    }
+    const ClcsFrame turn(ref);
+    EXPECT_EQ(turn.to_frenet({-8.0, 7.8}).status, FrameStatus::ok);
+    EXPECT_NE(turn.to_frenet({-8.0, 8.0}).status, FrameStatus::ok);
+    EXPECT_EQ(turn.to_frenet({-8.0, -19.8}).status, FrameStatus::ok);
+    EXPECT_NE(turn.to_frenet({-8.0, -20.2}).status, FrameStatus::ok);
+}
+
 TEST(ClcsFrame, RejectsDegenerateReferences) {
     EXPECT_THROW(ClcsFrame({{0, 0}, {1, 0}}), std::invalid_argument);
-    EXPECT_THROW(ClcsFrame({{0, 0}, {1, 0}, {0, 0.1}}), std::invalid_argument);
+    EXPECT_THROW(ClcsFrame({{0, 0}, {1, 0}, {1, 0}, {2, 0}}), std::invalid_argument);
 }
 
 }  // namespace

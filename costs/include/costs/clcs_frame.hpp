@@ -22,17 +22,24 @@ namespace frenetix::costs {
 /// - d is the distance from the foot point on the chord, signed by the side of the chord; s is
 ///   the segment's start plus lambda L;
 /// - every segment with lambda within 1e-7 of [0, 1] is a candidate, the smallest |d| wins.
-/// Whether a point can be projected at all (the checker's projection domain) is decided by the
-/// planner's frame built on the same extended reference, an approximation of the checker's
-/// domain construction that only matters at the domain's border.
+/// Whether a point can be projected at all is the checker's projection domain (its default
+/// "method 1"): one band of constant width on each side of the whole reference, as wide as the
+/// nearest crossing of consecutive vertex normals on that side (less 0.1 m), at most 20 m; a
+/// point counts when it lies in the polygon through the band's borders at the vertices (the
+/// first and last vertex excluded). A tight turn anywhere therefore narrows the domain
+/// everywhere, and the checker cannot compute TR1 for a state outside it.
 class ClcsFrame {
   public:
     /// Throws std::invalid_argument when the reference cannot carry a frame (fewer than three
-    /// points, coincident points, turns of 90 degrees or more).
+    /// points, coincident points).
     explicit ClcsFrame(const std::vector<Vec2>& reference);
 
     /// The point's (s, d); status not ok outside the projection domain.
     [[nodiscard]] curvilinear::FrenetPoint to_frenet(Vec2 p) const;
+
+    /// Whether the point lies in the projection domain (cartesian_point_inside_projection_domain;
+    /// to_frenet can still fail inside it where no segment's lambda fits).
+    [[nodiscard]] bool contains(Vec2 p) const;
 
     /// Heading of the checker's tangent at s (the normalised interpolation of the segment's
     /// vertex tangents), as `tangent(s)` returns it there.
@@ -49,9 +56,12 @@ class ClcsFrame {
         double length;  // chord length
         double m1, m2;  // vertex tangent slopes in the segment frame
     };
+    void build_domain(const std::vector<double>& curvature);
+
     std::vector<Segment> segments_;
     std::vector<double> seg_s_;  // s at each segment's start, plus the total length
-    curvilinear::CurvilinearFrame domain_;
+    std::vector<Vec2> domain_;   // the projection domain's border, an open ring
+    double min_x_ = 0.0, min_y_ = 0.0, max_x_ = 0.0, max_y_ = 0.0;  // its bounding box
 };
 
 }  // namespace frenetix::costs
