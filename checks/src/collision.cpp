@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include <checks/collision.hpp>
+#include <frenetix/checks/collision.hpp>
 #include <frenetix/common/polygon.hpp>
 
 namespace frenetix::checks {

@@ -1,9 +1,9 @@
 #include <cmath>
 
-#include <checks/goal.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
+#include <frenetix/checks/goal.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
 
 namespace frenetix::checks {
 

@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include <checks/kinematic.hpp>
+#include <frenetix/checks/kinematic.hpp>
 
 namespace frenetix::checks {
 

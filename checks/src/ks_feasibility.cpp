@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include <checks/ks_feasibility.hpp>
+#include <frenetix/checks/ks_feasibility.hpp>
 
 namespace frenetix::checks {
 namespace {

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include <checks/road.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/common/polygon.hpp>
 
 namespace frenetix::checks {

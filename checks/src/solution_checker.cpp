@@ -4,14 +4,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <checks/collision.hpp>
-#include <checks/goal.hpp>
-#include <checks/ks_feasibility.hpp>
-#include <checks/solution_checker.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/checks/goal.hpp>
+#include <frenetix/checks/ks_feasibility.hpp>
+#include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/common/oriented_box.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
-#include <prediction/occupancy.hpp>
 
 namespace frenetix::checks {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <costs/clcs_frame.hpp>
+#include <frenetix/costs/clcs_frame.hpp>
 
 namespace frenetix::costs {
 

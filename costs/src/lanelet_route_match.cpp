@@ -5,12 +5,12 @@
 #include <optional>
 #include <set>
 
-#include <costs/lanelet_route_match.hpp>
-#include <costs/tr1_frames.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/costs/lanelet_route_match.hpp>
+#include <frenetix/costs/tr1_frames.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
 
 namespace frenetix::costs {
 

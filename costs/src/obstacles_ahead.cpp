@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include <costs/obstacles_ahead.hpp>
+#include <frenetix/costs/obstacles_ahead.hpp>
 
 namespace frenetix::costs {
 

@@ -1,4 +1,4 @@
-#include <costs/planner_costs.hpp>
+#include <frenetix/costs/planner_costs.hpp>
 
 namespace frenetix::costs {
 

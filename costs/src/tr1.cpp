@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include <costs/tr1.hpp>
+#include <frenetix/costs/tr1.hpp>
 
 namespace frenetix::costs {
 

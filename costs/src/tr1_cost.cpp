@@ -6,15 +6,15 @@
 #include <string>
 #include <variant>
 
-#include <costs/lanelet_route_match.hpp>
-#include <costs/tr1.hpp>
-#include <costs/tr1_cost.hpp>
-#include <costs/tr1_frames.hpp>
-#include <curvilinear/frame.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/costs/lanelet_route_match.hpp>
+#include <frenetix/costs/tr1.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
+#include <frenetix/costs/tr1_frames.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
 
 namespace frenetix::costs {
 

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <costs/tr1_frames.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/costs/tr1_frames.hpp>
 
 namespace frenetix::costs {
 

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <curvilinear/frame.hpp>
 #include <frenetix/common/angle.hpp>
+#include <frenetix/curvilinear/frame.hpp>
 
 namespace frenetix::curvilinear {
 

@@ -1,7 +1,7 @@
 #include <cmath>
 
-#include <curvilinear/frenet_state.hpp>
 #include <frenetix/common/angle.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
 
 namespace frenetix::curvilinear {
 

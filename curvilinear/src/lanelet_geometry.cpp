@@ -2,8 +2,8 @@
 #include <cmath>
 #include <variant>
 
-#include <curvilinear/lanelet_geometry.hpp>
 #include <frenetix/common/polygon.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
 
 namespace frenetix::curvilinear {
 

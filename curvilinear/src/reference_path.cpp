@@ -2,8 +2,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <curvilinear/reference_path.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/curvilinear/reference_path.hpp>
 
 namespace frenetix::curvilinear {
 

@@ -6,11 +6,11 @@
 #include <set>
 #include <sstream>
 
-#include <curvilinear/lanelet_geometry.hpp>
-#include <curvilinear/route.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
+#include <frenetix/curvilinear/route.hpp>
 
 namespace frenetix::curvilinear {
 

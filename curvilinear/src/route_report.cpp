@@ -1,7 +1,7 @@
 #include <stdexcept>
 #include <variant>
 
-#include <curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
 
 namespace frenetix::curvilinear {
 namespace {

@@ -1,4 +1,4 @@
-#include <curvilinear/settings.hpp>
+#include <frenetix/curvilinear/settings.hpp>
 
 namespace frenetix::curvilinear {
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <variant>
 
-#include <prediction/occupancy.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::prediction {
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <sampling/grid.hpp>
+#include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::sampling {
 

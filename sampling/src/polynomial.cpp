@@ -1,4 +1,4 @@
-#include <sampling/polynomial.hpp>
+#include <frenetix/sampling/polynomial.hpp>
 
 namespace frenetix::sampling {
 

@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <checks/solution_checker.hpp>
-#include <costs/tr1.hpp>
-#include <costs/tr1_cost.hpp>
+#include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/costs/tr1.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 

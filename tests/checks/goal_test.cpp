@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/goal.hpp>
+#include <frenetix/checks/goal.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/kinematic.hpp>
+#include <frenetix/checks/kinematic.hpp>
 
 namespace frenetix::checks {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/ks_feasibility.hpp>
+#include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/common/ks_model.hpp>
 
 namespace frenetix::checks {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <checks/road.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>

@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/solution_checker.hpp>
-#include <costs/tr1.hpp>
-#include <costs/tr1_cost.hpp>
+#include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/common/ks_model.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/costs/tr1.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
 #include "../support/test_support.hpp"

@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/collision.hpp>
-#include <checks/road.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/checks/road.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 #include "../support/test_support.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <costs/clcs_frame.hpp>
+#include <frenetix/costs/clcs_frame.hpp>
 
 namespace frenetix::costs {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <costs/lanelet_route_match.hpp>
-#include <costs/tr1_cost.hpp>
+#include <frenetix/costs/lanelet_route_match.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
 
 namespace frenetix::costs {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <costs/obstacles_ahead.hpp>
+#include <frenetix/costs/obstacles_ahead.hpp>
 
 namespace frenetix::costs {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <costs/planner_costs.hpp>
+#include <frenetix/costs/planner_costs.hpp>
 
 namespace frenetix::costs {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <costs/tr1.hpp>
+#include <frenetix/costs/tr1.hpp>
 
 namespace frenetix::costs {
 namespace {

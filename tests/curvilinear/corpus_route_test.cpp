@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <curvilinear/route_report.hpp>
-#include <curvilinear/settings.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <curvilinear/frame.hpp>
+#include <frenetix/curvilinear/frame.hpp>
 
 #include "reference_curves.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <curvilinear/frenet_state.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
 
 #include "reference_curves.hpp"
 

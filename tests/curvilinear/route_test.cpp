@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <curvilinear/frame.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
-#include <curvilinear/reference_path.hpp>
-#include <curvilinear/route.hpp>
-#include <curvilinear/route_report.hpp>
 #include <frenetix/common/angle.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
+#include <frenetix/curvilinear/reference_path.hpp>
+#include <frenetix/curvilinear/route.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 

@@ -5,9 +5,9 @@
 #include <random>
 
 #include <gtest/gtest.h>
-#include <planner/evaluator.hpp>
 
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/evaluator.hpp>
 
 namespace frenetix::planner {
 namespace {
@@ -343,7 +343,7 @@ TEST(Evaluator, FastStateConversionMatchesSlowReference) {
 }  // namespace
 }  // namespace frenetix::planner
 
-#include <planner/selection.hpp>
+#include <frenetix/planner/selection.hpp>
 
 namespace frenetix::planner {
 namespace {

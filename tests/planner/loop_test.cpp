@@ -3,15 +3,15 @@
 #include <random>
 
 #include <gtest/gtest.h>
-#include <planner/goal_aim.hpp>
-#include <planner/receding_horizon.hpp>
-#include <planner/tracking.hpp>
 
-#include <checks/ks_feasibility.hpp>
-#include <checks/road.hpp>
-#include <checks/solution_checker.hpp>
-#include <curvilinear/route_report.hpp>
-#include <curvilinear/settings.hpp>
+#include <frenetix/checks/ks_feasibility.hpp>
+#include <frenetix/checks/road.hpp>
+#include <frenetix/checks/solution_checker.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/goal_aim.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
+#include <frenetix/planner/tracking.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>

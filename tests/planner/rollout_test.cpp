@@ -2,11 +2,11 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
-#include <planner/rollout.hpp>
-#include <planner/tracking.hpp>
 
-#include <checks/ks_feasibility.hpp>
+#include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/rollout.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
-#include <planner/settings.hpp>
 
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/settings.hpp>
 
 #include "../support/test_support.hpp"
 

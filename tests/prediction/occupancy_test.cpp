@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <checks/collision.hpp>
+#include <frenetix/checks/collision.hpp>
 #include <frenetix/common/polygon.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 #include "../support/test_support.hpp"
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/common/vehicle.hpp>
-#include <sampling/grid.hpp>
+#include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::sampling {
 namespace {

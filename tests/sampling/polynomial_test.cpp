@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <sampling/polynomial.hpp>
+#include <frenetix/sampling/polynomial.hpp>
 
 namespace frenetix::sampling {
 namespace {

@@ -8,14 +8,14 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <sim/cosimulation.hpp>
-#include <sim/interactive_scenario.hpp>
-#include <sim/sumo_simulator.hpp>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/cosimulation.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
+#include <frenetix/sim/sumo_simulator.hpp>
 
 #include "../support/test_support.hpp"
 #include "sumo_fixture.hpp"

@@ -10,10 +10,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <checks/collision.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <planner/evaluator.hpp>
 
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/evaluator.hpp>
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <curvilinear/frenet_state.hpp>
-#include <curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 
 namespace {

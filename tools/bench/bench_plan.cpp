@@ -2,9 +2,9 @@
 // sampling, evaluation, selection, KS step), on 1 and 2 evaluator threads; time per run / the
 // `cycles` counter = mean time per cycle.
 #include <benchmark/benchmark.h>
-#include <planner/receding_horizon.hpp>
 
-#include <curvilinear/settings.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 
 namespace {

@@ -7,8 +7,9 @@
 #include <stdexcept>
 
 #include <fcntl.h>
-#include <sim/interactive_scenario.hpp>
 #include <unistd.h>
+
+#include <frenetix/sim/interactive_scenario.hpp>
 
 namespace frenetix::cli {
 

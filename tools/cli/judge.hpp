@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include <checks/solution_checker.hpp>
-#include <costs/tr1_cost.hpp>
+#include <frenetix/checks/solution_checker.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
 

@@ -2,9 +2,8 @@
 
 #include <filesystem>
 
-#include <planner/receding_horizon.hpp>
-
-#include <costs/tr1_cost.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
 
 namespace frenetix::cli {
 

@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
-#include <checks/collision.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 #include "commands.hpp"
 #include "plan_setup.hpp"

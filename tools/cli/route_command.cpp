@@ -3,8 +3,8 @@
 #include <sstream>
 #include <string>
 
-#include <curvilinear/route_report.hpp>
-#include <curvilinear/settings.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"

@@ -7,12 +7,11 @@
 #include <sstream>
 #include <string>
 
-#include <sim/cosimulation.hpp>
-#include <sim/interactive_scenario.hpp>
-#include <sim/sumo_simulator.hpp>
-
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
+#include <frenetix/sim/cosimulation.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
+#include <frenetix/sim/sumo_simulator.hpp>
 
 #include "commands.hpp"
 #include "json.hpp"

@@ -9,14 +9,14 @@
 #include <string>
 #include <variant>
 
-#include <checks/road.hpp>
-#include <curvilinear/lanelet_geometry.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
-#include <prediction/occupancy.hpp>
 
 namespace frenetix::cli {
 namespace {

@@ -1,12 +1,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include <planner/cycle.hpp>
-#include <planner/rollout.hpp>
-#include <planner/tracking.hpp>
 #include <spdlog/spdlog.h>
 
-#include <curvilinear/frenet_state.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
+#include <frenetix/planner/cycle.hpp>
+#include <frenetix/planner/rollout.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <planner/evaluator.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
+
+#include <frenetix/planner/evaluator.hpp>
 
 namespace frenetix::planner {
 

@@ -2,9 +2,8 @@
 #include <cmath>
 #include <limits>
 
-#include <planner/goal_aim.hpp>
-
-#include <checks/goal.hpp>
+#include <frenetix/checks/goal.hpp>
+#include <frenetix/planner/goal_aim.hpp>
 
 namespace frenetix::planner {
 

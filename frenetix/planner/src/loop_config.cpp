@@ -1,4 +1,4 @@
-#include <planner/loop_config.hpp>
+#include <frenetix/planner/loop_config.hpp>
 
 namespace frenetix::planner {
 

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <limits>
 
-#include <planner/goal_aim.hpp>
-#include <planner/receding_horizon.hpp>
-#include <planner/tracking.hpp>
 #include <spdlog/spdlog.h>
 
-#include <checks/collision.hpp>
-#include <checks/goal.hpp>
-#include <curvilinear/route_report.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/checks/goal.hpp>
 #include <frenetix/common/polygon.hpp>
+#include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/planner/goal_aim.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include <planner/retry.hpp>
+#include <frenetix/planner/retry.hpp>
 
 namespace frenetix::planner {
 

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <planner/rollout.hpp>
-#include <planner/tracking.hpp>
+#include <frenetix/planner/rollout.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 

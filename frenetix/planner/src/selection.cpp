@@ -3,10 +3,11 @@
 #include <cmath>
 #include <vector>
 
-#include <planner/selection.hpp>
-#include <planner/tracking.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <frenetix/planner/selection.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 

@@ -1,4 +1,4 @@
-#include <planner/settings.hpp>
+#include <frenetix/planner/settings.hpp>
 
 namespace frenetix::planner {
 

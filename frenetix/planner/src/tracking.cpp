@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <planner/tracking.hpp>
+#include <frenetix/planner/tracking.hpp>
 
 namespace frenetix::planner {
 

@@ -2,9 +2,8 @@
 #include <cmath>
 #include <map>
 
-#include <sim/cosimulation.hpp>
-
-#include <checks/road.hpp>
+#include <frenetix/checks/road.hpp>
+#include <frenetix/sim/cosimulation.hpp>
 
 namespace frenetix::sim {
 

@@ -1,9 +1,9 @@
 #include <stdexcept>
 
-#include <sim/interactive_scenario.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
 
 namespace frenetix::sim {
 

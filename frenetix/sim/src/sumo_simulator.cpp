@@ -13,12 +13,12 @@
 #include <libsumo/libtraci.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <sim/sumo_simulator.hpp>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <frenetix/common/oriented_box.hpp>
+#include <frenetix/sim/sumo_simulator.hpp>
 
 namespace frenetix::sim {
 

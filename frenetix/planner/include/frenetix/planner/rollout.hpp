@@ -3,10 +3,9 @@
 #include <span>
 #include <vector>
 
-#include <planner/plan.hpp>
-
 #include <frenetix/common/ks_model.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/plan.hpp>
 
 namespace frenetix::planner {
 

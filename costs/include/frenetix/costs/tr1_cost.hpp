@@ -4,9 +4,9 @@
 #include <string>
 
 #include <frenetix/common/config.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
-#include <prediction/occupancy.hpp>
 
 namespace frenetix::costs {
 

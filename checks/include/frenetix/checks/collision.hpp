@@ -3,7 +3,7 @@
 #include <optional>
 #include <span>
 
-#include <prediction/occupancy.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::checks {
 

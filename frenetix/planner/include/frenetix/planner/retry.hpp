@@ -4,7 +4,7 @@
 #include <vector>
 
 #include <frenetix/common/config.hpp>
-#include <sampling/grid.hpp>
+#include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::planner {
 

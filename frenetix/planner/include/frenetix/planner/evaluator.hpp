@@ -5,15 +5,15 @@
 #include <span>
 #include <vector>
 
-#include <checks/kinematic.hpp>
-#include <costs/obstacles_ahead.hpp>
-#include <costs/planner_costs.hpp>
-#include <curvilinear/frame.hpp>
-#include <curvilinear/frenet_state.hpp>
+#include <frenetix/checks/kinematic.hpp>
 #include <frenetix/common/config.hpp>
 #include <frenetix/common/vehicle.hpp>
-#include <sampling/grid.hpp>
-#include <sampling/polynomial.hpp>
+#include <frenetix/costs/obstacles_ahead.hpp>
+#include <frenetix/costs/planner_costs.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
+#include <frenetix/sampling/grid.hpp>
+#include <frenetix/sampling/polynomial.hpp>
 
 namespace frenetix::planner {
 

@@ -4,12 +4,11 @@
 #include <string>
 #include <vector>
 
-#include <planner/receding_horizon.hpp>
-#include <sim/interactive_scenario.hpp>
-#include <sim/traffic_simulator.hpp>
-
+#include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
+#include <frenetix/sim/traffic_simulator.hpp>
 
 namespace frenetix::sim {
 

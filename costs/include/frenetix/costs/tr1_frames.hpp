@@ -3,8 +3,8 @@
 #include <optional>
 #include <vector>
 
-#include <costs/clcs_frame.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/costs/clcs_frame.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::costs {

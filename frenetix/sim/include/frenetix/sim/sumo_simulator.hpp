@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <sim/traffic_simulator.hpp>
 #include <sys/types.h>
+
+#include <frenetix/sim/traffic_simulator.hpp>
 
 namespace frenetix::sim {
 

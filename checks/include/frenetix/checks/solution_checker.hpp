@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <checks/road.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
 

@@ -2,14 +2,13 @@
 
 #include <filesystem>
 
-#include <planner/evaluator.hpp>
-#include <planner/loop_config.hpp>
-#include <planner/retry.hpp>
-
-#include <checks/road.hpp>
-#include <costs/planner_costs.hpp>
-#include <prediction/occupancy.hpp>
-#include <sampling/grid.hpp>
+#include <frenetix/checks/road.hpp>
+#include <frenetix/costs/planner_costs.hpp>
+#include <frenetix/planner/evaluator.hpp>
+#include <frenetix/planner/loop_config.hpp>
+#include <frenetix/planner/retry.hpp>
+#include <frenetix/prediction/occupancy.hpp>
+#include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::planner {
 

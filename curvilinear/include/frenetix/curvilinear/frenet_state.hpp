@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-#include <curvilinear/frame.hpp>
+#include <frenetix/curvilinear/frame.hpp>
 
 namespace frenetix::curvilinear {
 

@@ -5,17 +5,16 @@
 #include <string>
 #include <vector>
 
-#include <planner/evaluator.hpp>
-#include <planner/loop_config.hpp>
-#include <planner/plan.hpp>
-#include <planner/rollout.hpp>
-#include <planner/selection.hpp>
-
-#include <checks/road.hpp>
-#include <curvilinear/frame.hpp>
-#include <curvilinear/frenet_state.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/common/ks_model.hpp>
-#include <prediction/occupancy.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/curvilinear/frenet_state.hpp>
+#include <frenetix/planner/evaluator.hpp>
+#include <frenetix/planner/loop_config.hpp>
+#include <frenetix/planner/plan.hpp>
+#include <frenetix/planner/rollout.hpp>
+#include <frenetix/planner/selection.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::planner {
 

@@ -4,15 +4,14 @@
 #include <string>
 #include <vector>
 
-#include <planner/cycle.hpp>
-#include <planner/settings.hpp>
-
-#include <checks/road.hpp>
-#include <curvilinear/settings.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/cycle.hpp>
+#include <frenetix/planner/settings.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
-#include <prediction/occupancy.hpp>
 
 namespace frenetix::planner {
 

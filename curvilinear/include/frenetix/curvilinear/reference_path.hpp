@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include <curvilinear/route.hpp>
 #include <frenetix/common/config.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/curvilinear/route.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::curvilinear {

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include <curvilinear/frame.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/curvilinear/frame.hpp>
 
 namespace frenetix::costs {
 

@@ -2,10 +2,9 @@
 
 #include <optional>
 
-#include <planner/evaluator.hpp>
-#include <planner/loop_config.hpp>
-
-#include <curvilinear/frame.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/planner/evaluator.hpp>
+#include <frenetix/planner/loop_config.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::planner {

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <curvilinear/frame.hpp>
-#include <curvilinear/reference_path.hpp>
-#include <curvilinear/route.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/curvilinear/reference_path.hpp>
+#include <frenetix/curvilinear/route.hpp>
 
 namespace frenetix::curvilinear {
 

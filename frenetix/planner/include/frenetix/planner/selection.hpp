@@ -4,12 +4,11 @@
 #include <functional>
 #include <optional>
 
-#include <planner/evaluator.hpp>
-
-#include <checks/collision.hpp>
-#include <checks/road.hpp>
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/checks/road.hpp>
 #include <frenetix/common/ks_model.hpp>
-#include <prediction/occupancy.hpp>
+#include <frenetix/planner/evaluator.hpp>
+#include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::planner {
 
