@@ -12,24 +12,34 @@ endif()
 # Every executable lands in build/bin so the README's paths hold for every preset.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Tests, benchmarks and -Werror are for frenetix's own development: on when it is the top-level
+# project, off when another project adds it with add_subdirectory or FetchContent.
 option(FRENETIX_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(FRENETIX_BUILD_TESTS "Build the test suite" ON)
-option(FRENETIX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FRENETIX_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(FRENETIX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(FRENETIX_WERROR "Treat warnings in frenetix's own targets as errors" ${PROJECT_IS_TOP_LEVEL})
 
 # Debian 12 packages only (see tools/setup_deps.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)
-find_package(fcl 0.7 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+# SUMO (interactive scenarios) is optional: on by default where its CMake package is found.
+find_package(SUMO CONFIG QUIET)
+option(FRENETIX_WITH_SUMO "Build the SUMO co-simulation (frenetix::sim, frenetix simulate)"
+       ${SUMO_FOUND})
+if(FRENETIX_WITH_SUMO)
+  find_package(SUMO CONFIG REQUIRED)
+endif()
 # yaml-cpp 0.7 exports a target without namespace; 0.8 adds yaml-cpp::yaml-cpp.
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
 
 include(cmake/frenetix_warnings.cmake)
+include(cmake/frenetix_library.cmake)
 
 add_subdirectory(frenetix/common)
 add_subdirectory(frenetix/scenario)
@@ -39,11 +49,16 @@ add_subdirectory(prediction)
 add_subdirectory(checks)
 add_subdirectory(costs)
 add_subdirectory(frenetix/planner)
-add_subdirectory(frenetix/sim)
+if(FRENETIX_WITH_SUMO)
+  add_subdirectory(frenetix/sim)
+endif()
 add_subdirectory(tools)
+include(cmake/frenetix_package.cmake)
 
 if(FRENETIX_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  # FCL is the reference the fast 2-D predicates are tested against; a test-only dependency.
+  find_package(fcl 0.7 REQUIRED)
   # verdicts.json of the public checker (tests only)
   find_package(nlohmann_json 3.10 REQUIRED)
   enable_testing()

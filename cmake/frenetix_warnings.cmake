@@ -4,8 +4,10 @@
 function(frenetix_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-    -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
-    -Werror)
+    -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  if(FRENETIX_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   # GCC 12 reports std::string concatenation at -O3 as overlapping memcpy (GCC bug 105651, a
   # false positive fixed in GCC 13); it fires inside libstdc++ for code such as "a" + s + "b".
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

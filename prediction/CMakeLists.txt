@@ -1,7 +1,4 @@
 # Obstacle occupancy over time: ground truth, constant velocity/turn rate, uncertainty inflation.
-add_library(frenetix_prediction
+frenetix_add_library(prediction
   src/occupancy.cpp)
-add_library(frenetix::prediction ALIAS frenetix_prediction)
-target_include_directories(frenetix_prediction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frenetix_prediction PUBLIC frenetix::scenario frenetix::common)
-frenetix_target_defaults(frenetix_prediction)

@@ -15,7 +15,8 @@ function(frenetix_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/polygon_test.cpp
+frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/config_dir_test.cpp
+  common/polygon_test.cpp
   common/vehicle_test.cpp)
 target_link_libraries(common_tests PRIVATE frenetix::common)
 target_compile_definitions(common_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
@@ -74,11 +75,13 @@ target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
 frenetix_add_test(prediction_tests prediction/occupancy_test.cpp)
 target_link_libraries(prediction_tests PRIVATE frenetix::prediction frenetix::checks)
 
-frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp)
-target_link_libraries(sim_tests PRIVATE frenetix::sim)
-target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
-  FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-add_dependencies(sim_tests frenetix)
+if(FRENETIX_WITH_SUMO)
+  frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp)
+  target_link_libraries(sim_tests PRIVATE frenetix::sim)
+  target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
+    FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  add_dependencies(sim_tests frenetix)
+endif()
 
 # The whole-corpus regression (about 13 minutes on 2 cores: every scenario is planned once per
 # approach-speed factor, the failures again per retry variant): its own program for a longer

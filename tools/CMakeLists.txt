@@ -7,16 +7,23 @@ add_executable(frenetix
   cli/check_command.cpp
   cli/render_command.cpp
   cli/svg_render.cpp
-  cli/judge.cpp
-  cli/plan_setup.cpp
+  cli/report.cpp
   cli/plan_command.cpp
   cli/batch_util.cpp
   cli/batch_command.cpp
-  cli/simulate_command.cpp)
+  cli/config_lookup.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
-                               frenetix::costs frenetix::prediction frenetix::planner frenetix::sim CLI11::CLI11 spdlog::spdlog)
-target_compile_definitions(frenetix PRIVATE FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+                               frenetix::costs frenetix::prediction frenetix::planner CLI11::CLI11 spdlog::spdlog)
+if(FRENETIX_WITH_SUMO)
+  target_sources(frenetix PRIVATE cli/simulate_command.cpp)
+  target_link_libraries(frenetix PRIVATE frenetix::sim)
+else()
+  target_sources(frenetix PRIVATE cli/simulate_unavailable.cpp)
+endif()
+# The last place the config lookup tries: this source tree's configs/, for a build-tree run (an
+# installed binary finds <prefix>/share/frenetix/configs first).
+target_compile_definitions(frenetix PRIVATE FRENETIX_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 frenetix_target_defaults(frenetix)
 
 if(FRENETIX_BUILD_BENCHMARKS)

@@ -1,5 +1,5 @@
 # The immutable scenario model and CommonRoad scenario/solution XML; knows nothing of planning.
-add_library(frenetix_scenario
+frenetix_add_library(scenario
   src/atomic_file.cpp
   src/corpus.cpp
   src/default_scenario.cpp
@@ -14,7 +14,4 @@ add_library(frenetix_scenario
   src/xml_reader.cpp
   src/xml_util.cpp
   src/xml_writer.cpp)
-add_library(frenetix::scenario ALIAS frenetix_scenario)
-target_include_directories(frenetix_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(frenetix_scenario PUBLIC frenetix::common PRIVATE tinyxml2::tinyxml2 spdlog::spdlog)
-frenetix_target_defaults(frenetix_scenario)

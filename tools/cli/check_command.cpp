@@ -9,15 +9,16 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
+#include "config_lookup.hpp"
 #include "json.hpp"
-#include "judge.hpp"
+#include "report.hpp"
 
 namespace frenetix::cli {
 
 void add_check_command(CLI::App& app, Action& action) {
     auto scenario_file = std::make_shared<std::string>();
     auto solution_file = std::make_shared<std::string>();
-    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/checker.yaml");
+    auto config = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
         "check",
         "Judge a CommonRoad solution file against a scenario by the public checker's rules and "
@@ -31,10 +32,13 @@ void add_check_command(CLI::App& app, Action& action) {
         "matching the scenario, vehicle model other than KS).");
     cmd->add_option("SCENARIO", *scenario_file, "CommonRoad scenario XML")->required();
     cmd->add_option("SOLUTION", *solution_file, "CommonRoad solution XML")->required();
-    cmd->add_option("--config", *config, "YAML with tr1 and road sections")->capture_default_str();
+    cmd->add_option(
+        "--config", *config,
+        config_help("YAML with tr1 and road sections; vehicles/ beside it", "checker.yaml"));
     cmd->callback([&action, scenario_file, solution_file, config] {
         action = [scenario_file, solution_file, config] {
-            ConfigNode root = ConfigNode::load_file(*config);
+            const std::filesystem::path config_path = config_file(*config, "checker.yaml");
+            ConfigNode root = ConfigNode::load_file(config_path);
             const costs::Tr1Weights weights = costs::Tr1Weights::from_config(root.child("tr1"));
             const checks::RoadConfig road = checks::RoadConfig::from_config(root.child("road"));
             root.finish();
@@ -42,8 +46,8 @@ void add_check_command(CLI::App& app, Action& action) {
             for (const auto& w : s.warnings())
                 std::cerr << "warning: " << w << "\n";
             const auto sol = scenario::read_solution(*solution_file);
-            const std::filesystem::path vehicles = FRENETIX_CONFIG_DIR "/vehicles";
-            const Judgement j = judge(s, sol, vehicles, road, weights);
+            const std::filesystem::path vehicles = config_path.parent_path() / "vehicles";
+            const Judgement j = planner::judge(s, sol, vehicles, road, weights);
             const checks::SolutionVerdict& v = j.verdict;
             auto b = [](bool x) { return x ? "true" : "false"; };
             std::ostringstream os;

@@ -8,13 +8,14 @@
 #include <stdexcept>
 #include <string>
 
+#include <frenetix/planner/solve.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
+#include "config_lookup.hpp"
 #include "json.hpp"
-#include "judge.hpp"
-#include "plan_setup.hpp"
+#include "report.hpp"
 #include "svg_render.hpp"
 
 namespace frenetix::cli {
@@ -35,7 +36,7 @@ std::string status_of(const planner::ScenarioRun& run, const Judgement& j) {
 void add_plan_command(CLI::App& app, Action& action) {
     auto file = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
-    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/planner.yaml");
+    auto config = std::make_shared<std::string>();
     auto threads = std::make_shared<int>(0);
     CLI::App* cmd = app.add_subcommand(
         "plan",
@@ -54,59 +55,20 @@ void add_plan_command(CLI::App& app, Action& action) {
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();
     cmd->add_option("--out", *out, "output folder (created)")->required();
     cmd->add_option("--config", *config,
-                    "planner YAML; route.yaml, checker.yaml and vehicles/ are read from its folder")
-        ->capture_default_str();
+                    config_help("planner YAML; route.yaml, checker.yaml and vehicles/ are read "
+                                "from its folder",
+                                "planner.yaml"));
     cmd->add_option("--threads", *threads, "evaluator threads (default: the config's)");
     cmd->callback([&action, file, out, config, threads] {
         action = [file, out, config, threads] {
-            const PlanConfig cfg = load_plan_config(*config, *threads);
+            const planner::PlanConfig cfg =
+                planner::load_plan_config(config_file(*config, "planner.yaml"), *threads);
             const auto s = scenario::read_scenario(*file);
             for (const auto& w : s.warnings())
                 std::cerr << "warning: " << w << "\n";
-            if (s.planning_problems().empty())
-                throw std::invalid_argument(s.origin() + ": the scenario has no planning problem");
-            // One run per approach-speed factor; the valid solution with the lowest TR1 wins
-            // (the first factor's run when none is valid).
-            std::optional<planner::ScenarioRun> best;
-            std::optional<Judgement> best_j;
-            double best_factor = 0.0;
-            for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
-                planner::PlannerSetup setup = cfg.setup;
-                setup.planner.loop.approach_speed_factor = f;
-                planner::ScenarioRun r = planner::plan_scenario(s, setup);
-                Judgement jr = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
-                const bool better =
-                    !best || (jr.verdict.valid() && !best_j->verdict.valid()) ||
-                    (jr.verdict.valid() && best_j->verdict.valid() && jr.cost_computed &&
-                     (!best_j->cost_computed || jr.cost.total < best_j->cost.total));
-                if (better) {
-                    best = std::move(r);
-                    best_j = std::move(jr);
-                    best_factor = f;
-                }
-            }
-            // Second chances, only when nothing so far is valid: the retry section's sampling
-            // variants with the first factor, the first valid one kept.
-            std::string retry = "none";
-            for (const auto& variant :
-                 cfg.setup.planner.retry.variants(cfg.setup.planner.sampling)) {
-                if (best_j->verdict.valid())
-                    break;
-                planner::PlannerSetup setup = cfg.setup;
-                setup.planner.sampling = variant.sampling;
-                setup.planner.loop.initial_steering_from_reference =
-                    variant.initial_steering_from_reference;
-                planner::ScenarioRun r = planner::plan_scenario(s, setup);
-                Judgement jr = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
-                if (jr.verdict.valid()) {
-                    best = std::move(r);
-                    best_j = std::move(jr);
-                    best_factor = setup.planner.loop.approach_speed_factor;
-                    retry = variant.name;
-                }
-            }
-            const planner::ScenarioRun& run = *best;
-            const Judgement& j = *best_j;
+            const planner::Solved best = planner::solve(s, cfg);
+            const planner::ScenarioRun& run = best.run;
+            const Judgement& j = best.judgement;
             const std::filesystem::path dir(*out);
             std::filesystem::create_directories(dir);
             scenario::write_solution(run.solution, dir / run.solution.file_name());
@@ -127,8 +89,8 @@ void add_plan_command(CLI::App& app, Action& action) {
             }
             for (const auto& r : j.reasons)
                 line.message += (line.message.empty() ? "" : "; ") + r;
-            line.extra = "\"approach_speed_factor\": " + json_number(best_factor) +
-                         ", \"retry\": \"" + retry + "\"";
+            line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
+                         ", \"retry\": \"" + best.retry + "\"";
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

@@ -7,13 +7,14 @@
 #include <string>
 
 #include <frenetix/checks/collision.hpp>
+#include <frenetix/planner/plan_config.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
-#include "plan_setup.hpp"
+#include "config_lookup.hpp"
 #include "svg_render.hpp"
 
 namespace frenetix::cli {
@@ -22,8 +23,8 @@ namespace {
 
 /// Replans the scenario (deterministic for a given configuration) up to the cycle at `step` of
 /// the first planning problem and returns that cycle's candidates by fate.
-std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s, const PlanConfig& cfg,
-                                         int step) {
+std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s,
+                                         const planner::PlanConfig& cfg, int step) {
     std::vector<BundleLine> bundle;
     bool found = false;
     const planner::CycleObserver observer = [&](int k, const planner::PlanningCycle& cycle,
@@ -93,7 +94,7 @@ void add_render_command(CLI::App& app, Action& action) {
     auto out = std::make_shared<std::string>();
     auto step = std::make_shared<int>(0);
     auto candidates = std::make_shared<bool>(false);
-    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/planner.yaml");
+    auto config = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Draw a scenario as SVG at time step K: lanelets (drivable grey, sidewalks and bicycle "
@@ -107,7 +108,9 @@ void add_render_command(CLI::App& app, Action& action) {
     cmd->add_option("--out", *out, "output SVG file")->required();
     cmd->add_option("--step", *step, "time step to draw")->capture_default_str();
     cmd->add_flag("--candidates", *candidates, "draw the candidate bundle of the cycle at K");
-    cmd->add_option("--config", *config, "planner YAML for --candidates")->capture_default_str();
+    cmd->add_option(
+        "--config", *config,
+        config_help("planner YAML (--candidates; vehicles/ beside it)", "planner.yaml"));
     cmd->callback([&action, scenario_file, solution_file, out, step, candidates, config] {
         action = [scenario_file, solution_file, out, step, candidates, config] {
             if (*step < 0)
@@ -118,11 +121,12 @@ void add_render_command(CLI::App& app, Action& action) {
             std::optional<scenario::Solution> sol;
             if (!solution_file->empty())
                 sol = scenario::read_solution(*solution_file);
+            const std::filesystem::path config_path = config_file(*config, "planner.yaml");
             std::vector<BundleLine> bundle;
             if (*candidates)
-                bundle = candidate_bundle(s, load_plan_config(*config, 0), *step);
+                bundle = candidate_bundle(s, planner::load_plan_config(config_path, 0), *step);
             write_file_atomically(*out, render_svg(s, sol ? &*sol : nullptr, *step,
-                                                   FRENETIX_CONFIG_DIR "/vehicles", bundle));
+                                                   config_path.parent_path() / "vehicles", bundle));
             std::cout << *out << "\n";
             return kExitOk;
         };

@@ -8,6 +8,7 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "commands.hpp"
+#include "config_lookup.hpp"
 #include "json.hpp"
 
 namespace frenetix::cli {
@@ -34,7 +35,7 @@ std::string report_json(const curvilinear::RouteReport& r) {
 
 void add_route_command(CLI::App& app, Action& action) {
     auto file = std::make_shared<std::string>();
-    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/route.yaml");
+    auto config = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
         "route",
         "Plan a route through the lanelet graph for every planning problem, build the smoothed "
@@ -47,11 +48,13 @@ void add_route_command(CLI::App& app, Action& action) {
         "lies in the frame's projection domain.\n"
         "Exit 0 when every planning problem has a route, 1 otherwise, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML file")->required();
-    cmd->add_option("--config", *config, "YAML with route, reference_path and frame sections")
-        ->capture_default_str();
+    cmd->add_option(
+        "--config", *config,
+        config_help("YAML with route, reference_path and frame sections", "route.yaml"));
     cmd->callback([&action, file, config] {
         action = [file, config] {
-            const auto settings = curvilinear::load_route_settings(*config);
+            const auto settings =
+                curvilinear::load_route_settings(config_file(*config, "route.yaml"));
             const auto scenario = scenario::read_scenario(*file);
             for (const auto& w : scenario.warnings())
                 std::cerr << "warning: " << w << "\n";

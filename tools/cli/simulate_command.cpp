@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include <frenetix/planner/plan_config.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 #include <frenetix/sim/cosimulation.hpp>
@@ -14,9 +15,9 @@
 #include <frenetix/sim/sumo_simulator.hpp>
 
 #include "commands.hpp"
+#include "config_lookup.hpp"
 #include "json.hpp"
-#include "judge.hpp"
-#include "plan_setup.hpp"
+#include "report.hpp"
 #include "svg_render.hpp"
 
 namespace frenetix::cli {
@@ -24,7 +25,7 @@ namespace frenetix::cli {
 void add_simulate_command(CLI::App& app, Action& action) {
     auto folder = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
-    auto config = std::make_shared<std::string>(FRENETIX_CONFIG_DIR "/planner.yaml");
+    auto config = std::make_shared<std::string>();
     auto port = std::make_shared<int>(0);
     auto gui = std::make_shared<bool>(false);
     auto threads = std::make_shared<int>(0);
@@ -43,14 +44,15 @@ void add_simulate_command(CLI::App& app, Action& action) {
         "(SUMO missing or dying, port taken, malformed network; the states so far are written).");
     cmd->add_option("FOLDER", *folder, "interactive scenario folder")->required();
     cmd->add_option("--out", *out, "output folder (created)")->required();
-    cmd->add_option("--config", *config, "planner YAML (route.yaml etc. from its folder)")
-        ->capture_default_str();
+    cmd->add_option("--config", *config,
+                    config_help("planner YAML (route.yaml etc. from its folder)", "planner.yaml"));
     cmd->add_option("--sumo-port", *port, "TraCI port (default: a free loopback port)");
     cmd->add_flag("--gui", *gui, "run sumo-gui instead of sumo");
     cmd->add_option("--threads", *threads, "evaluator threads (default: the config's)");
     cmd->callback([&action, folder, out, config, port, gui, threads] {
         action = [folder, out, config, port, gui, threads] {
-            const PlanConfig cfg = load_plan_config(*config, *threads);
+            const planner::PlanConfig cfg =
+                planner::load_plan_config(config_file(*config, "planner.yaml"), *threads);
             const sim::InteractiveScenario is = sim::load_interactive(*folder);
             const std::filesystem::path dir(*out);
             std::filesystem::create_directories(dir);
@@ -94,7 +96,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
             const auto simulated_file = dir / (id + "_simulated.xml");
             scenario::write_scenario(*r->simulated, simulated_file);
             const Judgement j =
-                judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+                planner::judge(*r->simulated, r->solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (id + ".svg"),
                                   render_svg(*r->simulated, &r->solution, 0, cfg.vehicles));
             RunLine line;

@@ -9,9 +9,10 @@
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
 
-namespace frenetix::cli {
+namespace frenetix::planner {
 
-/// The checker's verdict on a solution and its TR1 cost summed over the planning problems.
+/// The public checker's verdict on a solution (checks::check_solution) and its TR1 cost summed
+/// over the planning problems, as `frenetix check` reports them.
 struct Judgement {
     checks::SolutionVerdict verdict;
     bool cost_computed = true;         ///< false when any problem's TR1 could not be computed
@@ -19,25 +20,13 @@ struct Judgement {
     std::vector<std::string> reasons;  ///< the verdict's reasons, then TR1 problems
 };
 
+/// `vehicles` is the configs/vehicles folder (each problem's vehicle type is loaded from it).
 [[nodiscard]] Judgement judge(const scenario::Scenario& s, const scenario::Solution& sol,
                               const std::filesystem::path& vehicles, const checks::RoadConfig& road,
                               const costs::Tr1Weights& weights);
-
-/// `{"TR1", "jerk_lon", "steering_rate", "distance_obstacles", "lane_center"}`, nulls when the
-/// cost was not computable.
-[[nodiscard]] std::string cost_json(const Judgement& j);
 
 /// The first failed rule as a status word: solved, collision, infeasible, off_road,
 /// goal_not_reached.
 [[nodiscard]] std::string verdict_status(const Judgement& j);
 
-/// What `plan` and `simulate` print: one JSON object on one line.
-struct RunLine {
-    std::string benchmark_id, status, message;
-    std::size_t steps = 0, cycles = 0, fallbacks = 0;
-    std::vector<double> cycle_ms;
-    std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
-};
-[[nodiscard]] std::string run_json(const RunLine& r, const Judgement& j);
-
-}  // namespace frenetix::cli
+}  // namespace frenetix::planner

@@ -2,16 +2,16 @@
 
 #include <filesystem>
 
+#include <frenetix/checks/road.hpp>
 #include <frenetix/costs/tr1_cost.hpp>
 #include <frenetix/planner/receding_horizon.hpp>
 
-namespace frenetix::cli {
+namespace frenetix::planner {
 
-/// The configuration of `plan`, `render --candidates` and `simulate`: the planner file given by
-/// --config (default configs/planner.yaml) and, from the same folder, route.yaml, checker.yaml and
-/// vehicles/.
+/// Everything a planning run and its judgement need: the planner file and, from the same folder,
+/// route.yaml, checker.yaml and vehicles/ (the layout of configs/).
 struct PlanConfig {
-    planner::PlannerSetup setup;
+    PlannerSetup setup;
     checks::RoadConfig checker_road;
     costs::Tr1Weights tr1;
     std::filesystem::path vehicles;
@@ -20,4 +20,4 @@ struct PlanConfig {
 /// Loads it; `threads` > 0 overrides evaluator.threads. Throws ConfigError naming file and key.
 [[nodiscard]] PlanConfig load_plan_config(const std::filesystem::path& planner_file, int threads);
 
-}  // namespace frenetix::cli
+}  // namespace frenetix::planner

@@ -1,11 +1,13 @@
-#include "plan_setup.hpp"
+#include <frenetix/common/config.hpp>
+#include <frenetix/common/vehicle.hpp>
+#include <frenetix/planner/plan_config.hpp>
 
-namespace frenetix::cli {
+namespace frenetix::planner {
 
 PlanConfig load_plan_config(const std::filesystem::path& planner_file, int threads) {
     PlanConfig c;
     const std::filesystem::path dir = planner_file.parent_path();
-    c.setup.planner = planner::load_planner_settings(planner_file);
+    c.setup.planner = load_planner_settings(planner_file);
     if (threads > 0)
         c.setup.planner.evaluator.threads = threads;
     c.setup.route = curvilinear::load_route_settings(dir / "route.yaml");
@@ -18,4 +20,4 @@ PlanConfig load_plan_config(const std::filesystem::path& planner_file, int threa
     return c;
 }
 
-}  // namespace frenetix::cli
+}  // namespace frenetix::planner

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <frenetix/planner/judge.hpp>
+#include <frenetix/planner/plan_config.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
+#include <frenetix/scenario/scenario.hpp>
+
+namespace frenetix::planner {
+
+/// What solve() keeps: the run, the public checker's judgement of its solution, and which
+/// variant produced it.
+struct Solved {
+    ScenarioRun run;  ///< the solution and each problem's per-cycle statistics
+    Judgement judgement;
+    double approach_speed_factor = 0.0;
+    std::string retry = "none";  ///< the retry variant that produced it ("none": a regular run)
+    std::vector<std::string> warnings;  ///< what the scenario reader ignored
+};
+
+/// Plans every planning problem of a scenario as `frenetix plan` does: one receding-horizon run
+/// per loop.approach_speed_factors entry, the valid one with the lowest TR1 kept (the first
+/// factor's when none is valid); only when none is valid, the retry variants in turn until one
+/// is. Throws std::invalid_argument when the scenario has no planning problem.
+[[nodiscard]] Solved solve(const scenario::Scenario& s, const PlanConfig& cfg);
+
+/// The same for a scenario file (2018b or 2020a) or for scenario XML in memory (`origin` names it
+/// in errors). Throws ScenarioError on bad input.
+[[nodiscard]] Solved solve_file(const std::filesystem::path& scenario_file, const PlanConfig& cfg);
+[[nodiscard]] Solved solve_xml(std::string_view xml, const PlanConfig& cfg,
+                               const std::string& origin = "<memory>");
+
+}  // namespace frenetix::planner

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <frenetix/planner/judge.hpp>
+
+namespace frenetix::cli {
+
+using planner::Judgement;
+
+/// `{"TR1", "jerk_lon", "steering_rate", "distance_obstacles", "lane_center"}`, nulls when the
+/// cost was not computable.
+[[nodiscard]] std::string cost_json(const Judgement& j);
+
+/// What `plan` and `simulate` print: one JSON object on one line.
+struct RunLine {
+    std::string benchmark_id, status, message;
+    std::size_t steps = 0, cycles = 0, fallbacks = 0;
+    std::vector<double> cycle_ms;
+    std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
+};
+[[nodiscard]] std::string run_json(const RunLine& r, const Judgement& j);
+
+}  // namespace frenetix::cli
