@@ -93,3 +93,10 @@ target_compile_definitions(corpus_regression_tests PRIVATE FRENETIX_CLI_PATH="$<
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(corpus_regression_tests frenetix)
 gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
+
+# The installed package as a library user sees it (tests/consumer, its own CMake project) and
+# the relocated install tree.
+add_test(NAME Consumer.InstallFindPackagePlanAndRelocate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Consumer.InstallFindPackagePlanAndRelocate PROPERTIES TIMEOUT 900)
