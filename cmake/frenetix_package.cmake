@@ -24,3 +24,23 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/frenetixConfigVersion.cma
 install(FILES ${PROJECT_BINARY_DIR}/frenetixConfig.cmake
               ${PROJECT_BINARY_DIR}/frenetixConfigVersion.cmake
         DESTINATION ${FRENETIX_CMAKE_DIR})
+
+# Debian package from the same install rules: `cpack -G DEB` in the build folder makes
+# frenetix_<version>_amd64.deb installed under /usr. Its dependencies are the Debian runtime
+# packages of the shared libraries the binary links (checked against ldd); SUMO's libtracicpp.so
+# ships in the sumo package itself, so a build with SUMO depends on sumo.
+set(CPACK_PACKAGE_NAME frenetix)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Sampling-based Frenet motion planner and CommonRoad solution checker")
+set(CPACK_PACKAGE_CONTACT "frenetix developers <frenetix@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libc6, libgcc-s1, libstdc++6, libtbb12, libyaml-cpp0.7, libtinyxml2-9, libspdlog1.10, libfmt9")
+if(FRENETIX_WITH_SUMO)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", sumo")
+endif()
+set(CPACK_GENERATOR DEB)
+include(CPack)

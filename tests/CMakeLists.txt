@@ -100,3 +100,6 @@ add_test(NAME Consumer.InstallFindPackagePlanAndRelocate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Consumer.InstallFindPackagePlanAndRelocate PROPERTIES TIMEOUT 900)
+add_test(NAME Package.DebUnpacksAndRuns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Package.DebUnpacksAndRuns PROPERTIES TIMEOUT 600)
