@@ -14,10 +14,10 @@ add_executable(frenetix
   cli/config_lookup.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks
-                               frenetix::costs frenetix::prediction frenetix::planner CLI11::CLI11 spdlog::spdlog)
+                               frenetix::costs frenetix::prediction frenetix::planner frenetix::sim
+                               CLI11::CLI11 spdlog::spdlog)
 if(FRENETIX_WITH_SUMO)
   target_sources(frenetix PRIVATE cli/simulate_command.cpp)
-  target_link_libraries(frenetix PRIVATE frenetix::sim)
 else()
   target_sources(frenetix PRIVATE cli/simulate_unavailable.cpp)
 endif()

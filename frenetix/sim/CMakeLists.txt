@@ -1,8 +1,12 @@
-# Interactive scenarios: the traffic-simulator interface, SUMO through libtracicpp, the
-# co-simulation loop. At the top with the planner; nothing below depends on it.
+# Interactive scenarios: the traffic-simulator interface, the interactive folder, the
+# co-simulation loop, and SUMO through libtracicpp (only with FRENETIX_WITH_SUMO). At the top with
+# the planner; nothing below depends on it.
 frenetix_add_library(sim
   src/cosimulation.cpp
-  src/interactive_scenario.cpp
-  src/sumo_simulator.cpp)
+  src/interactive_scenario.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
-                                   PRIVATE SUMO::libtracicpp yaml-cpp::yaml-cpp)
+                                   PRIVATE yaml-cpp::yaml-cpp)
+if(FRENETIX_WITH_SUMO)
+  target_sources(frenetix_sim PRIVATE src/sumo_simulator.cpp)
+  target_link_libraries(frenetix_sim PRIVATE SUMO::libtracicpp)
+endif()

@@ -1,5 +1,6 @@
 // The `frenetix` binary as a user runs it: JSON on stdout, errors on stderr, exit codes.
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -344,6 +345,67 @@ TEST(CliBatch, ReportsAScenarioThatTimesOut) {
     const std::string csv = test::read_text(out / "summary.csv");
     EXPECT_NE(csv.find(",timeout,"), std::string::npos) << csv;
     EXPECT_NE(csv.find("time limit"), std::string::npos) << csv;
+}
+
+TEST(CliBatch, BudgetSharesTheTimeAndEveryStartedScenarioWritesASolution) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(in / "a.xml")).exit_code, 0);
+    std::filesystem::copy_file(in / "a.xml", in / "b.xml");
+    std::filesystem::copy_file(in / "a.xml", in / "c.xml");
+    const auto out = dir.path() / "out";
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
+                                     " --jobs 2 --budget 1.5s");
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Three scenarios of ~0.5 s per run and two runs each do not fit into 1.5 s on two lanes:
+    // the shares (1 s, 1 s, then what is left) end the last one early, within one cycle.
+    EXPECT_LT(secs, 1.5 + 1.0) << r.err;
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+    for (const char* name : {"a", "b", "c"}) {
+        EXPECT_TRUE(std::filesystem::exists(out / name /
+                                            "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml"))
+            << name << "\n"
+            << csv;
+    }
+}
+
+TEST(CliBatch, AUsedUpBudgetStartsNothingAndSaysSo) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto out = dir.path() / "out";
+    const auto r = test::run_command(kExe + " batch " + quote(dir.path()) + " --out " + quote(out) +
+                                     " --budget 0s");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_NE(csv.find(",,budget,false,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("not started: the time budget of 0s was used up"), std::string::npos) << csv;
+    EXPECT_FALSE(std::filesystem::exists(out / "ZAM_FrenetixDemo-1_1_T-1" / "plan.log"));
+}
+
+TEST(CliBatch, ABudgetThatIsNoDurationIsAnInputError) {
+    test::TempDir dir;
+    for (const char* bad : {"1x", "h", "-5s", "30s1h", "1h1h", "2m30"}) {
+        const auto r = test::run_command(kExe + " batch " + quote(dir.path()) + " --out " +
+                                         quote(dir.path() / "out") + " --budget " + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad;
+        EXPECT_NE(r.err.find("is not a duration"), std::string::npos) << bad << ": " << r.err;
+    }
+}
+
+TEST(CliPlan, ATimeLimitEndsTheRunAndStillWritesTheSolution) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto r =
+        test::run_command(kExe + " plan " + quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml") +
+                          " --out " + quote(dir.path() / "out") + " --time-limit 0");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.out.find("\"status\": \"time_limit\""), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" /
+                                        "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml"));
 }
 
 }  // namespace

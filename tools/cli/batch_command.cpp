@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -29,6 +30,10 @@ namespace frenetix::cli {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+/// How long past its budget share a scenario may run before it is killed: the planning cycle
+/// that is running when the share ends finishes first (the slowest seen takes a few seconds).
+constexpr double kBudgetGraceS = 10.0;
+
 namespace {
 
 struct Job {
@@ -38,6 +43,7 @@ struct Job {
     fs::path file;
     fs::path log;
     Clock::time_point started;
+    double limit_s = 0.0;  ///< killed after this long
     bool timed_out = false;
 };
 
@@ -126,6 +132,7 @@ void add_batch_command(CLI::App& app, Action& action) {
     auto timeout = std::make_shared<double>(600.0);
     auto config = std::make_shared<std::string>();
     auto threads = std::make_shared<int>(1);
+    auto budget = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
         "batch",
         "Plan many scenarios (files, or folders searched recursively for scenario XML; a folder "
@@ -144,10 +151,18 @@ void add_batch_command(CLI::App& app, Action& action) {
     cmd->add_option("--timeout", *timeout, "seconds per scenario")->capture_default_str();
     cmd->add_option("--config", *config, "planner YAML passed to plan");
     cmd->add_option("--threads", *threads, "evaluator threads per scenario")->capture_default_str();
-    cmd->callback([&action, paths, out, jobs, timeout, config, threads] {
-        action = [paths, out, jobs, timeout, config, threads] {
+    cmd->add_option("--budget", *budget,
+                    "wall time for the whole batch (6h, 90m, 1h30m, 45s, or seconds): scenarios "
+                    "run cheapest first (smallest file), each with a fair share of what is left "
+                    "(left x JOBS / scenarios not finished) as plan's --time-limit, so that a "
+                    "scenario reaching it still writes its best solution so far; once the budget "
+                    "is used up no scenario starts (status budget)");
+    cmd->callback([&action, paths, out, jobs, timeout, config, threads, budget] {
+        action = [paths, out, jobs, timeout, config, threads, budget] {
             if (*jobs < 1 || *timeout <= 0.0 || *threads < 1)
                 throw std::invalid_argument("--jobs, --timeout and --threads must be positive");
+            const bool budgeted = !budget->empty();
+            const double budget_s = budgeted ? parse_duration(*budget) : 0.0;
             const fs::path dir(*out);
             fs::create_directories(dir);
             const fs::path csv = dir / "summary.csv";
@@ -169,6 +184,12 @@ void add_batch_command(CLI::App& app, Action& action) {
                 ++total;
                 if (!done.contains(f.string()))
                     todo.push_back(f);
+            }
+            if (budgeted) {
+                std::stable_sort(todo.begin(), todo.end(),
+                                 [](const fs::path& a, const fs::path& b) {
+                                     return scenario_size(a) < scenario_size(b);
+                                 });
             }
             std::ofstream summary(csv, std::ios::app);
             if (done.empty() && fs::file_size(csv) == 0)
@@ -200,6 +221,34 @@ void add_batch_command(CLI::App& app, Action& action) {
             while (next < todo.size() || !running.empty()) {
                 while (next < todo.size() && running.size() < static_cast<std::size_t>(*jobs)) {
                     Job j;
+                    j.limit_s = *timeout;
+                    std::optional<double> share;
+                    if (budgeted) {
+                        const double left =
+                            budget_s -
+                            std::chrono::duration<double>(Clock::now() - batch_start).count();
+                        if (left <= 0.0) {
+                            // The budget is used up: the rest is recorded, not started.
+                            for (; next < todo.size(); ++next) {
+                                summary << csv_field(todo[next].string())
+                                        << ",,budget,false,,,,,,,,,,0.000,"
+                                        << csv_field("not started: the time budget of " + *budget +
+                                                     " was used up")
+                                        << "\n";
+                                ++finished;
+                                all_valid = false;
+                            }
+                            summary << std::flush;
+                            progress();
+                            break;
+                        }
+                        const double unfinished =
+                            static_cast<double>(todo.size() - next + running.size());
+                        share = left * static_cast<double>(*jobs) / unfinished;
+                        share = std::min(*share, left);
+                        // A cycle that is running when the share ends still finishes.
+                        j.limit_s = std::min(*timeout, *share + kBudgetGraceS);
+                    }
                     j.file = todo[next++];
                     const bool interactive = is_interactive(j.file);
                     const fs::path name = j.file.filename().empty()
@@ -219,6 +268,10 @@ void add_batch_command(CLI::App& app, Action& action) {
                         args.push_back("--config");
                         args.push_back(*config);
                     }
+                    if (share && !interactive) {
+                        args.push_back("--time-limit");
+                        args.push_back(std::to_string(*share));
+                    }
                     j.pid = spawn_child(args, j.log, j.out_fd);
                     j.started = Clock::now();
                     running.push_back(std::move(j));
@@ -235,7 +288,7 @@ void add_batch_command(CLI::App& app, Action& action) {
                     const double secs =
                         std::chrono::duration<double>(Clock::now() - j.started).count();
                     if (r == 0) {
-                        if (secs > *timeout && !j.timed_out) {
+                        if (secs > j.limit_s && !j.timed_out) {
                             j.timed_out = true;
                             ::kill(-j.pid, SIGKILL);  // the child leads its own process group
                         }

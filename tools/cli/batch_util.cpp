@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <set>
 #include <stdexcept>
@@ -144,6 +145,62 @@ std::vector<fs::path> find_scenarios(const std::vector<std::string>& paths) {
         }
     }
     return {out.begin(), out.end()};
+}
+
+double parse_duration(std::string_view text) {
+    const std::string s(text);
+    auto bad = [&] {
+        return std::invalid_argument("'" + s +
+                                     "' is not a duration (e.g. 6h, 90m, 1h30m, 45s or seconds)");
+    };
+    if (s.empty())
+        throw bad();
+    double total = 0.0;
+    std::size_t i = 0;
+    char last_unit = 0;
+    while (i < s.size()) {
+        std::size_t used = 0;
+        double v = 0.0;
+        try {
+            v = std::stod(s.substr(i), &used);
+        } catch (const std::exception&) {
+            throw bad();
+        }
+        if (used == 0 || !(v >= 0.0) || s[i] == '+' || s[i] == '-' || s[i] == ' ')
+            throw bad();
+        i += used;
+        if (i == s.size()) {
+            if (last_unit != 0)  // a bare number only on its own: seconds
+                throw bad();
+            total = v;
+            break;
+        }
+        const char u = s[i++];
+        const double scale = u == 'h' ? 3600.0 : u == 'm' ? 60.0 : u == 's' ? 1.0 : -1.0;
+        // Units in decreasing order, each at most once: h, then m, then s.
+        const auto rank = [](char c) { return c == 'h' ? 0 : c == 'm' ? 1 : 2; };
+        if (scale < 0.0 || (last_unit != 0 && rank(u) <= rank(last_unit)))
+            throw bad();
+        total += v * scale;
+        last_unit = u;
+    }
+    if (!std::isfinite(total))
+        throw bad();
+    return total;
+}
+
+std::uintmax_t scenario_size(const fs::path& p) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+        for (const auto& e : fs::directory_iterator(p, ec)) {
+            const std::string n = e.path().filename().string();
+            if (n.size() > 7 && n.ends_with(".cr.xml"))
+                return fs::file_size(e.path(), ec);
+        }
+        return 0;
+    }
+    const auto n = fs::file_size(p, ec);
+    return ec ? 0 : n;
 }
 
 bool is_interactive(const fs::path& p) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -21,6 +22,14 @@ namespace frenetix::cli {
 [[nodiscard]] std::string csv_field(std::string_view v);
 /// The first field of a CSV row (unquoted).
 [[nodiscard]] std::string csv_first_field(std::string_view row);
+
+/// Seconds in a duration such as "6h", "90m", "1h30m", "45s", "2.5m" or a plain number of
+/// seconds. Throws std::invalid_argument naming the text otherwise.
+[[nodiscard]] double parse_duration(std::string_view text);
+
+/// What a scenario probably costs to plan, for ordering a budgeted batch cheap-first: the size in
+/// bytes of its file (an interactive folder: of its .cr.xml).
+[[nodiscard]] std::uintmax_t scenario_size(const std::filesystem::path& p);
 
 /// Scenarios under the given paths: files as given; folders recursively, every *.xml that is not
 /// a SUMO file (.net/.rou/.add/.sumocfg) nor a solution; a folder with a .sumo.cfg and a .cr.xml

@@ -38,6 +38,7 @@ void add_plan_command(CLI::App& app, Action& action) {
     auto out = std::make_shared<std::string>();
     auto config = std::make_shared<std::string>();
     auto threads = std::make_shared<int>(0);
+    auto time_limit = std::make_shared<double>(-1.0);
     CLI::App* cmd = app.add_subcommand(
         "plan",
         "Plan every planning problem of a scenario with the receding-horizon Frenet planner, "
@@ -59,14 +60,19 @@ void add_plan_command(CLI::App& app, Action& action) {
                                 "from its folder",
                                 "planner.yaml"));
     cmd->add_option("--threads", *threads, "evaluator threads (default: the config's)");
-    cmd->callback([&action, file, out, config, threads] {
-        action = [file, out, config, threads] {
+    cmd->add_option("--time-limit", *time_limit,
+                    "wall-time seconds for the whole scenario: no further run starts after it, a "
+                    "run reaching it ends (status time_limit) and the best solution so far is "
+                    "written");
+    cmd->callback([&action, file, out, config, threads, time_limit] {
+        action = [file, out, config, threads, time_limit] {
             const planner::PlanConfig cfg =
                 planner::load_plan_config(config_file(*config, "planner.yaml"), *threads);
             const auto s = scenario::read_scenario(*file);
             for (const auto& w : s.warnings())
                 std::cerr << "warning: " << w << "\n";
-            const planner::Solved best = planner::solve(s, cfg);
+            const planner::Solved best = planner::solve(
+                s, cfg, *time_limit >= 0.0 ? std::optional<double>(*time_limit) : std::nullopt);
             const planner::ScenarioRun& run = best.run;
             const Judgement& j = best.judgement;
             const std::filesystem::path dir(*out);

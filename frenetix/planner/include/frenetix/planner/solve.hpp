@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,13 +26,19 @@ struct Solved {
 /// Plans every planning problem of a scenario as `frenetix plan` does: one receding-horizon run
 /// per loop.approach_speed_factors entry, the valid one with the lowest TR1 kept (the first
 /// factor's when none is valid); only when none is valid, the retry variants in turn until one
-/// is. Throws std::invalid_argument when the scenario has no planning problem.
-[[nodiscard]] Solved solve(const scenario::Scenario& s, const PlanConfig& cfg);
+/// is. With a time limit (seconds of wall time for the whole call) every run gets at most what is
+/// left of it (loop.wall_time_limit_s lowered; a run that hits it ends with status time_limit and
+/// keeps the trajectory driven so far), and no further run starts once it is used up: the best
+/// so far is returned. Throws std::invalid_argument when the scenario has no planning problem.
+[[nodiscard]] Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
+                           std::optional<double> time_limit_s = std::nullopt);
 
 /// The same for a scenario file (2018b or 2020a) or for scenario XML in memory (`origin` names it
 /// in errors). Throws ScenarioError on bad input.
-[[nodiscard]] Solved solve_file(const std::filesystem::path& scenario_file, const PlanConfig& cfg);
+[[nodiscard]] Solved solve_file(const std::filesystem::path& scenario_file, const PlanConfig& cfg,
+                                std::optional<double> time_limit_s = std::nullopt);
 [[nodiscard]] Solved solve_xml(std::string_view xml, const PlanConfig& cfg,
-                               const std::string& origin = "<memory>");
+                               const std::string& origin = "<memory>",
+                               std::optional<double> time_limit_s = std::nullopt);
 
 }  // namespace frenetix::planner
