@@ -43,4 +43,7 @@ if(FRENETIX_WITH_SUMO)
   string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", sumo")
 endif()
 set(CPACK_GENERATOR DEB)
-include(CPack)
+# Packaging is the top-level project's business: an embedding project keeps its own CPack setup.
+if(PROJECT_IS_TOP_LEVEL)
+  include(CPack)
+endif()

@@ -1,0 +1,27 @@
+# The CommonRoad competition image: scenarios mounted at /commonroad/scenarios, solutions written
+# to /commonroad/solutions, summary and logs to /commonroad/logs when mounted. Build and test:
+# tools/container.sh build|run|test.
+
+# Build stage: the Debian build dependencies, a Release build, the unit tests, the .deb.
+FROM debian:bookworm-slim AS build
+ENV DEBIAN_FRONTEND=noninteractive
+WORKDIR /src
+COPY tools/setup_deps.sh tools/setup_deps.sh
+RUN tools/setup_deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . .
+RUN cmake --preset release \
+ && cmake --build --preset release -j "$(nproc)" \
+ && ctest --preset release -j "$(nproc)" -E "CorpusRegression" --output-on-failure \
+ && cd build && cpack -G DEB
+
+# Runtime stage: the .deb and its runtime packages (SUMO for interactive scenarios), no
+# compilers, no -dev packages.
+FROM debian:bookworm-slim
+ENV DEBIAN_FRONTEND=noninteractive
+COPY --from=build /src/build/frenetix_0.1.0_amd64.deb /tmp/
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends /tmp/frenetix_0.1.0_amd64.deb \
+ && rm -rf /var/lib/apt/lists/* /tmp/frenetix_0.1.0_amd64.deb
+COPY tools/container/entrypoint.sh /usr/local/bin/frenetix-competition
+ENV FRENETIX_BUDGET=6h FRENETIX_JOBS=2
+ENTRYPOINT ["/usr/local/bin/frenetix-competition"]
