@@ -28,7 +28,9 @@ install(FILES ${PROJECT_BINARY_DIR}/frenetixConfig.cmake
 # Debian package from the same install rules: `cpack -G DEB` in the build folder makes
 # frenetix_<version>_amd64.deb installed under /usr. Its dependencies are the Debian runtime
 # packages of the shared libraries the binary links (checked against ldd); SUMO's libtracicpp.so
-# ships in the sumo package itself, so a build with SUMO depends on sumo.
+# ships in the sumo package itself, and SUMO reads route files only with its XML schemas, which
+# ship in sumo-tools (without them an offline sumo quits on "invalid document structure"), so a
+# build with SUMO depends on both.
 set(CPACK_PACKAGE_NAME frenetix)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
@@ -40,7 +42,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libc6, libgcc-s1, libstdc++6, libtbb12, libyaml-cpp0.7, libtinyxml2-9, libspdlog1.10, libfmt9")
 if(FRENETIX_WITH_SUMO)
-  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", sumo")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", sumo, sumo-tools")
 endif()
 set(CPACK_GENERATOR DEB)
 # Packaging is the top-level project's business: an embedding project keeps its own CPack setup.
