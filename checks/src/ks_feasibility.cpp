@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <frenetix/checks/ks_feasibility.hpp>
+#include <frenetix/common/angle.hpp>
 
 namespace frenetix::checks {
 namespace {
@@ -29,7 +30,7 @@ KsState nudge(const VehicleParameters& p, KsState s) {
 
 std::array<double, 5> residual(const KsState& a, const KsState& b) {
     return {a.x - b.x, a.y - b.y, a.delta - b.delta, a.v - b.v,
-            std::remainder(a.psi - b.psi, 2 * M_PI)};
+            std::remainder(a.psi - b.psi, kTwoPi)};
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 
 namespace frenetix {
@@ -39,7 +40,7 @@ double winding_number(Vec2 p, const std::vector<Vec2>& ring) {
         const Vec2 b = ring[(i + 1) % ring.size()] - p;
         total += std::atan2(cross(a, b), dot(a, b));
     }
-    return total / (2.0 * 3.14159265358979323846);
+    return total / kTwoPi;
 }
 
 TEST(Polygon, PointInPolygonMatchesWindingNumberOnRandomStarPolygons) {
@@ -50,7 +51,7 @@ TEST(Polygon, PointInPolygonMatchesWindingNumberOnRandomStarPolygons) {
         std::vector<Vec2> ring;
         const int n = 3 + poly % 12;
         for (int k = 0; k < n; ++k) {
-            const double phi = 2.0 * 3.14159265358979323846 * k / n;
+            const double phi = kTwoPi * k / n;
             const double r = radius(rng);
             ring.push_back({r * std::cos(phi), r * std::sin(phi)});
         }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/common/angle.hpp>
 #include <frenetix/curvilinear/frame.hpp>
 
 #include "reference_curves.hpp"
@@ -101,7 +102,7 @@ TEST(Frame, InnerSideBeyondRadiusIsNeverOk) {
     // Points near the centre of the circle (q -> 0 or negative) project onto many places.
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> radius(0.0, 0.9 * r * 0.1);
-    std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
     for (int i = 0; i < 2000; ++i) {
         const double rho = radius(rng), phi = angle(rng);
         const Vec2 p{rho * std::cos(phi), rho * std::sin(phi)};  // q = rho / r < 0.09 < min_q

@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <frenetix/common/angle.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/cosimulation.hpp>
@@ -25,7 +26,6 @@ namespace {
 
 const std::string kExe = FRENETIX_CLI_PATH;
 const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
-constexpr double kPi = 3.14159265358979323846;
 
 bool process_alive(pid_t pid) {
     return pid > 0 && (::kill(pid, 0) == 0 || errno != ESRCH);

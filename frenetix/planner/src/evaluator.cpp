@@ -16,8 +16,7 @@ using checks::Infeasibility;
 using curvilinear::FrenetStateArc;
 
 namespace {
-constexpr std::size_t kMaxSteps = 1024;  // per-candidate scratch lives on the stack
-constexpr double kMinSpeed = 1e-3;       // below it d' and d'' are not derived from time rates
+constexpr double kMinSpeed = 1e-3;  // below it d' and d'' are not derived from time rates
 }  // namespace
 
 struct Evaluator::Arena {

@@ -27,8 +27,6 @@ namespace {
 
 enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2 };
 
-constexpr std::size_t kMaxSteps = 1024;
-
 /// The states a candidate is judged by: its own, or the simulated tracking of it.
 struct Path {
     std::span<const double> x, y, theta, v;

@@ -3,6 +3,7 @@
 #include <map>
 
 #include <frenetix/checks/road.hpp>
+#include <frenetix/common/angle.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 
 namespace frenetix::sim {
@@ -112,8 +113,7 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
             // The turn rate from the last two headings: a vehicle turning at a junction is
             // predicted along its arc (CTRV), not straight across the neighbouring lanes.
             if (const auto it = previous_heading.find(v.id); it != previous_heading.end()) {
-                const double w =
-                    std::remainder(v.theta - it->second, 2.0 * 3.14159265358979323846) / config.dt;
+                const double w = std::remainder(v.theta - it->second, kTwoPi) / config.dt;
                 o.initial_state->yaw_rate = scenario::RealRange::of(w);
             }
             d.obstacles.push_back(std::move(o));

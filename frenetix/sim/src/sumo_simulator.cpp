@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <frenetix/common/angle.hpp>
 #include <frenetix/common/oriented_box.hpp>
 #include <frenetix/sim/sumo_simulator.hpp>
 
@@ -24,7 +25,6 @@ namespace frenetix::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const char* const kEgo = "ego";
 
 std::string last_line(const std::filesystem::path& log) {

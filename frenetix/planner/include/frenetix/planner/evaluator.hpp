@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -16,6 +17,10 @@
 #include <frenetix/sampling/polynomial.hpp>
 
 namespace frenetix::planner {
+
+/// The longest candidate, in time steps: per-candidate scratch arrays of this size live on the
+/// stack in the evaluator and in selection (no allocation per trajectory).
+inline constexpr std::size_t kMaxSteps = 1024;
 
 struct EvaluatorConfig {
     int threads = 2;      ///< size of the evaluator's TBB task arena
