@@ -18,8 +18,7 @@ std::optional<CollisionHit> first_collision(const prediction::Occupancy& world, 
         const auto shapes = world.at(step);
         if (shapes.empty())
             continue;
-        const Vec2 c{x[i] + ego.center_offset * std::cos(theta[i]),
-                     y[i] + ego.center_offset * std::sin(theta[i])};
+        const Vec2 c = ahead_of({x[i], y[i]}, theta[i], ego.center_offset);
         const OrientedBox box(c, theta[i], ego.length, ego.width);
         std::optional<CollisionHit> hit;
         for (const OccupancyShape& s : shapes) {
@@ -82,8 +81,7 @@ std::optional<double> min_clearance(const prediction::Occupancy& world, int firs
         const auto shapes = world.at(first_step + static_cast<int>(i));
         if (shapes.empty())
             continue;
-        const Vec2 c{x[i] + ego.center_offset * std::cos(theta[i]),
-                     y[i] + ego.center_offset * std::sin(theta[i])};
+        const Vec2 c = ahead_of({x[i], y[i]}, theta[i], ego.center_offset);
         const OrientedBox box(c, theta[i], ego.length, ego.width);
         for (const OccupancyShape& s : shapes) {
             double d = 0.0;

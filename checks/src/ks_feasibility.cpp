@@ -5,6 +5,7 @@
 
 #include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/common/angle.hpp>
+#include <frenetix/scenario/ks_solution_state.hpp>
 
 namespace frenetix::checks {
 namespace {
@@ -37,10 +38,8 @@ std::array<double, 5> residual(const KsState& a, const KsState& b) {
 
 PairVerdict check_ks_pair(const VehicleParameters& p, const scenario::SolutionState& from,
                           const scenario::SolutionState& to, double dt) {
-    const KsState s0 = nudge(
-        p, centre_to_rear(p, from.x, from.y, from.steering_angle, from.velocity, from.orientation));
-    const KsState s1 =
-        centre_to_rear(p, to.x, to.y, to.steering_angle, to.velocity, to.orientation);
+    const KsState s0 = nudge(p, scenario::ks_state_of(p, from));
+    const KsState s1 = scenario::ks_state_of(p, to);
     // Bounded Gauss-Newton on the two inputs, from the finite-difference guess. The bounds are
     // the input limits; a solution on a bound that still misses the next state is infeasible.
     KsInput u{std::clamp((s1.delta - s0.delta) / dt, p.v_delta_min, p.v_delta_max),

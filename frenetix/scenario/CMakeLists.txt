@@ -4,6 +4,7 @@ frenetix_add_library(scenario
   src/corpus.cpp
   src/default_scenario.cpp
   src/enums.cpp
+  src/ks_solution_state.cpp
   src/model.cpp
   src/scenario.cpp
   src/scenario_error.cpp

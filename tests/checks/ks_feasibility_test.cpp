@@ -5,6 +5,7 @@
 
 #include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/common/ks_model.hpp>
+#include <frenetix/scenario/ks_solution_state.hpp>
 
 namespace frenetix::checks {
 namespace {
@@ -44,15 +45,7 @@ std::vector<scenario::SolutionState> drive(const VehicleParameters& p,
                                            bool clip = true) {
     KsState s = centre_to_rear(p, 10.0, 5.0, 0.0, 10.0, 0.3);
     std::vector<scenario::SolutionState> out;
-    auto emit = [&](int k) {
-        scenario::SolutionState st;
-        st.time = k;
-        rear_to_centre(p, s, st.x, st.y);
-        st.orientation = s.psi;
-        st.velocity = s.v;
-        st.steering_angle = s.delta;
-        out.push_back(st);
-    };
+    auto emit = [&](int k) { out.push_back(scenario::solution_state_of(p, s, k)); };
     emit(0);
     VehicleParameters loose = p;
     if (!clip) {

@@ -8,6 +8,7 @@
 #include <frenetix/common/vehicle.hpp>
 #include <frenetix/costs/tr1.hpp>
 #include <frenetix/costs/tr1_cost.hpp>
+#include <frenetix/scenario/ks_solution_state.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
 #include "../support/test_support.hpp"
@@ -32,15 +33,7 @@ scenario::Solution driven(const std::vector<KsInput>& inputs, double v0 = 10.0, 
     KsState s = centre_to_rear(p, 10.0, 0.0, 0.0, v0, psi0);
     scenario::PlanningProblemSolution pp;
     pp.planning_problem_id = 7;
-    auto emit = [&](int k) {
-        SolutionState st;
-        st.time = k;
-        rear_to_centre(p, s, st.x, st.y);
-        st.orientation = s.psi;
-        st.velocity = s.v;
-        st.steering_angle = s.delta;
-        pp.states.push_back(st);
-    };
+    auto emit = [&](int k) { pp.states.push_back(scenario::solution_state_of(p, s, k)); };
     emit(0);
     for (std::size_t k = 0; k < inputs.size(); ++k) {
         s = ks_integrate(p, s, inputs[k], 0.1, 20);

@@ -14,6 +14,7 @@
 #include <frenetix/planner/tracking.hpp>
 #include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
+#include <frenetix/scenario/ks_solution_state.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
@@ -104,15 +105,7 @@ TEST(Tracking, ExecutedStatesAreKsFeasibleForRandomTargets) {
     std::uniform_real_distribution<double> kappa(-0.6, 0.6), speed(0.0, 30.0);
     KsState s{0, 0, 0.0, 8.0, 0.3};
     std::vector<scenario::SolutionState> states;
-    auto push = [&](int t) {
-        scenario::SolutionState st;
-        st.time = t;
-        rear_to_centre(p, s, st.x, st.y);
-        st.orientation = s.psi;
-        st.velocity = s.v;
-        st.steering_angle = s.delta;
-        states.push_back(st);
-    };
+    auto push = [&](int t) { states.push_back(scenario::solution_state_of(p, s, t)); };
     push(0);
     for (int k = 1; k <= 300; ++k) {
         const TrackingTarget t{0, 0, 0, speed(rng), kappa(rng)};

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <frenetix/common/ks_model.hpp>
+#include <frenetix/common/vec2.hpp>
 
 namespace frenetix {
 
@@ -54,12 +55,14 @@ KsState ks_integrate(const VehicleParameters& p, const KsState& s0, const KsInpu
 
 KsState centre_to_rear(const VehicleParameters& p, double x, double y, double delta, double v,
                        double psi) {
-    return {x - p.b_r * std::cos(psi), y - p.b_r * std::sin(psi), delta, v, psi};
+    const Vec2 rear = ahead_of({x, y}, psi, -p.b_r);
+    return {rear.x, rear.y, delta, v, psi};
 }
 
 void rear_to_centre(const VehicleParameters& p, const KsState& s, double& x, double& y) {
-    x = s.x + p.b_r * std::cos(s.psi);
-    y = s.y + p.b_r * std::sin(s.psi);
+    const Vec2 c = ahead_of({s.x, s.y}, s.psi, p.b_r);
+    x = c.x;
+    y = c.y;
 }
 
 }  // namespace frenetix

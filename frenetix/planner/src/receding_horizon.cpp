@@ -12,6 +12,7 @@
 #include <frenetix/planner/goal_aim.hpp>
 #include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/planner/tracking.hpp>
+#include <frenetix/scenario/ks_solution_state.hpp>
 
 namespace frenetix::planner {
 
@@ -38,16 +39,6 @@ const char* to_string(RunStatus s) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-scenario::SolutionState to_solution_state(const VehicleParameters& p, const KsState& s, int t) {
-    scenario::SolutionState out;
-    out.time = t;
-    rear_to_centre(p, s, out.x, out.y);
-    out.orientation = s.psi;
-    out.velocity = s.v;
-    out.steering_angle = s.delta;
-    return out;
-}
 
 /// Speed limits of the route's lanelets, looked up by the lanelet under the vehicle centre.
 class SpeedLimits {
@@ -115,7 +106,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
         p.initial_state.orientation.value());
     double accel = p.initial_state.acceleration ? p.initial_state.acceleration->value() : 0.0;
-    run.states.push_back(to_solution_state(veh, ego, t0));
+    run.states.push_back(scenario::solution_state_of(veh, ego, t0));
     // The first state is the initial state as given (the checker compares them).
     run.states[0].x = p.initial_state.position.x;
     run.states[0].y = p.initial_state.position.y;
@@ -245,7 +236,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         accel = u.a;
         ++plan_index;
         ++since_replan;
-        run.states.push_back(to_solution_state(veh, ego, step + 1));
+        run.states.push_back(scenario::solution_state_of(veh, ego, step + 1));
         if (executed && !executed(run.states.back())) {
             run.status = RunStatus::aborted;
             run.message = "stopped by the simulation at time step " + std::to_string(step + 1);

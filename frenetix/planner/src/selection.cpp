@@ -15,8 +15,7 @@ bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
                    std::span<const double> y, std::span<const double> theta,
                    const checks::EgoFootprint& box) {
     for (std::size_t i = 0; i < x.size(); ++i) {
-        const Vec2 c{x[i] + box.center_offset * std::cos(theta[i]),
-                     y[i] + box.center_offset * std::sin(theta[i])};
+        const Vec2 c = ahead_of({x[i], y[i]}, theta[i], box.center_offset);
         if (!road.contains(OrientedBox(c, theta[i], box.length, box.width)))
             return false;
     }

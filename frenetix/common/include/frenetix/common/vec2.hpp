@@ -43,6 +43,11 @@ struct Vec2 {
 [[nodiscard]] constexpr Vec2 midpoint(Vec2 a, Vec2 b) {
     return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
 }
+/// The point `distance` ahead of p along `heading` (behind it for a negative distance): the
+/// rear-axle <-> box-centre shift of the vehicle model and of every box placed along a path.
+[[nodiscard]] inline Vec2 ahead_of(Vec2 p, double heading, double distance) {
+    return {p.x + distance * std::cos(heading), p.y + distance * std::sin(heading)};
+}
 [[nodiscard]] inline bool is_finite(Vec2 a) {
     return std::isfinite(a.x) && std::isfinite(a.y);
 }
