@@ -388,8 +388,12 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     one->evaluate(request(8, 10, 10));
     two->evaluate(request(8, 10, 10));
     const checks::EgoFootprint ego{4.508, 1.610};
-    const Selection a = select_collision_free(*one, world, 0, ego, 16);
-    const Selection b = select_collision_free(*two, world, 0, ego, 64);
+    SelectionChecks small_batches, large_batches;  // collision only
+    small_batches.ego = large_batches.ego = ego;
+    small_batches.batch = 16;
+    large_batches.batch = 64;
+    const Selection a = select_collision_free(*one, world, 0, small_batches);
+    const Selection b = select_collision_free(*two, world, 0, large_batches);
     ASSERT_TRUE(a.candidate.has_value());
     EXPECT_EQ(a.candidate, b.candidate);  // independent of threads and batch size
     EXPECT_GT(a.colliding, 0u);           // the cheapest ones hit the car

@@ -52,7 +52,7 @@ void add_plan_command(CLI::App& app, Action& action) {
         "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
         "section's sampling variants run in turn until one is (retry names it; \"none\").\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
-        "time_limit, stuck. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
+        "time_limit. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();
     cmd->add_option("--out", *out, "output folder (created)")->required();
     cmd->add_option("--config", *config,

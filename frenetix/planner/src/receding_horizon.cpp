@@ -28,8 +28,6 @@ const char* to_string(RunStatus s) {
             return "no_route";
         case RunStatus::time_limit:
             return "time_limit";
-        case RunStatus::stuck:
-            return "stuck";
         case RunStatus::aborted:
             return "aborted";
     }

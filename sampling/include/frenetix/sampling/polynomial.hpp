@@ -10,8 +10,10 @@ struct PolyEval {
     double x = 0.0, dx = 0.0, ddx = 0.0, dddx = 0.0;
 };
 
-/// x(t) = sum c[k] t^k, fixed degree, evaluated with Horner's rule. Plain multiply-adds, not
-/// std::fma: in the portable build (no -mfma) std::fma is a library call per operation.
+/// x(t) = sum c[k] t^k, fixed degree, evaluated with Horner's rule. eval2, the evaluator's inner
+/// loop, uses plain multiply-adds: in the portable build (no -mfma) std::fma is a library call per
+/// operation. eval's derivative terms use std::fma (one call per candidate and step of the few
+/// places that need the jerk; rewriting them would move results in the last bits).
 template <int Degree>
 struct Polynomial {
     static_assert(Degree >= 3 && Degree <= 5, "quartic or quintic (cubic allowed for tests)");

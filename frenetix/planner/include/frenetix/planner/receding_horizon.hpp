@@ -23,15 +23,7 @@ struct PlannerSetup {
 };
 
 /// How a planning problem's run ended.
-enum class RunStatus {
-    goal_reached,
-    collision,
-    goal_not_reached,
-    no_route,
-    time_limit,
-    stuck,
-    aborted
-};
+enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, aborted };
 [[nodiscard]] const char* to_string(RunStatus s);
 
 struct ProblemRun {

@@ -49,17 +49,6 @@ struct SelectionChecks {
                                               const prediction::Occupancy& world, int first_step,
                                               const SelectionChecks& checks);
 
-/// The old form: collision only.
-[[nodiscard]] inline Selection select_collision_free(const Evaluator& evaluator,
-                                                     const prediction::Occupancy& world,
-                                                     int first_step,
-                                                     const checks::EgoFootprint& ego,
-                                                     std::size_t batch = 64) {
-    return select_collision_free(
-        evaluator, world, first_step,
-        SelectionChecks{ego, nullptr, {}, batch, {}, nullptr, {}, 0.1, false});
-}
-
 /// Whether every box of the trajectory (position shifted by the footprint's centre offset) lies
 /// on the road.
 [[nodiscard]] bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
