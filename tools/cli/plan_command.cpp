@@ -26,7 +26,7 @@ namespace {
 std::string status_of(const planner::ScenarioRun& run, const Judgement& j) {
     for (const auto& p : run.problems) {
         if (p.status != planner::RunStatus::goal_reached)
-            return planner::to_string(p.status);
+            return std::string(planner::to_string(p.status));
     }
     return verdict_status(j);
 }

@@ -10,7 +10,7 @@
 
 namespace frenetix::planner {
 
-const char* to_string(Rung r) {
+std::string_view to_string(Rung r) {
     switch (r) {
         case Rung::sampling:
             return "sampling";

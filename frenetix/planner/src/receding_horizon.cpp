@@ -16,7 +16,7 @@
 
 namespace frenetix::planner {
 
-const char* to_string(RunStatus s) {
+std::string_view to_string(RunStatus s) {
     switch (s) {
         case RunStatus::goal_reached:
             return "goal_reached";

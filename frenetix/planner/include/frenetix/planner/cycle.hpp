@@ -3,6 +3,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <frenetix/checks/road.hpp>
@@ -29,7 +30,7 @@ enum class Rung {
     previous_plan,
     brake
 };
-[[nodiscard]] const char* to_string(Rung r);
+[[nodiscard]] std::string_view to_string(Rung r);
 
 /// One rung tried: what it sampled and why its candidates were rejected.
 struct RungLog {

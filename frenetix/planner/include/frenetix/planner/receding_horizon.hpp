@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <frenetix/checks/road.hpp>
@@ -24,7 +25,7 @@ struct PlannerSetup {
 
 /// How a planning problem's run ended.
 enum class RunStatus { goal_reached, collision, goal_not_reached, no_route, time_limit, aborted };
-[[nodiscard]] const char* to_string(RunStatus s);
+[[nodiscard]] std::string_view to_string(RunStatus s);
 
 struct ProblemRun {
     int planning_problem_id = 0;
