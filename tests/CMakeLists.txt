@@ -2,7 +2,7 @@ include(GoogleTest)
 
 add_library(frenetix_test_support STATIC support/test_support.cpp)
 target_include_directories(frenetix_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(frenetix_test_support PUBLIC frenetix::scenario)
+target_link_libraries(frenetix_test_support PUBLIC frenetix::scenario frenetix::corpus)
 target_compile_definitions(frenetix_test_support PRIVATE
   FRENETIX_TEST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
 frenetix_target_defaults(frenetix_test_support)

@@ -36,7 +36,7 @@ if(FRENETIX_BUILD_BENCHMARKS)
     bench/bench_collision.cpp
     bench/bench_plan.cpp)
   target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner frenetix::checks
-                                             frenetix::prediction TBB::tbb
+                                             frenetix::prediction frenetix::corpus TBB::tbb
                                              benchmark::benchmark)
   target_compile_definitions(frenetix-bench PRIVATE
     FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios"

@@ -5,6 +5,7 @@ frenetix_add_library(common
   src/config_dir.cpp
   src/ks_model.cpp
   src/oriented_box.cpp
+  src/parse.cpp
   src/polygon.cpp
   src/vehicle.cpp
   src/polyline.cpp)

@@ -1,7 +1,6 @@
 # The immutable scenario model and CommonRoad scenario/solution XML; knows nothing of planning.
 frenetix_add_library(scenario
   src/atomic_file.cpp
-  src/corpus.cpp
   src/default_scenario.cpp
   src/enums.cpp
   src/ks_solution_state.cpp

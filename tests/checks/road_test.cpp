@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/checks/road.hpp>
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
@@ -111,7 +111,7 @@ TEST(Road, DefaultScenarioAndCorpusStartsAreOnTheRoad) {
     std::vector<std::string> off;
     std::size_t problems = 0;
     std::size_t expected_problems = 0;
-    for (const auto& row : scenario::read_manifest(*dir / "MANIFEST.tsv")) {
+    for (const auto& row : corpus::read_manifest(*dir / "MANIFEST.tsv")) {
         expected_problems += row.planning_problems;
         const auto s = scenario::read_scenario(row.scenario_file(*dir));
         const DrivableArea area = DrivableArea::build(s, RoadConfig{});

@@ -10,8 +10,8 @@
 
 #include <frenetix/checks/collision.hpp>
 #include <frenetix/checks/road.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/prediction/occupancy.hpp>
-#include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
@@ -77,11 +77,11 @@ TEST(CorpusUnsolvable, EveryProofHoldsForEveryStartTheCheckerAccepts) {
             << "scenario corpus not found: set FRENETIX_SCENARIOS or provide ../shared/scenarios";
     const auto proofs = read_proofs();
     ASSERT_FALSE(proofs.empty());
-    const auto manifest = scenario::read_manifest(*dir / "MANIFEST.tsv");
+    const auto manifest = corpus::read_manifest(*dir / "MANIFEST.tsv");
     for (const Proof& proof : proofs) {
         SCOPED_TRACE(proof.benchmark_id + " problem " + std::to_string(proof.problem) + " " +
                      proof.kind);
-        const scenario::ManifestRow* row = nullptr;
+        const corpus::ManifestRow* row = nullptr;
         for (const auto& r : manifest) {
             if (r.benchmark_id == proof.benchmark_id)
                 row = &r;

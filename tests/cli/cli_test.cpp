@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
 #include "../support/test_support.hpp"
@@ -76,7 +76,7 @@ TEST(Cli, InfoMatchesManifestForEveryCorpusScenario) {
         GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
                         "../shared/scenarios";
     }
-    const auto rows = scenario::read_manifest(*dir / "MANIFEST.tsv");
+    const auto rows = corpus::read_manifest(*dir / "MANIFEST.tsv");
     ASSERT_FALSE(rows.empty());
     for (const auto& row : rows) {
         const auto r = test::run_command(kExe + " info " + quote(row.scenario_file(*dir)));

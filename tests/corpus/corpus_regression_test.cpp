@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/corpus/manifest.hpp>
 
 #include "../support/test_support.hpp"
 
@@ -56,7 +56,7 @@ TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
                         "../shared/scenarios";
     }
     std::size_t expected_rows = 0;
-    for (const auto& row : scenario::read_manifest(*dir / "MANIFEST.tsv"))
+    for (const auto& row : corpus::read_manifest(*dir / "MANIFEST.tsv"))
         expected_rows += row.kind == "noninteractive" ? 1 : 0;
     test::TempDir out;
     const auto r = test::run_command(std::string(FRENETIX_CLI_PATH) + " batch '" +

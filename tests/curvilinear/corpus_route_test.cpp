@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/curvilinear/settings.hpp>
-#include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
@@ -26,7 +26,7 @@ TEST(CorpusRoutes, EveryPlanningProblemHasARouteAndADomainCoveringStartAndGoal) 
     std::mt19937 rng(9);
     double worst_round_trip = 0.0;
     std::size_t expected_problems = 0;
-    for (const auto& row : scenario::read_manifest(*dir / "MANIFEST.tsv")) {
+    for (const auto& row : corpus::read_manifest(*dir / "MANIFEST.tsv")) {
         expected_problems += row.planning_problems;
         const auto s = scenario::read_scenario(row.scenario_file(*dir));
         for (const auto& p : s.planning_problems()) {

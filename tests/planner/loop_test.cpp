@@ -7,12 +7,12 @@
 #include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/checks/road.hpp>
 #include <frenetix/checks/solution_checker.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/planner/goal_aim.hpp>
 #include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/planner/tracking.hpp>
-#include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/ks_solution_state.hpp>
 #include <frenetix/scenario/xml_reader.hpp>

@@ -4,19 +4,26 @@
 
 #include <gtest/gtest.h>
 
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/summary.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
 #include "../support/test_support.hpp"
 
-namespace frenetix::scenario {
+namespace frenetix::corpus {
 
 // gtest prints parameters in test names and failures; the benchmark ID says it all.
 void PrintTo(const ManifestRow& row, std::ostream* os) {
     *os << row.benchmark_id;
 }
+
+}  // namespace frenetix::corpus
+
+namespace frenetix::scenario {
+
+using corpus::ManifestRow;
+using corpus::read_manifest;
 
 namespace {
 

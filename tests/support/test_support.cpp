@@ -7,6 +7,10 @@
 
 #include <sys/wait.h>
 
+#include <frenetix/corpus/manifest.hpp>
+
+#include <frenetix/corpus/manifest.hpp>
+
 namespace frenetix::test {
 
 namespace fs = std::filesystem;
@@ -62,12 +66,7 @@ CommandResult run_command(const std::string& command_line) {
 }
 
 std::optional<fs::path> corpus_dir() {
-    const char* env = std::getenv("FRENETIX_SCENARIOS");
-    const fs::path dir = (env && *env) ? fs::path(env) : fs::path(FRENETIX_TEST_CORPUS_DIR);
-    if (fs::is_regular_file(dir / "MANIFEST.tsv")) {
-        return dir;
-    }
-    return std::nullopt;
+    return corpus::find_corpus(FRENETIX_TEST_CORPUS_DIR);
 }
 
 std::string replace_once(std::string text, std::string_view from, std::string_view to) {

@@ -11,8 +11,8 @@
 #include <tbb/task_arena.h>
 
 #include <frenetix/checks/collision.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/prediction/occupancy.hpp>
-#include <frenetix/scenario/corpus.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 namespace {
@@ -21,13 +21,13 @@ using namespace frenetix;
 
 const scenario::Scenario* largest_scenario() {
     static const std::optional<scenario::Scenario> s = []() -> std::optional<scenario::Scenario> {
-        const auto corpus = scenario::find_corpus(FRENETIX_DEFAULT_SCENARIO_DIR);
-        if (!corpus)
+        const auto dir = corpus::find_corpus(FRENETIX_DEFAULT_SCENARIO_DIR);
+        if (!dir)
             return std::nullopt;
         std::filesystem::path largest;
         std::uintmax_t size = 0;
-        for (const auto& row : scenario::read_manifest(*corpus / "MANIFEST.tsv")) {
-            const auto f = row.scenario_file(*corpus);
+        for (const auto& row : corpus::read_manifest(*dir / "MANIFEST.tsv")) {
+            const auto f = row.scenario_file(*dir);
             if (std::filesystem::file_size(f) > size) {
                 size = std::filesystem::file_size(f);
                 largest = f;

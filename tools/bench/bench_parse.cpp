@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
@@ -15,15 +15,15 @@ namespace fs = std::filesystem;
 using namespace frenetix::scenario;
 
 void BM_ParseLargestCorpusFile(benchmark::State& state) {
-    const auto corpus = find_corpus(FRENETIX_DEFAULT_SCENARIO_DIR);
-    if (!corpus) {
+    const auto dir = frenetix::corpus::find_corpus(FRENETIX_DEFAULT_SCENARIO_DIR);
+    if (!dir) {
         state.SkipWithError("scenario corpus not found (set FRENETIX_SCENARIOS)");
         return;
     }
     fs::path largest;
     std::uintmax_t size = 0;
-    for (const auto& row : read_manifest(*corpus / "MANIFEST.tsv")) {
-        const fs::path f = row.scenario_file(*corpus);
+    for (const auto& row : frenetix::corpus::read_manifest(*dir / "MANIFEST.tsv")) {
+        const fs::path f = row.scenario_file(*dir);
         if (fs::file_size(f) > size) {
             size = fs::file_size(f);
             largest = f;

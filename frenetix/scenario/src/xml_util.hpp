@@ -8,6 +8,7 @@
 
 #include <tinyxml2.h>
 
+#include <frenetix/common/parse.hpp>
 #include <frenetix/common/vec2.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
@@ -58,9 +59,8 @@ class XmlContext {
     std::string file_;
 };
 
-/// Parses a finite double (decimal or exponent form, optional sign); nullopt otherwise.
-[[nodiscard]] std::optional<double> parse_real(std::string_view text);
-[[nodiscard]] std::optional<int> parse_int(std::string_view text);
-[[nodiscard]] std::string_view trim(std::string_view text);
+using frenetix::parse_int;
+using frenetix::parse_real;
+using frenetix::trim;
 
 }  // namespace frenetix::scenario::detail

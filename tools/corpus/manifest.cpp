@@ -3,11 +3,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <frenetix/scenario/corpus.hpp>
+#include <frenetix/common/parse.hpp>
+#include <frenetix/corpus/manifest.hpp>
 
-#include "xml_util.hpp"
-
-namespace frenetix::scenario {
+namespace frenetix::corpus {
 
 std::filesystem::path ManifestRow::scenario_file(const std::filesystem::path& corpus) const {
     if (!path.empty() && path.back() == '/') {
@@ -58,7 +57,7 @@ std::vector<ManifestRow> read_manifest(const std::filesystem::path& manifest) {
             return cells[c];
         };
         auto count = [&](std::size_t c) {
-            auto v = detail::parse_int(cell(c));
+            auto v = parse_int(cell(c));
             if (!v || *v < 0) {
                 throw std::runtime_error(manifest.string() + ":" + std::to_string(line_no) +
                                          ": column " + header[c] + " is not a count");
@@ -74,7 +73,7 @@ std::vector<ManifestRow> read_manifest(const std::filesystem::path& manifest) {
         r.dynamic_obstacles = count(c_dyn);
         r.static_obstacles = count(c_sta);
         r.planning_problems = count(c_pp);
-        auto dt = detail::parse_real(cell(c_dt));
+        auto dt = parse_real(cell(c_dt));
         if (!dt) {
             throw std::runtime_error(manifest.string() + ":" + std::to_string(line_no) +
                                      ": column dt is not a number");
@@ -95,4 +94,4 @@ std::optional<std::filesystem::path> find_corpus(const std::filesystem::path& fa
     return std::nullopt;
 }
 
-}  // namespace frenetix::scenario
+}  // namespace frenetix::corpus

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace frenetix::scenario {
+/// The shared scenario corpus (../shared/scenarios) as the tests and benchmarks read it; not part
+/// of the installed libraries.
+namespace frenetix::corpus {
 
 /// One row of a scenario corpus' MANIFEST.tsv (tab-separated, header row, columns named below).
 struct ManifestRow {
@@ -32,4 +34,4 @@ struct ManifestRow {
 [[nodiscard]] std::optional<std::filesystem::path> find_corpus(
     const std::filesystem::path& fallback);
 
-}  // namespace frenetix::scenario
+}  // namespace frenetix::corpus
