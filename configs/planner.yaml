@@ -53,6 +53,10 @@ loop:
   goal_miss_weight: 5.0             # per m^2 short of the goal region at its deadline
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
+  selection_batch: 64               # candidates checked per parallel batch (speed only)
+  obstacle_band_m: 3.0              # lane band beyond the widest offset for the distance term
+  steps_without_goal_time: 200      # how long a problem without a goal time runs
+  reach_margin_m: 2.0               # added to a cycle's reach when filtering obstacles
 prediction:
   inflation_per_s_m: 0.5            # obstacles known only by their state: box growth per second
   use_turn_rate: true

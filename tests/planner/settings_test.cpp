@@ -56,6 +56,18 @@ void expect_config_error(const std::string& from, const std::string& to, const s
     }
 }
 
+TEST(PlannerSettings, FormerlyHardCodedLoopSettingsComeFromTheFileAndAreChecked) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_EQ(s.loop.selection_batch, 64);
+    EXPECT_DOUBLE_EQ(s.loop.obstacle_band_m, 3.0);
+    EXPECT_EQ(s.loop.steps_without_goal_time, 200);
+    EXPECT_DOUBLE_EQ(s.loop.reach_margin_m, 2.0);
+    expect_config_error("  selection_batch: 64 ", "  selection_batch: 0 ", "selection_batch");
+    expect_config_error("  steps_without_goal_time: 200 ", "  steps_without_goal_time: 0 ",
+                        "steps_without_goal_time");
+    expect_config_error("  obstacle_band_m: 3.0 ", "  obstacle_band_m: -1.0 ", "obstacle_band_m");
+}
+
 TEST(PlannerSettings, ApproachSpeedFactorsAreFractionsAndTheFirstIsTheLoops) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.approach_speed_factors, (std::vector<double>{1.0, 0.5}));

@@ -62,7 +62,7 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     set_margin(loop.safety_margin_m);
     checks_.road = road;
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
-    checks_.batch = 64;
+    checks_.batch = static_cast<std::size_t>(loop.selection_batch);
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
     manoeuvres_ = manoeuvre_grid(loop.manoeuvre_accelerations, loop.manoeuvre_steering_angles);
 }
@@ -89,7 +89,8 @@ void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int ste
     // Only obstacles a candidate could have ahead in its lane band count: not behind the start,
     // not beyond the widest sampled offset plus the band.
     const double s_min = start_.frenet.s;
-    const double d_reach = std::max(std::abs(sampling_.d_min), std::abs(sampling_.d_max)) + 3.0;
+    const double d_reach =
+        std::max(std::abs(sampling_.d_min), std::abs(sampling_.d_max)) + loop_.obstacle_band_m;
     const int n = sampling_.horizon_steps() + 1;
     for (int i = 0; i < n; ++i) {
         row_.clear();

@@ -44,6 +44,14 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.goal_miss_weight = n.real_in("goal_miss_weight", 0.0, 1e6);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);
+    c.selection_batch = n.integer("selection_batch");
+    if (c.selection_batch < 1)
+        throw ConfigError("loop.selection_batch must be at least 1");
+    c.obstacle_band_m = n.real_in("obstacle_band_m", 0.0, 100.0);
+    c.steps_without_goal_time = n.integer("steps_without_goal_time");
+    if (c.steps_without_goal_time < 1)
+        throw ConfigError("loop.steps_without_goal_time must be at least 1");
+    c.reach_margin_m = n.real_in("reach_margin_m", 0.0, 1000.0);
     n.finish();
     if (c.replan_every_steps < 1)
         throw ConfigError("loop.replan_every_steps must be >= 1");

@@ -139,7 +139,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     for (const auto& g : p.goal_states)
         last_step = std::max(last_step, g.time.end);
     if (p.goal_states.empty())
-        last_step = t0 + 200;
+        last_step = t0 + loop.steps_without_goal_time;
     last_step += loop.max_extra_steps;
     SpeedLimits limits(s, report.route, std::max(loop.default_speed_mps, ego.v));
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
@@ -174,7 +174,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         }
         const double reach_len = ego.v * horizon * dt + 0.5 * veh.a_max * std::pow(horizon * dt, 2);
         const prediction::Occupancy occupancy =
-            world(step, horizon + 1, {{cx, cy}, reach_len + veh.length + 2.0});
+            world(step, horizon + 1, {{cx, cy}, reach_len + veh.length + loop.reach_margin_m});
         if (since_replan >= loop.replan_every_steps || plan_index + 1 >= plan.size()) {
             const auto cycle_start = Clock::now();
             const auto f = frame.to_frenet({cx, cy});

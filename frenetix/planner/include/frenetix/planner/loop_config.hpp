@@ -57,6 +57,17 @@ struct LoopConfig {
     int max_extra_steps = 0;
     /// Wall-clock limit per planning problem, seconds (status time_limit beyond it).
     double wall_time_limit_s = 300.0;
+    /// Candidates checked for collision and road per parallel batch in selection (a batch's
+    /// lowest-ranked pass wins, so the choice does not depend on it; the speed does).
+    int selection_batch = 64;
+    /// Obstacles count for the planner's TR1 distance term when their centre lies within the
+    /// widest sampled lateral offset plus this band (TR1 itself counts |d_e - d_o| < 2.8 m).
+    double obstacle_band_m = 3.0;
+    /// Steps a problem without a goal time runs.
+    int steps_without_goal_time = 200;
+    /// Margin added to the reach of a cycle (distance the ego can cover in the horizon plus its
+    /// length) when obstacles are filtered by whether they can be reached at all.
+    double reach_margin_m = 2.0;
 
     [[nodiscard]] static LoopConfig from_config(ConfigNode node);
 };
