@@ -1,7 +1,6 @@
 # Sampling, feasibility and cost settings of one planning cycle. Every key is required; unknown
 # keys are errors.
-sampling:
-  dt_s: 0.1
+sampling:                           # time step: the scenario's own (dt of the file)
   horizon_s: 3.0                    # every candidate is extended to the full horizon
   t_min_s: 1.1
   d_min_m: -3.0

@@ -12,7 +12,6 @@ int SamplingConfig::horizon_steps() const {
 
 SamplingConfig SamplingConfig::from_config(ConfigNode n) {
     SamplingConfig c;
-    c.dt = n.real_in("dt_s", 0.001, 1.0);
     c.horizon = n.real_in("horizon_s", 0.1, 30.0);
     c.t_min = n.real_in("t_min_s", 0.01, 30.0);
     c.d_min = n.real_in("d_min_m", -50.0, 50.0);

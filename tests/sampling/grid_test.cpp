@@ -49,7 +49,7 @@ TEST(Grid, LinspaceAndConfigErrors) {
     const auto l = linspace(-3.0, 3.0, 5);
     EXPECT_EQ(l, (std::vector<double>{-3.0, -1.5, 0.0, 1.5, 3.0}));
     ConfigNode bad = ConfigNode::load_text(
-        "dt_s: 0.1\nhorizon_s: 3\nt_min_s: 4\nd_min_m: -3\nd_max_m: 3\nlevel_min: 2\nlevel_max: 5\n"
+        "horizon_s: 3\nt_min_s: 4\nd_min_m: -3\nd_max_m: 3\nlevel_min: 2\nlevel_max: 5\n"
         "base_count: 3\nlow_velocity_threshold_mps: 2\nvelocity_floor_mps: 0.001\n"
         "velocity_cap_mps: 36\naccel_up_fraction: 0.1667\n",
         "s.yaml");

@@ -9,7 +9,7 @@
 namespace frenetix::sampling {
 
 struct SamplingConfig {
-    double dt = 0.1;       ///< s
+    double dt = 0.1;       ///< s; not in the YAML: the planning loop plans on the scenario's dt
     double horizon = 3.0;  ///< s; every candidate is extended to it
     double t_min = 1.1;    ///< shortest end time, s
     double d_min = -3.0;   ///< lateral end offsets, m
