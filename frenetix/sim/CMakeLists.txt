@@ -4,8 +4,7 @@
 frenetix_add_library(sim
   src/cosimulation.cpp
   src/interactive_scenario.cpp)
-target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
-                                   PRIVATE yaml-cpp::yaml-cpp)
+target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario)
 if(FRENETIX_WITH_SUMO)
   target_sources(frenetix_sim PRIVATE src/sumo_simulator.cpp)
   target_link_libraries(frenetix_sim PRIVATE SUMO::libtracicpp)

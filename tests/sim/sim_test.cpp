@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <frenetix/common/angle.hpp>
+#include <frenetix/common/config.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/cosimulation.hpp>
@@ -85,12 +86,15 @@ TEST(InteractiveScenario, LoadsTheFolderAndNamesWhatIsMissing) {
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("simulation_config.yaml"), std::string::npos);
     }
+    // Read by the strict config reader: the error names the file and the key.
     std::ofstream(folder / "simulation_config.yaml") << "dt: 0.1\npresimulation_steps: 3\n";
     try {
         (void)load_interactive(folder);
         FAIL() << "no error";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("simulation_steps"), std::string::npos);
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("simulation_config.yaml: simulation_steps"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

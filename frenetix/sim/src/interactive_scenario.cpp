@@ -1,7 +1,6 @@
 #include <stdexcept>
 
-#include <yaml-cpp/yaml.h>
-
+#include <frenetix/common/config.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/interactive_scenario.hpp>
 
@@ -52,28 +51,20 @@ InteractiveScenario load_interactive(const fs::path& folder) {
         throw std::invalid_argument(folder.string() + ": no <id>.sumo.cfg");
     if (!fs::exists(yaml))
         throw std::invalid_argument(folder.string() + ": no simulation_config.yaml");
+    // The strict reader, for errors naming the file and key; finish() is not called because the
+    // file holds many more of the converter's fields than the co-simulation uses.
     SimulationConfig c;
-    try {
-        const YAML::Node n = YAML::LoadFile(yaml.string());
-        auto need = [&](const char* key) {
-            if (!n[key])
-                throw std::invalid_argument(yaml.string() + ": missing key '" + key + "'");
-            return n[key];
-        };
-        c.dt = need("dt").as<double>();
-        c.presimulation_steps = need("presimulation_steps").as<int>();
-        c.simulation_steps = need("simulation_steps").as<int>();
-        c.random_seed = need("random_seed").as<int>();
-        c.ego_length = need("ego_veh_length").as<double>();
-        c.ego_width = need("ego_veh_width").as<double>();
-    } catch (const YAML::Exception& e) {
-        throw std::invalid_argument(yaml.string() + ": " + e.what());
-    }
-    if (!(c.dt > 0.0) || c.presimulation_steps < 0 || c.simulation_steps <= 0 ||
-        !(c.ego_length > 0.0) || !(c.ego_width > 0.0)) {
-        throw std::invalid_argument(yaml.string() +
-                                    ": dt, simulation_steps and the ego size must be positive, "
-                                    "presimulation_steps not negative");
+    ConfigNode n = ConfigNode::load_file(yaml);
+    c.dt = n.real_in("dt", 1e-6, 10.0);
+    c.presimulation_steps = n.integer("presimulation_steps");
+    c.simulation_steps = n.integer("simulation_steps");
+    c.random_seed = n.integer("random_seed");
+    c.ego_length = n.real_in("ego_veh_length", 0.1, 100.0);
+    c.ego_width = n.real_in("ego_veh_width", 0.1, 100.0);
+    if (c.presimulation_steps < 0 || c.simulation_steps <= 0) {
+        throw ConfigError(yaml.string() +
+                          ": simulation_steps must be positive and presimulation_steps not "
+                          "negative");
     }
     return {folder, cfg, scenario::read_scenario(cr), c};
 }
