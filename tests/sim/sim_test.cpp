@@ -156,6 +156,29 @@ TEST(Sumo, FollowerReactsToAnEgoThatBrakes) {
     EXPECT_GT(gap_min, 0.0);       // and never drove into it
 }
 
+TEST(Sumo, LeavesTheProcessSignalDispositionAndEnvironmentAlone) {
+    test::TempDir dir;
+    const auto is = load_interactive(test::write_sumo_fixture(dir.path()));
+    struct sigaction before {};
+    ASSERT_EQ(::sigaction(SIGPIPE, nullptr, &before), 0);
+    const char* home = std::getenv("SUMO_HOME");
+    const std::string home_before = home != nullptr ? home : "<unset>";
+    {
+        SumoSimulator sumo(options_for(is, dir.path() / "sumo.log"));
+        sumo.insert_ego({{60.0, 0.0}, 0.0, 10.0}, 4.5, 1.8);
+        sumo.step();
+        EXPECT_FALSE(sumo.vehicles().empty());
+    }
+    struct sigaction after {};
+    ASSERT_EQ(::sigaction(SIGPIPE, nullptr, &after), 0);
+    EXPECT_EQ(after.sa_handler, before.sa_handler);  // SIGPIPE is not ignored process-wide
+    home = std::getenv("SUMO_HOME");
+    EXPECT_EQ(home != nullptr ? home : "<unset>", home_before);  // only SUMO's child gets it
+    sigset_t mask;
+    ASSERT_EQ(::pthread_sigmask(SIG_BLOCK, nullptr, &mask), 0);
+    EXPECT_FALSE(sigismember(&mask, SIGPIPE));  // the thread's mask is restored
+}
+
 TEST(SumoFaults, MissingBinaryFailsWithTheCauseAndWritesTheInitialState) {
     test::TempDir dir;
     const auto folder = test::write_sumo_fixture(dir.path());

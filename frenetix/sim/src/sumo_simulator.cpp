@@ -27,6 +27,47 @@ namespace {
 
 const char* const kEgo = "ego";
 
+/// Blocks SIGPIPE for the calling thread while TraCI talks to SUMO and discards one raised
+/// meanwhile (a write to a connection SUMO has closed): the failure then surfaces as the TraCI
+/// call's error. Neither the process's signal disposition nor other threads' masks change, as
+/// befits a library.
+class SigpipeBlock {
+  public:
+    SigpipeBlock() {
+        sigemptyset(&pipe_);
+        sigaddset(&pipe_, SIGPIPE);
+        pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+    }
+    ~SigpipeBlock() {
+        if (!sigismember(&old_, SIGPIPE)) {
+            sigset_t pending;
+            sigpending(&pending);
+            if (sigismember(&pending, SIGPIPE)) {
+                const timespec zero{0, 0};
+                (void)sigtimedwait(&pipe_, nullptr, &zero);
+            }
+        }
+        pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+    }
+    SigpipeBlock(const SigpipeBlock&) = delete;
+    SigpipeBlock& operator=(const SigpipeBlock&) = delete;
+
+  private:
+    sigset_t pipe_{}, old_{};
+};
+
+/// The environment SUMO starts with: ours, plus SUMO_HOME where it is unset (SUMO validates its
+/// XML against schemas under SUMO_HOME and otherwise fetches them from the web, failing
+/// offline). Built before fork: the child only reads it.
+std::vector<std::string> sumo_environment() {
+    std::vector<std::string> env;
+    for (char** e = environ; *e != nullptr; ++e)
+        env.emplace_back(*e);
+    if (std::getenv("SUMO_HOME") == nullptr)
+        env.emplace_back("SUMO_HOME=/usr/share/sumo");
+    return env;
+}
+
 std::string last_line(const std::filesystem::path& log) {
     if (log.empty())
         return {};
@@ -137,7 +178,7 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
     if (!std::filesystem::exists(o.config))
         throw SimulationError(o.config.string() + ": SUMO configuration not found");
     // A connection SUMO has closed must fail the next TraCI call, not kill us with SIGPIPE.
-    ::signal(SIGPIPE, SIG_IGN);
+    const SigpipeBlock block;
     port_ = o.port > 0 ? o.port : free_port();
     const std::string binary = !o.binary.empty() ? o.binary : (o.gui ? "sumo-gui" : "sumo");
     std::vector<std::string> args = {binary,
@@ -170,10 +211,11 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
         temp_log_ = true;
     }
     const std::string log = options_.log.string();
-    // SUMO validates its XML against schemas under SUMO_HOME and otherwise fetches them from
-    // the web (failing offline), so the child gets it whenever the caller has not set it.
-    if (std::getenv("SUMO_HOME") == nullptr)
-        ::setenv("SUMO_HOME", "/usr/share/sumo", 0);
+    std::vector<std::string> env = sumo_environment();
+    std::vector<char*> envp;
+    for (auto& e : env)
+        envp.push_back(e.data());
+    envp.push_back(nullptr);
     pid_ = ::fork();
     if (pid_ < 0)
         throw SimulationError(std::string("fork: ") + std::strerror(errno));
@@ -185,7 +227,7 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
             ::dup2(fd, STDERR_FILENO);
         }
         ::close_range(3, ~0U, 0);  // none of our descriptors (sockets, pipes) leak into SUMO
-        ::execvp(argv[0], argv.data());
+        ::execvpe(argv[0], argv.data(), envp.data());
         const std::string msg = "cannot run '" + binary + "': " + std::strerror(errno) + "\n";
         (void)!::write(STDERR_FILENO, msg.data(), msg.size());
         ::_exit(127);
@@ -245,6 +287,7 @@ SumoSimulator::~SumoSimulator() {
 }
 
 void SumoSimulator::shutdown() noexcept {
+    const SigpipeBlock block;
     if (connected_) {
         try {
             libtraci::Simulation::close();
@@ -297,6 +340,7 @@ void SumoSimulator::fail(const std::string& what, const std::exception* cause) {
 }
 
 void SumoSimulator::insert_ego(const EgoPose& pose, double length, double width) {
+    const SigpipeBlock block;
     ego_length_ = length;
     try {
         std::string edge;
@@ -343,6 +387,7 @@ void SumoSimulator::insert_ego(const EgoPose& pose, double length, double width)
 }
 
 void SumoSimulator::move_ego(const EgoPose& pose) {
+    const SigpipeBlock block;
     const Vec2 front = centre_to_sumo_front(pose.center, pose.theta, ego_length_);
     try {
         libtraci::Vehicle::moveToXY(kEgo, "", -1, front.x, front.y, theta_to_sumo_angle(pose.theta),
@@ -365,6 +410,7 @@ void SumoSimulator::subscribe_new() {
 }
 
 void SumoSimulator::step() {
+    const SigpipeBlock block;
     try {
         libtraci::Simulation::step();
         subscribe_new();
@@ -374,6 +420,7 @@ void SumoSimulator::step() {
 }
 
 std::vector<VehicleState> SumoSimulator::vehicles() {
+    const SigpipeBlock block;
     std::vector<VehicleState> out;
     libsumo::SubscriptionResults all;
     try {
