@@ -47,6 +47,7 @@ target_compile_definitions(curvilinear_tests PRIVATE
 
 frenetix_add_test(checks_tests checks/goal_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
   checks/ks_feasibility_test.cpp
+  checks/collision_test.cpp
   checks/solution_checker_test.cpp
   checks/checker_verdicts_test.cpp
   checks/unsolvable_test.cpp)
@@ -73,7 +74,7 @@ frenetix_add_test(collision_reference_tests common/oriented_box_test.cpp)
 target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
 
 frenetix_add_test(prediction_tests prediction/occupancy_test.cpp)
-target_link_libraries(prediction_tests PRIVATE frenetix::prediction frenetix::checks)
+target_link_libraries(prediction_tests PRIVATE frenetix::prediction)
 
 if(FRENETIX_WITH_SUMO)
   frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp)
