@@ -12,7 +12,7 @@ RoadConfig RoadConfig::from_config(ConfigNode n) {
     for (const auto& name : n.texts("excluded_types")) {
         auto t = scenario::from_xml<scenario::LaneletType>(name);
         if (!t)
-            throw ConfigError("road.excluded_types: unknown lanelet type '" + name + "'");
+            n.fail("excluded_types", "unknown lanelet type '" + name + "'");
         c.excluded_types.push_back(*t);
     }
     n.finish();

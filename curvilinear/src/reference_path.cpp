@@ -15,7 +15,7 @@ ReferencePathConfig ReferencePathConfig::from_config(ConfigNode node) {
     c.extension_m = node.real_in("extension_m", 0.0, 1000.0);
     node.finish();
     if (c.control_spacing_m < c.spacing_m) {
-        throw ConfigError("reference_path: control_spacing_m must not be smaller than spacing_m");
+        node.fail("control_spacing_m", "must not be smaller than spacing_m");
     }
     return c;
 }

@@ -27,7 +27,7 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
     for (const auto& name : node.texts("excluded_types")) {
         auto t = scenario::from_xml<LaneletType>(name);
         if (!t)
-            throw ConfigError("route.excluded_types: unknown lanelet type '" + name + "'");
+            node.fail("excluded_types", "unknown lanelet type '" + name + "'");
         c.excluded_types.push_back(*t);
     }
     node.finish();

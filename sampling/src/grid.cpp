@@ -26,18 +26,18 @@ SamplingConfig SamplingConfig::from_config(ConfigNode n) {
     c.lateral_delays = n.reals("lateral_delays_s");
     for (double d : c.lateral_delays) {
         if (!(d > 0.0 && d < c.horizon))
-            throw ConfigError("sampling.lateral_delays_s: each delay must be in (0, horizon_s)");
+            n.fail("lateral_delays_s", "each delay must be in (0, horizon_s)");
     }
     n.finish();
     if (c.t_min > c.horizon)
-        throw ConfigError("sampling.t_min_s is longer than horizon_s");
+        n.fail("t_min_s", "is longer than horizon_s");
     if (c.d_min > c.d_max)
-        throw ConfigError("sampling.d_min_m is greater than d_max_m");
+        n.fail("d_min_m", "is greater than d_max_m");
     if (c.level_min < 0 || c.level_max < c.level_min || c.level_max > 8) {
-        throw ConfigError("sampling: need 0 <= level_min <= level_max <= 8");
+        n.fail("level_max", "need 0 <= level_min <= level_max <= 8");
     }
     if (c.base_count < 2)
-        throw ConfigError("sampling.base_count must be at least 2");
+        n.fail("base_count", "must be at least 2");
     return c;
 }
 

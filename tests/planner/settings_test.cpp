@@ -62,9 +62,12 @@ TEST(PlannerSettings, FormerlyHardCodedLoopSettingsComeFromTheFileAndAreChecked)
     EXPECT_DOUBLE_EQ(s.loop.obstacle_band_m, 3.0);
     EXPECT_EQ(s.loop.steps_without_goal_time, 200);
     EXPECT_DOUBLE_EQ(s.loop.reach_margin_m, 2.0);
-    expect_config_error("  selection_batch: 64 ", "  selection_batch: 0 ", "selection_batch");
+    // Checks beyond one getter name the file too.
+    expect_config_error("  selection_batch: 64 ", "  selection_batch: 0 ",
+                        "bad.yaml: loop.selection_batch: must be at least 1");
     expect_config_error("  steps_without_goal_time: 200 ", "  steps_without_goal_time: 0 ",
-                        "steps_without_goal_time");
+                        "bad.yaml: loop.steps_without_goal_time");
+    expect_config_error("  t_min_s: 1.1", "  t_min_s: 9.0", "bad.yaml: sampling.t_min_s");
     expect_config_error("  obstacle_band_m: 3.0 ", "  obstacle_band_m: -1.0 ", "obstacle_band_m");
 }
 

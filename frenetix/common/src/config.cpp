@@ -130,6 +130,10 @@ ConfigNode ConfigNode::child(const std::string& key) {
     return ConfigNode(make(v, impl_->origin, path));
 }
 
+void ConfigNode::fail(const std::string& key, const std::string& what) const {
+    impl_->fail(key, what);
+}
+
 bool ConfigNode::has(const std::string& key) const {
     const YAML::Node v = impl_->node[key];
     return v.IsDefined() && !v.IsNull();

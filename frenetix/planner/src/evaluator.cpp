@@ -31,9 +31,9 @@ EvaluatorConfig EvaluatorConfig::from_config(ConfigNode n) {
     c.vehicle_type = n.integer("vehicle_type");
     n.finish();
     if (c.threads < 1 || c.threads > 256)
-        throw ConfigError("evaluator.threads must be 1..256");
+        n.fail("threads", "must be 1..256");
     if (c.block_size < 1)
-        throw ConfigError("evaluator.block_size must be positive");
+        n.fail("block_size", "must be positive");
     return c;
 }
 

@@ -12,7 +12,7 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     c.lateral_delays_s = n.reals("lateral_delays_s");
     for (double d : c.lateral_delays_s) {
         if (!(d > 0.0 && d < 30.0))
-            throw ConfigError("retry.lateral_delays_s: each delay must be in (0, 30) s");
+            n.fail("lateral_delays_s", "each delay must be in (0, 30) s");
     }
     c.initial_steering = n.boolean("initial_steering");
     n.finish();

@@ -38,6 +38,10 @@ class ConfigNode {
     /// Throws ConfigError naming every key of this mapping that no getter asked for.
     void finish() const;
 
+    /// Throws ConfigError naming the file and the key's path, for checks across keys or values
+    /// the getters cannot express ("<file>: <path>.<key>: <what>").
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
     ConfigNode(ConfigNode&&) noexcept;
     ConfigNode& operator=(ConfigNode&&) noexcept;
     ~ConfigNode();
