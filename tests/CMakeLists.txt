@@ -63,6 +63,8 @@ frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/obstacles_ahead
                   costs/lanelet_route_match_test.cpp
                   costs/tr1_test.cpp costs/clcs_frame_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)
+# The checker-CLCS reproduction is internal to the costs library; its test reaches in.
+target_include_directories(costs_tests PRIVATE ${PROJECT_SOURCE_DIR}/costs/src)
 
 frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/settings_test.cpp
   planner/loop_test.cpp planner/rollout_test.cpp)

@@ -1,11 +1,11 @@
+#include "clcs_frame.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <frenetix/costs/clcs_frame.hpp>
 
 namespace frenetix::costs {
 

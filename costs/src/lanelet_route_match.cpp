@@ -9,8 +9,9 @@
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
 #include <frenetix/costs/lanelet_route_match.hpp>
-#include <frenetix/costs/tr1_frames.hpp>
 #include <frenetix/curvilinear/lanelet_geometry.hpp>
+
+#include "tr1_frames.hpp"
 
 namespace frenetix::costs {
 

@@ -12,9 +12,10 @@
 #include <frenetix/costs/lanelet_route_match.hpp>
 #include <frenetix/costs/tr1.hpp>
 #include <frenetix/costs/tr1_cost.hpp>
-#include <frenetix/costs/tr1_frames.hpp>
 #include <frenetix/curvilinear/frame.hpp>
 #include <frenetix/curvilinear/lanelet_geometry.hpp>
+
+#include "tr1_frames.hpp"
 
 namespace frenetix::costs {
 

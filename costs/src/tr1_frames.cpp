@@ -1,9 +1,10 @@
+#include "tr1_frames.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <frenetix/common/polyline.hpp>
-#include <frenetix/costs/tr1_frames.hpp>
 
 namespace frenetix::costs {
 

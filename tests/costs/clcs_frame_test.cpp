@@ -1,12 +1,12 @@
 // The public checker's curvilinear projection (costs/clcs_frame.hpp) against hand-derived values
 // and the defining property of its pseudo-normals on random points.
+#include "clcs_frame.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
-
-#include <frenetix/costs/clcs_frame.hpp>
 
 namespace frenetix::costs {
 namespace {

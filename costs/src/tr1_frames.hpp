@@ -4,8 +4,9 @@
 #include <vector>
 
 #include <frenetix/common/vec2.hpp>
-#include <frenetix/costs/clcs_frame.hpp>
 #include <frenetix/scenario/scenario.hpp>
+
+#include "clcs_frame.hpp"
 
 namespace frenetix::costs {
 
