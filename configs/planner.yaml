@@ -13,10 +13,11 @@ sampling:                           # time step: the scenario's own (dt of the f
   velocity_cap_mps: 36.0
   accel_up_fraction: 0.1666667      # end speeds up to v0 + a_max * horizon / 6
   lateral_delays_s: []              # lateral moves that begin late (see retry); none regularly
+vehicle:
+  type: 1                           # the solution's vehicle: configs/vehicles/vehicle_<type>.yaml (1: Ford Escort)
 evaluator:
   threads: 2
   block_size: 64                    # candidates per parallel task
-  vehicle_type: 1                   # configs/vehicles/vehicle_<type>.yaml
 costs:
   # FRENETIX defaults (velocity_offset 1, distance_to_reference_path 5, jerks 0.2), with the
   # reference weight doubled: corpus TR1 median 5.15 -> 4.75, mean 28.9 -> 27.4 (tuning runs in
@@ -28,6 +29,7 @@ costs:
   orientation_offset: 0.0
   acceleration: 0.0
   distance_to_obstacles: 60.0       # TR1's D term (nearest obstacle ahead in the lane band); tuned
+  goal_miss: 5.0                    # per m^2 short of the goal region at its deadline (or past it before it opens)
 loop:
   replan_every_steps: 1             # replan from the executed state after every step
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks
@@ -49,7 +51,6 @@ loop:
   # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note).
   approach_speed_factors: [1.0, 0.5]
   goal_position_margin_m: 5.0       # aim this far inside the goal region (capped at a quarter of it; 2.0 -> 5.0: USA_Peach-3_4 solved, no loss)
-  goal_miss_weight: 5.0             # per m^2 short of the goal region at its deadline
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
   selection_batch: 64               # candidates checked per parallel batch (speed only)

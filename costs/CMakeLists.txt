@@ -1,7 +1,6 @@
 # Planner cost terms and the TR1 partial costs shared by planner and solution checker.
 frenetix_add_library(costs
   src/planner_costs.cpp
-  src/obstacles_ahead.cpp
   src/tr1.cpp
   src/tr1_cost.cpp
   src/tr1_frames.cpp

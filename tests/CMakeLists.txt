@@ -59,7 +59,7 @@ frenetix_add_test(sampling_tests sampling/polynomial_test.cpp sampling/grid_test
 target_link_libraries(sampling_tests PRIVATE frenetix::sampling)
 target_compile_definitions(sampling_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-frenetix_add_test(costs_tests costs/planner_costs_test.cpp costs/obstacles_ahead_test.cpp
+frenetix_add_test(costs_tests costs/planner_costs_test.cpp
                   costs/lanelet_route_match_test.cpp
                   costs/tr1_test.cpp costs/clcs_frame_test.cpp)
 target_link_libraries(costs_tests PRIVATE frenetix::costs)

@@ -171,7 +171,7 @@ TEST(Evaluator, ObstacleTermAddsTheSlowReferenceCostAndFavoursKeepingDistance) {
             s.push_back(f.s + 1.5);
             d.push_back(f.d);
         }
-        const double term = costs::obstacles_ahead_cost(table, s, d, 0.67, 0.1);
+        const double term = costs::distance_to_obstacles(table, s, d, 0.67, 0.1);
         ASSERT_NEAR(with->cost(c) - plain->cost(c), 50.0 * term, 1e-9 * (1.0 + term)) << c;
         ++checked;
     }

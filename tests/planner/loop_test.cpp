@@ -162,14 +162,16 @@ TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
 TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
     GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;
-    const GoalWindow w = goal_window(aim, 20, 0.1, 1.5, c);
-    EXPECT_EQ(w.weight, c.goal_miss_weight);
+    const costs::GoalWindow w = goal_window(aim, 20, 0.1, 1.5, c);
     EXPECT_NEAR(w.s_lo, 100.5, 1e-12);  // + 2 m margin - 1.5 m
     EXPECT_NEAR(w.s_hi, 116.5, 1e-12);
     EXPECT_NEAR(w.t_early, 4.0, 1e-12);  // (50 - 20) * 0.1 + 1
     EXPECT_NEAR(w.t_late, 7.0, 1e-12);   // (100 - 20) * 0.1 - 1
+    // Without a goal position the window checks nothing: both times lie before the plan.
     aim.has_position = false;
-    EXPECT_EQ(goal_window(aim, 20, 0.1, 1.5, c).weight, 0.0);
+    const costs::GoalWindow none = goal_window(aim, 20, 0.1, 1.5, c);
+    EXPECT_LT(none.t_early, 0.0);
+    EXPECT_LT(none.t_late, 0.0);
 }
 
 TEST(GoalAim, RegionIntervalIsWhereTheReferenceRunsInsideTheGoal) {

@@ -20,7 +20,7 @@ TEST(PlannerSettings, ShippedFileLoadsAndGivesTheDocumentedLevels) {
     ASSERT_EQ(s.loop.emergency_decelerations.size(), 3u);
     EXPECT_DOUBLE_EQ(s.loop.emergency_decelerations[2], 1.0);
     EXPECT_EQ(s.road.excluded_types.size(), 2u);
-    const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", s.evaluator.vehicle_type);
+    const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", s.vehicle_type);
     EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_min, 10.123, 0.33, v).size(), 800u);
     EXPECT_EQ(sampling::level_grid(s.sampling, s.sampling.level_max, 10.123, 0.33, v).size(),
               12716u);

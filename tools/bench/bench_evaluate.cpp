@@ -49,7 +49,6 @@ std::unique_ptr<planner::Evaluator> make_evaluator(int threads) {
     planner::EvaluatorConfig cfg;
     cfg.threads = threads;
     cfg.block_size = 64;
-    cfg.vehicle_type = 2;
     return std::make_unique<planner::Evaluator>(
         arc_frame(), load_vehicle(FRENETIX_CONFIG_DIR "/vehicles", 2), sampling::SamplingConfig{},
         costs::CostWeights{}, cfg);

@@ -17,8 +17,7 @@ void BM_PlanDefaultScenario(benchmark::State& state) {
     setup.planner = planner::load_planner_settings(FRENETIX_CONFIG_DIR "/planner.yaml");
     setup.planner.evaluator.threads = static_cast<int>(state.range(0));
     setup.route = curvilinear::load_route_settings(FRENETIX_CONFIG_DIR "/route.yaml");
-    setup.vehicle =
-        load_vehicle(FRENETIX_CONFIG_DIR "/vehicles", setup.planner.evaluator.vehicle_type);
+    setup.vehicle = load_vehicle(FRENETIX_CONFIG_DIR "/vehicles", setup.planner.vehicle_type);
     std::size_t cycles = 0;
     for (auto _ : state) {
         const planner::ScenarioRun run = planner::plan_scenario(s, setup);

@@ -246,7 +246,7 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     req.grid = sampling::level_grid(sampling_, sampling_.level_min, arc.s_dot, arc.d, vehicle_);
     req.mode = LongitudinalMode::stopping;
     req.desired_speed = 0.0;
-    req.goal = GoalWindow{};
+    req.goal = costs::GoalWindow{};
     for (double f : loop_.emergency_decelerations) {
         req.stop_deceleration = f * vehicle_.a_max;
         if (try_rung(relaxed_ ? *relaxed_ : evaluator_, req, world, q.step,

@@ -28,7 +28,6 @@ EvaluatorConfig EvaluatorConfig::from_config(ConfigNode n) {
     EvaluatorConfig c;
     c.threads = n.integer("threads");
     c.block_size = n.integer("block_size");
-    c.vehicle_type = n.integer("vehicle_type");
     n.finish();
     if (c.threads < 1 || c.threads > 256)
         n.fail("threads", "must be 1..256");
@@ -334,30 +333,15 @@ void Evaluator::evaluate_one(std::size_t c) {
     in.heading_offset = {heading_scratch.data(), n};
     in.desired_speed = request_.desired_speed;
     in.dt = sampling_.dt;
-    double total = costs::evaluate_costs(weights_, in).total;
-    if (weights_.distance_to_obstacles > 0.0 && request_.obstacles != nullptr) {
-        total += weights_.distance_to_obstacles *
-                 costs::obstacles_ahead_cost(*request_.obstacles, {s_scratch.data(), n},
-                                             {d_scratch.data(), n}, request_.gap_offset, dt);
-    }
-    const GoalWindow& g = request_.goal;
-    if (g.weight > 0.0) {
-        auto s_at = [&](double t) {
-            if (t <= T)
-                return lon.eval(t).x;
-            return sT + vT * (t - T);
-        };
-        const double horizon = static_cast<double>(n - 1) * dt;
-        if (g.t_late >= 0.0 && g.t_late <= horizon) {
-            const double short_by = std::max(0.0, g.s_lo - s_at(g.t_late));
-            total += g.weight * short_by * short_by;
-        }
-        if (g.t_early >= 0.0 && g.t_early <= horizon) {
-            const double past_by = std::max(0.0, s_at(g.t_early) - g.s_hi);
-            total += g.weight * past_by * past_by;
-        }
-    }
-    cost_[c] = total;
+    in.obstacles = request_.obstacles;
+    in.s_centre = {s_scratch.data(), n};
+    in.gap_offset = request_.gap_offset;
+    auto s_at = [&](double t) { return t <= T ? lon.eval(t).x : sT + vT * (t - T); };
+    in.goal = request_.goal;
+    in.horizon = static_cast<double>(n - 1) * dt;
+    in.s_at_late = s_at(request_.goal.t_late);
+    in.s_at_early = s_at(request_.goal.t_early);
+    cost_[c] = costs::evaluate_costs(weights_, in).total;
 }
 
 void Evaluator::evaluate_candidates() {

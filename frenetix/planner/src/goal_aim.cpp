@@ -86,13 +86,13 @@ double position_margin(const GoalAim& aim, const LoopConfig& c) {
 }
 }  // namespace
 
-GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r, const LoopConfig& c) {
-    GoalWindow w;
+costs::GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r,
+                              const LoopConfig& c) {
+    costs::GoalWindow w;
     if (!aim.has_position)
         return w;
     const double tm = time_margin(aim, dt, c);
     const double sm = position_margin(aim, c);
-    w.weight = c.goal_miss_weight;
     w.s_lo = aim.s_lo + sm - b_r;
     w.s_hi = aim.s_hi - sm - b_r;
     w.t_early = (aim.t_lo - step) * dt + tm;

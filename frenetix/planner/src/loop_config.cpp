@@ -39,7 +39,6 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     }
     c.approach_speed_factor = c.approach_speed_factors.front();
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
-    c.goal_miss_weight = n.real_in("goal_miss_weight", 0.0, 1e6);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);
     c.selection_batch = n.integer("selection_batch");

@@ -12,7 +12,7 @@ PlanConfig load_plan_config(const std::filesystem::path& planner_file, int threa
         c.setup.planner.evaluator.threads = threads;
     c.setup.route = curvilinear::load_route_settings(dir / "route.yaml");
     c.vehicles = dir / "vehicles";
-    c.setup.vehicle = load_vehicle(c.vehicles, c.setup.planner.evaluator.vehicle_type);
+    c.setup.vehicle = load_vehicle(c.vehicles, c.setup.planner.vehicle_type);
     ConfigNode root = ConfigNode::load_file(dir / "checker.yaml");
     c.tr1 = costs::Tr1Weights::from_config(root.child("tr1"));
     c.checker_road = checks::RoadConfig::from_config(root.child("road"));

@@ -5,6 +5,9 @@ namespace frenetix::planner {
 PlannerSettings load_planner_settings(const std::filesystem::path& file) {
     ConfigNode root = ConfigNode::load_file(file);
     PlannerSettings s;
+    ConfigNode vehicle = root.child("vehicle");
+    s.vehicle_type = vehicle.integer("type");
+    vehicle.finish();
     s.sampling = sampling::SamplingConfig::from_config(root.child("sampling"));
     s.evaluator = EvaluatorConfig::from_config(root.child("evaluator"));
     s.costs = costs::CostWeights::from_config(root.child("costs"));

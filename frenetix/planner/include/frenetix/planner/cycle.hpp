@@ -55,7 +55,7 @@ struct CycleRequest {
     double acceleration = 0.0;  ///< the ego's current longitudinal acceleration
     int step = 0;               ///< absolute time step of `ego`
     double desired_speed = 0.0;
-    GoalWindow goal;  ///< the goal's window (not used by the emergency rung)
+    costs::GoalWindow goal;  ///< the goal's window (not used by the emergency rung)
     /// The goal's last time step lies within the horizon: when the first level's choice does not
     /// reach the goal, the denser levels are searched for one that does before settling.
     bool goal_due = false;

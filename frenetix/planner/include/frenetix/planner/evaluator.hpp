@@ -9,7 +9,6 @@
 #include <frenetix/checks/kinematic.hpp>
 #include <frenetix/common/config.hpp>
 #include <frenetix/common/vehicle.hpp>
-#include <frenetix/costs/obstacles_ahead.hpp>
 #include <frenetix/costs/planner_costs.hpp>
 #include <frenetix/curvilinear/frame.hpp>
 #include <frenetix/curvilinear/frenet_state.hpp>
@@ -25,7 +24,6 @@ inline constexpr std::size_t kMaxSteps = 1024;
 struct EvaluatorConfig {
     int threads = 2;      ///< size of the evaluator's TBB task arena
     int block_size = 64;  ///< candidates per parallel task
-    int vehicle_type = 1;
     [[nodiscard]] static EvaluatorConfig from_config(ConfigNode node);
 };
 
@@ -47,19 +45,9 @@ enum class LongitudinalMode {
     stopping,
 };
 
-/// The goal's arc-length interval and time interval relative to the plan's start, as the planner
-/// aims for them: a candidate short of s_lo at t_late, or past s_hi at t_early, pays
-/// weight * (metres missed)^2. Inactive (weight 0) when neither time lies within the horizon.
-struct GoalWindow {
-    double weight = 0.0;
-    double s_lo = 0.0, s_hi = 0.0;  ///< of the plan's reference point (rear axle)
-    double t_early = -1.0;          ///< s, relative; < 0: already open
-    double t_late = -1.0;           ///< s, relative; beyond the horizon: not checked
-};
-
 struct EvaluationRequest {
     StartState start;
-    GoalWindow goal;
+    costs::GoalWindow goal;
     sampling::SamplingGrid grid;
     double desired_speed = 0.0;
     LongitudinalMode mode = LongitudinalMode::velocity_keeping;

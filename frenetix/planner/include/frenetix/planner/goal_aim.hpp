@@ -34,7 +34,7 @@ struct GoalAim {
 /// The goal window for a cycle starting at `step`: the region's interval (shrunk by the position
 /// margin) shifted from the vehicle centre to the rear axle (`b_r` behind it), the interval's
 /// ends (with the time margin) relative to the cycle start. Weight 0 without a goal position.
-[[nodiscard]] GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r,
-                                     const LoopConfig& config);
+[[nodiscard]] costs::GoalWindow goal_window(const GoalAim& aim, int step, double dt, double b_r,
+                                            const LoopConfig& config);
 
 }  // namespace frenetix::planner

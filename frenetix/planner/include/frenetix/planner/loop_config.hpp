@@ -49,9 +49,6 @@ struct LoopConfig {
     /// Goal position: aim this far inside the region along the reference (metres, capped at a
     /// quarter of the region's length).
     double goal_position_margin_m = 2.0;
-    /// Cost per squared metre a candidate is short of the goal region at its deadline (or past
-    /// it before it opens), when that time lies within the horizon.
-    double goal_miss_weight = 5.0;
     /// Steps beyond the goal's last time step the loop may run before giving up (the solution is
     /// then invalid; 0 stops exactly at the deadline).
     int max_extra_steps = 0;

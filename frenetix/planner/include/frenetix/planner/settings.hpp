@@ -12,10 +12,12 @@
 
 namespace frenetix::planner {
 
-/// The sections of configs/planner.yaml: `sampling`, `evaluator`, `costs` (one cycle), `loop`
+/// The sections of configs/planner.yaml: `vehicle` (whose solution is planned), `sampling`,
+/// `evaluator`, `costs` (one cycle), `loop`
 /// (receding horizon), `prediction` (obstacles known only by their state), `road` (what the
 /// planner treats as drivable) and `retry` (sampling variants for scenarios it failed).
 struct PlannerSettings {
+    int vehicle_type = 1;  ///< `vehicle.type`: configs/vehicles/vehicle_<type>.yaml
     sampling::SamplingConfig sampling;
     EvaluatorConfig evaluator;
     costs::CostWeights costs;
