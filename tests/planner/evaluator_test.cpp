@@ -6,43 +6,17 @@
 
 #include <gtest/gtest.h>
 
-#include <frenetix/common/vehicle.hpp>
 #include <frenetix/planner/evaluator.hpp>
+
+#include "evaluator_fixture.hpp"
 
 namespace frenetix::planner {
 namespace {
 
 using checks::Infeasibility;
-
-const curvilinear::CurvilinearFrame& arc() {
-    static const curvilinear::CurvilinearFrame f = [] {
-        std::vector<Vec2> pts;
-        for (int i = 0; i <= 600; ++i) {
-            const double phi = 300.0 / 500.0 * i / 600.0;
-            pts.push_back({500.0 * std::sin(phi), 500.0 - 500.0 * std::cos(phi)});
-        }
-        return curvilinear::CurvilinearFrame(std::move(pts));
-    }();
-    return f;
-}
-
-EvaluationRequest request(int nt, int nv, int nd, double v0 = 10.0) {
-    EvaluationRequest r;
-    r.start.frenet = {10.0, v0, 0.0, 0.5, 0.0, 0.0};
-    r.grid.end_times = sampling::linspace(1.1, 3.0, nt);
-    r.grid.end_speeds = sampling::linspace(0.1, 20.0, nv);
-    r.grid.end_offsets = sampling::linspace(-3.0, 3.0, nd);
-    r.desired_speed = 15.0;
-    return r;
-}
-
-std::unique_ptr<Evaluator> evaluator(int threads, costs::CostWeights w = {}) {
-    EvaluatorConfig c;
-    c.threads = threads;
-    c.block_size = 16;
-    return std::make_unique<Evaluator>(arc(), load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2),
-                                       sampling::SamplingConfig{}, w, c);
-}
+using test::arc;
+using test::evaluator;
+using test::request;
 
 TEST(Evaluator, CountsAddUpAndRankingIsOrdered) {
     auto e = evaluator(2);
@@ -338,74 +312,6 @@ TEST(Evaluator, FastStateConversionMatchesSlowReference) {
         ASSERT_NEAR(fast.a, slow.a, 1e-9 * std::max(1.0, std::abs(slow.a)));
         ASSERT_NEAR(fast.kappa, slow.kappa, 1e-12);
     }
-}
-
-}  // namespace
-}  // namespace frenetix::planner
-
-#include <frenetix/planner/selection.hpp>
-
-namespace frenetix::planner {
-namespace {
-
-TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
-    // A car standing on the reference 25 m ahead of the start (s = 35 on the arc, d = 0.5 lane):
-    // the cheapest candidates drive into it; the selection must skip exactly those.
-    scenario::ScenarioData d;
-    d.meta.benchmark_id = "ZAM_Select-1_1_T-1";
-    scenario::Lanelet l;
-    l.id = 1;
-    for (std::size_t i = 0; i < arc().size(); i += 10) {
-        const double th = arc().theta()[i];
-        const Vec2 p{arc().x()[i], arc().y()[i]};
-        l.left.points.push_back(p + 6.0 * Vec2{-std::sin(th), std::cos(th)});
-        l.right.points.push_back(p - 6.0 * Vec2{-std::sin(th), std::cos(th)});
-    }
-    l.types = {scenario::LaneletType::urban};
-    d.lanelets.push_back(l);
-    scenario::Obstacle o;
-    o.id = 9;
-    o.role = scenario::ObstacleRole::static_obstacle;
-    o.type = scenario::ObstacleType::parked_vehicle;
-    o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
-    Vec2 at{};
-    ASSERT_EQ(arc().to_cartesian(35.0, 0.5, at), curvilinear::FrameStatus::ok);
-    scenario::State st;
-    st.position = at;
-    st.orientation = scenario::RealRange::of(arc().at(35.0).theta);
-    st.time = scenario::StepRange::of(0);
-    o.initial_state = st;
-    d.obstacles.push_back(o);
-    scenario::PlanningProblem p;
-    p.id = 2;
-    p.initial_state.position = {arc().x()[20], arc().y()[20]};
-    p.initial_state.velocity = scenario::RealRange::of(10.0);
-    d.planning_problems.push_back(p);
-    const auto s = scenario::Scenario::create(std::move(d));
-    const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
-
-    auto one = evaluator(1), two = evaluator(2);
-    one->evaluate(request(8, 10, 10));
-    two->evaluate(request(8, 10, 10));
-    const checks::EgoFootprint ego{4.508, 1.610};
-    SelectionChecks small_batches, large_batches;  // collision only
-    small_batches.ego = large_batches.ego = ego;
-    small_batches.batch = 16;
-    large_batches.batch = 64;
-    const Selection a = select_collision_free(*one, world, 0, small_batches);
-    const Selection b = select_collision_free(*two, world, 0, large_batches);
-    ASSERT_TRUE(a.candidate.has_value());
-    EXPECT_EQ(a.candidate, b.candidate);  // independent of threads and batch size
-    EXPECT_GT(a.colliding, 0u);           // the cheapest ones hit the car
-    // Everything ranked before the choice collides; the choice itself does not.
-    for (std::size_t k = 0; k < a.rank; ++k) {
-        const auto c = one->result().ranking[k];
-        EXPECT_TRUE(checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego)
-                        .has_value());
-    }
-    const auto c = *a.candidate;
-    EXPECT_FALSE(
-        checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego).has_value());
 }
 
 }  // namespace

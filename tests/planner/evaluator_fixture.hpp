@@ -1,0 +1,20 @@
+#pragma once
+// What the evaluator and selection tests share: a 500 m arc frame, a request over a small grid,
+// and an evaluator for vehicle 2 with a given thread count.
+#include <memory>
+
+#include <frenetix/costs/planner_costs.hpp>
+#include <frenetix/curvilinear/frame.hpp>
+#include <frenetix/planner/evaluator.hpp>
+
+namespace frenetix::planner::test {
+
+/// 300 m along a circle of radius 500 m, one point every 0.5 m (built once).
+const curvilinear::CurvilinearFrame& arc();
+/// Starts at s = 10 m, d = 0.5 m with speed v0; nt end times over [1.1, 3] s, nv end speeds over
+/// [0.1, 20] m/s, nd end offsets over [-3, 3] m; desired speed 15 m/s.
+EvaluationRequest request(int nt, int nv, int nd, double v0 = 10.0);
+/// Blocks of 16 candidates, default sampling settings, vehicle 2.
+std::unique_ptr<Evaluator> evaluator(int threads, costs::CostWeights w = {});
+
+}  // namespace frenetix::planner::test

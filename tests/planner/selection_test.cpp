@@ -1,0 +1,80 @@
+// Selection: the cheapest collision-free candidate in cost order, whatever the threads and batch
+// size.
+#include <gtest/gtest.h>
+
+#include <frenetix/checks/collision.hpp>
+#include <frenetix/planner/selection.hpp>
+#include <frenetix/prediction/occupancy.hpp>
+#include <frenetix/scenario/scenario.hpp>
+
+#include "evaluator_fixture.hpp"
+
+namespace frenetix::planner {
+namespace {
+
+using test::arc;
+using test::evaluator;
+using test::request;
+
+TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
+    // A car standing on the reference 25 m ahead of the start (s = 35 on the arc, d = 0.5 lane):
+    // the cheapest candidates drive into it; the selection must skip exactly those.
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_Select-1_1_T-1";
+    scenario::Lanelet l;
+    l.id = 1;
+    for (std::size_t i = 0; i < arc().size(); i += 10) {
+        const double th = arc().theta()[i];
+        const Vec2 p{arc().x()[i], arc().y()[i]};
+        l.left.points.push_back(p + 6.0 * Vec2{-std::sin(th), std::cos(th)});
+        l.right.points.push_back(p - 6.0 * Vec2{-std::sin(th), std::cos(th)});
+    }
+    l.types = {scenario::LaneletType::urban};
+    d.lanelets.push_back(l);
+    scenario::Obstacle o;
+    o.id = 9;
+    o.role = scenario::ObstacleRole::static_obstacle;
+    o.type = scenario::ObstacleType::parked_vehicle;
+    o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
+    Vec2 at{};
+    ASSERT_EQ(arc().to_cartesian(35.0, 0.5, at), curvilinear::FrameStatus::ok);
+    scenario::State st;
+    st.position = at;
+    st.orientation = scenario::RealRange::of(arc().at(35.0).theta);
+    st.time = scenario::StepRange::of(0);
+    o.initial_state = st;
+    d.obstacles.push_back(o);
+    scenario::PlanningProblem p;
+    p.id = 2;
+    p.initial_state.position = {arc().x()[20], arc().y()[20]};
+    p.initial_state.velocity = scenario::RealRange::of(10.0);
+    d.planning_problems.push_back(p);
+    const auto s = scenario::Scenario::create(std::move(d));
+    const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
+
+    auto one = evaluator(1), two = evaluator(2);
+    one->evaluate(request(8, 10, 10));
+    two->evaluate(request(8, 10, 10));
+    const checks::EgoFootprint ego{4.508, 1.610};
+    SelectionChecks small_batches, large_batches;  // collision only
+    small_batches.ego = large_batches.ego = ego;
+    small_batches.batch = 16;
+    large_batches.batch = 64;
+    const Selection a = select_collision_free(*one, world, 0, small_batches);
+    const Selection b = select_collision_free(*two, world, 0, large_batches);
+    ASSERT_TRUE(a.candidate.has_value());
+    EXPECT_EQ(a.candidate, b.candidate);  // independent of threads and batch size
+    EXPECT_GT(a.colliding, 0u);           // the cheapest ones hit the car
+    // Everything ranked before the choice collides; the choice itself does not.
+    for (std::size_t k = 0; k < a.rank; ++k) {
+        const auto c = one->result().ranking[k];
+        EXPECT_TRUE(checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego)
+                        .has_value());
+    }
+    const auto c = *a.candidate;
+    EXPECT_FALSE(
+        checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego).has_value());
+}
+
+}  // namespace
+}  // namespace frenetix::planner
