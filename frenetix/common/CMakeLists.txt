@@ -1,4 +1,5 @@
-# Geometry primitives, angles and small math; knows nothing of the folders above it.
+# Geometry primitives, angles and small math, the vehicle model, configuration files and starting
+# child processes; knows nothing of the folders above it.
 frenetix_add_library(common
   src/angle.cpp
   src/config.cpp
@@ -8,5 +9,6 @@ frenetix_add_library(common
   src/parse.cpp
   src/polygon.cpp
   src/vehicle.cpp
-  src/polyline.cpp)
+  src/polyline.cpp
+  src/spawn.cpp)
 target_link_libraries(frenetix_common PUBLIC Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp)

@@ -331,7 +331,10 @@ TEST(CliBatch, AChildThatCannotStartIsACrashRowAndTheBatchCompletes) {
     const std::string csv = test::read_text(out / "summary.csv");
     EXPECT_EQ(count_lines(csv), 2u) << csv;
     EXPECT_NE(csv.find(",crash,"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("could not start the planner process (exit 127)"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("could not start the planner process: cannot run '" +
+                       (dir.path() / "missing").string() + "': No such file or directory"),
+              std::string::npos)
+        << csv;
 }
 
 TEST(CliBatch, ReportsAScenarioThatTimesOut) {

@@ -22,6 +22,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <frenetix/common/spawn.hpp>
+
 #include "batch_util.hpp"
 #include "commands.hpp"
 
@@ -45,6 +47,7 @@ struct Job {
     Clock::time_point started;
     double limit_s = 0.0;  ///< killed after this long
     bool timed_out = false;
+    std::string start_error;  ///< why the child process did not start (no pid then)
 };
 
 const char* const kHeader =
@@ -78,6 +81,9 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         for (int k = 0; k < 9; ++k)
             f[static_cast<std::size_t>(4 + k)] = json_field(json, keys[k]);
         f[14] = json_field(json, "message");
+    } else if (!j.start_error.empty()) {
+        f[2] = "crash";  // nothing was planned
+        f[14] = "could not start the planner process: " + j.start_error;
     } else if (j.timed_out) {
         f[2] = "timeout";
         f[14] = "no result within the time limit; the process was killed";
@@ -88,10 +94,7 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
     } else {
         f[2] = "input_error";
         f[14] = last_line_of(j.log);
-        if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 127) {
-            f[2] = "crash";  // the child's exec failed: nothing was planned
-            f[14] = "could not start the planner process (exit 127)";
-        } else if (f[14].empty() && WIFEXITED(wait_status)) {
+        if (f[14].empty() && WIFEXITED(wait_status)) {
             f[14] = "exited with status " + std::to_string(WEXITSTATUS(wait_status)) +
                     " without a result line or a log";
         }
@@ -121,6 +124,230 @@ std::string format_duration(double s) {
         os << (t / 60) % 60 << "m";
     os << t % 60 << "s";
     return os.str();
+}
+
+struct BatchOptions {
+    std::vector<std::string> paths;
+    std::string out;
+    int jobs = 2;
+    double timeout = 600.0;
+    std::string config;
+    int threads = 1;
+    std::string budget;  ///< empty: none
+};
+
+/// One `frenetix batch` run: the scenarios still to do, the children running, summary.csv.
+class BatchRun {
+  public:
+    explicit BatchRun(const BatchOptions& o);
+    int run();
+
+  private:
+    void read_done();         ///< scenarios summary.csv already has (resume)
+    void collect_todo();      ///< the rest, cheapest first with a budget
+    void start_jobs();        ///< up to --jobs children
+    void start(Job j);        ///< one child, or its crash row when it cannot start
+    void record_unstarted();  ///< the budget is used up: the rest gets budget rows
+    void reap();              ///< waits up to 200 ms, writes the rows of finished children
+    void finish(Job& j, int wait_status);
+    [[nodiscard]] std::vector<std::string> child_arguments(const Job& j, const fs::path& sub,
+                                                           std::optional<double> share) const;
+    [[nodiscard]] double elapsed() const;
+    void progress() const;
+
+    BatchOptions o_;
+    double budget_s_ = 0.0;
+    fs::path dir_, csv_, self_;
+    std::set<std::string> done_;
+    std::vector<fs::path> todo_;
+    std::size_t total_ = 0, next_ = 0, finished_ = 0, finished_here_ = 0, solved_ = 0;
+    bool all_valid_ = true;
+    Clock::time_point batch_start_ = Clock::now();
+    std::vector<Job> running_;
+    std::ofstream summary_;
+    bool tty_ = isatty(STDERR_FILENO) != 0;
+};
+
+BatchRun::BatchRun(const BatchOptions& o) : o_(o) {
+    if (o_.jobs < 1 || o_.timeout <= 0.0 || o_.threads < 1)
+        throw std::invalid_argument("--jobs, --timeout and --threads must be positive");
+    budget_s_ = o_.budget.empty() ? 0.0 : parse_duration(o_.budget);
+    dir_ = o_.out;
+    fs::create_directories(dir_);
+    csv_ = dir_ / "summary.csv";
+    // The program run per scenario: this one, or FRENETIX_PLAN_BINARY (tests use it to make a
+    // child that cannot start).
+    const char* override_binary = std::getenv("FRENETIX_PLAN_BINARY");
+    self_ =
+        override_binary != nullptr ? fs::path(override_binary) : fs::read_symlink("/proc/self/exe");
+}
+
+void BatchRun::read_done() {
+    if (!fs::exists(csv_))
+        return;
+    std::ifstream in(csv_);
+    std::string line;
+    std::getline(in, line);
+    if (line != kHeader)
+        throw std::invalid_argument(csv_.string() + ": not a frenetix batch summary");
+    while (std::getline(in, line)) {
+        if (!line.empty())
+            done_.insert(csv_first_field(line));
+    }
+}
+
+void BatchRun::collect_todo() {
+    for (const auto& f : find_scenarios(o_.paths)) {
+        ++total_;
+        if (!done_.contains(f.string()))
+            todo_.push_back(f);
+    }
+    if (!o_.budget.empty()) {
+        std::stable_sort(todo_.begin(), todo_.end(), [](const fs::path& a, const fs::path& b) {
+            return scenario_size(a) < scenario_size(b);
+        });
+    }
+    finished_ = total_ - todo_.size();
+}
+
+int BatchRun::run() {
+    read_done();
+    collect_todo();
+    summary_.open(csv_, std::ios::app);
+    if (done_.empty() && fs::file_size(csv_) == 0)
+        summary_ << kHeader << "\n" << std::flush;
+    progress();
+    while (next_ < todo_.size() || !running_.empty()) {
+        start_jobs();
+        reap();
+    }
+    if (tty_)
+        std::cerr << "\n";
+    std::cout << csv_.string() << "\n";
+    return all_valid_ ? kExitOk : kExitFailure;
+}
+
+void BatchRun::start_jobs() {
+    while (next_ < todo_.size() && running_.size() < static_cast<std::size_t>(o_.jobs)) {
+        Job j;
+        j.limit_s = o_.timeout;
+        std::optional<double> share;
+        if (!o_.budget.empty()) {
+            const double left = budget_s_ - elapsed();
+            if (left <= 0.0) {
+                record_unstarted();
+                return;
+            }
+            // A fair share of what is left for each scenario not finished.
+            const double unfinished = static_cast<double>(todo_.size() - next_ + running_.size());
+            share = std::min(left * static_cast<double>(o_.jobs) / unfinished, left);
+            // A cycle that is running when the share ends still finishes.
+            j.limit_s = std::min(o_.timeout, *share + kBudgetGraceS);
+        }
+        j.file = todo_[next_++];
+        const bool interactive = is_interactive(j.file);
+        const fs::path name =
+            j.file.filename().empty() ? j.file.parent_path().filename() : j.file.filename();
+        const fs::path sub = dir_ / (interactive ? name : j.file.stem());
+        fs::create_directories(sub);
+        j.log = sub / (interactive ? "simulate.log" : "plan.log");
+        const auto args = child_arguments(j, sub, share);
+        try {
+            j.pid = spawn_child(args, j.log, j.out_fd);
+        } catch (const SpawnError& e) {
+            j.start_error = e.what();
+            finish(j, 0);
+            continue;
+        }
+        j.started = Clock::now();
+        running_.push_back(std::move(j));
+    }
+}
+
+std::vector<std::string> BatchRun::child_arguments(const Job& j, const fs::path& sub,
+                                                   std::optional<double> share) const {
+    const bool interactive = is_interactive(j.file);
+    std::vector<std::string> args = {
+        self_.string(), interactive ? "simulate" : "plan", j.file.string(), "--out", sub.string(),
+        "--threads",    std::to_string(o_.threads)};
+    if (!o_.config.empty()) {
+        args.push_back("--config");
+        args.push_back(o_.config);
+    }
+    if (share && !interactive) {
+        args.push_back("--time-limit");
+        args.push_back(std::to_string(*share));
+    }
+    return args;
+}
+
+void BatchRun::record_unstarted() {
+    for (; next_ < todo_.size(); ++next_) {
+        summary_ << csv_field(todo_[next_].string()) << ",,budget,false,,,,,,,,,,0.000,"
+                 << csv_field("not started: the time budget of " + o_.budget + " was used up")
+                 << "\n";
+        ++finished_;
+        all_valid_ = false;
+    }
+    summary_ << std::flush;
+    progress();
+}
+
+void BatchRun::reap() {
+    if (running_.empty())
+        return;
+    std::vector<pollfd> fds;
+    for (const auto& j : running_)
+        fds.push_back({j.out_fd, POLLIN, 0});
+    ::poll(fds.data(), fds.size(), 200);
+    for (std::size_t k = 0; k < running_.size();) {
+        Job& j = running_[k];
+        drain(j.out_fd, j.output);
+        int status = 0;
+        if (::waitpid(j.pid, &status, WNOHANG) == 0) {
+            const double secs = std::chrono::duration<double>(Clock::now() - j.started).count();
+            if (secs > j.limit_s && !j.timed_out) {
+                j.timed_out = true;
+                ::kill(-j.pid, SIGKILL);  // the child leads its own process group
+            }
+            ++k;
+            continue;
+        }
+        drain(j.out_fd, j.output);
+        ::close(j.out_fd);
+        finish(j, status);
+        running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+}
+
+void BatchRun::finish(Job& j, int wait_status) {
+    const double secs = j.start_error.empty()
+                            ? std::chrono::duration<double>(Clock::now() - j.started).count()
+                            : 0.0;
+    bool valid = false;
+    summary_ << summary_row(j, wait_status, secs, valid) << "\n" << std::flush;
+    solved_ += valid ? 1 : 0;
+    all_valid_ = all_valid_ && valid;
+    ++finished_;
+    ++finished_here_;
+    progress();
+}
+
+double BatchRun::elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - batch_start_).count();
+}
+
+void BatchRun::progress() const {
+    const std::size_t left = total_ - finished_;
+    const double eta =
+        finished_here_ ? elapsed() / static_cast<double>(finished_here_) * static_cast<double>(left)
+                       : 0.0;
+    const int width = 30;
+    const int fill =
+        total_ ? static_cast<int>(width * std::min(finished_, total_) / total_) : width;
+    std::cerr << (tty_ ? "\r" : "") << "[" << std::string(fill, '=')
+              << std::string(width - fill, ' ') << "] " << finished_ << "/" << total_ << " solved "
+              << solved_ << " ETA " << format_duration(eta) << (tty_ ? "   " : "\n") << std::flush;
 }
 
 }  // namespace
@@ -159,158 +386,8 @@ void add_batch_command(CLI::App& app, Action& action) {
                     "is used up no scenario starts (status budget)");
     cmd->callback([&action, paths, out, jobs, timeout, config, threads, budget] {
         action = [paths, out, jobs, timeout, config, threads, budget] {
-            if (*jobs < 1 || *timeout <= 0.0 || *threads < 1)
-                throw std::invalid_argument("--jobs, --timeout and --threads must be positive");
-            const bool budgeted = !budget->empty();
-            const double budget_s = budgeted ? parse_duration(*budget) : 0.0;
-            const fs::path dir(*out);
-            fs::create_directories(dir);
-            const fs::path csv = dir / "summary.csv";
-            std::set<std::string> done;
-            if (fs::exists(csv)) {
-                std::ifstream in(csv);
-                std::string line;
-                std::getline(in, line);
-                if (line != kHeader)
-                    throw std::invalid_argument(csv.string() + ": not a frenetix batch summary");
-                while (std::getline(in, line)) {
-                    if (!line.empty())
-                        done.insert(csv_first_field(line));
-                }
-            }
-            std::vector<fs::path> todo;
-            std::size_t total = 0;
-            for (const auto& f : find_scenarios(*paths)) {
-                ++total;
-                if (!done.contains(f.string()))
-                    todo.push_back(f);
-            }
-            if (budgeted) {
-                std::stable_sort(todo.begin(), todo.end(),
-                                 [](const fs::path& a, const fs::path& b) {
-                                     return scenario_size(a) < scenario_size(b);
-                                 });
-            }
-            std::ofstream summary(csv, std::ios::app);
-            if (done.empty() && fs::file_size(csv) == 0)
-                summary << kHeader << "\n" << std::flush;
-            // The program run per scenario: this one, or FRENETIX_PLAN_BINARY (tests use it to
-            // make a child that cannot start).
-            const char* override_binary = std::getenv("FRENETIX_PLAN_BINARY");
-            const fs::path self = override_binary != nullptr ? fs::path(override_binary)
-                                                             : fs::read_symlink("/proc/self/exe");
-            std::size_t finished = total - todo.size(), solved = 0, next = 0;
-            bool all_valid = true;
-            const auto batch_start = Clock::now();
-            std::size_t finished_here = 0;
-            std::vector<Job> running;
-            const bool tty = isatty(STDERR_FILENO) != 0;
-            auto progress = [&] {
-                const double el = std::chrono::duration<double>(Clock::now() - batch_start).count();
-                const std::size_t left = total - finished;
-                const double eta = finished_here ? el / finished_here * left : 0.0;
-                const int width = 30;
-                const int fill =
-                    total ? static_cast<int>(width * std::min(finished, total) / total) : width;
-                std::cerr << (tty ? "\r" : "") << "[" << std::string(fill, '=')
-                          << std::string(width - fill, ' ') << "] " << finished << "/" << total
-                          << " solved " << solved << " ETA " << format_duration(eta)
-                          << (tty ? "   " : "\n") << std::flush;
-            };
-            progress();
-            while (next < todo.size() || !running.empty()) {
-                while (next < todo.size() && running.size() < static_cast<std::size_t>(*jobs)) {
-                    Job j;
-                    j.limit_s = *timeout;
-                    std::optional<double> share;
-                    if (budgeted) {
-                        const double left =
-                            budget_s -
-                            std::chrono::duration<double>(Clock::now() - batch_start).count();
-                        if (left <= 0.0) {
-                            // The budget is used up: the rest is recorded, not started.
-                            for (; next < todo.size(); ++next) {
-                                summary << csv_field(todo[next].string())
-                                        << ",,budget,false,,,,,,,,,,0.000,"
-                                        << csv_field("not started: the time budget of " + *budget +
-                                                     " was used up")
-                                        << "\n";
-                                ++finished;
-                                all_valid = false;
-                            }
-                            summary << std::flush;
-                            progress();
-                            break;
-                        }
-                        const double unfinished =
-                            static_cast<double>(todo.size() - next + running.size());
-                        share = left * static_cast<double>(*jobs) / unfinished;
-                        share = std::min(*share, left);
-                        // A cycle that is running when the share ends still finishes.
-                        j.limit_s = std::min(*timeout, *share + kBudgetGraceS);
-                    }
-                    j.file = todo[next++];
-                    const bool interactive = is_interactive(j.file);
-                    const fs::path name = j.file.filename().empty()
-                                              ? j.file.parent_path().filename()
-                                              : j.file.filename();
-                    const fs::path sub = dir / (interactive ? name : j.file.stem());
-                    fs::create_directories(sub);
-                    j.log = sub / (interactive ? "simulate.log" : "plan.log");
-                    std::vector<std::string> args = {self.string(),
-                                                     interactive ? "simulate" : "plan",
-                                                     j.file.string(),
-                                                     "--out",
-                                                     sub.string(),
-                                                     "--threads",
-                                                     std::to_string(*threads)};
-                    if (!config->empty()) {
-                        args.push_back("--config");
-                        args.push_back(*config);
-                    }
-                    if (share && !interactive) {
-                        args.push_back("--time-limit");
-                        args.push_back(std::to_string(*share));
-                    }
-                    j.pid = spawn_child(args, j.log, j.out_fd);
-                    j.started = Clock::now();
-                    running.push_back(std::move(j));
-                }
-                std::vector<pollfd> fds;
-                for (const auto& j : running)
-                    fds.push_back({j.out_fd, POLLIN, 0});
-                ::poll(fds.data(), fds.size(), 200);
-                for (std::size_t k = 0; k < running.size();) {
-                    Job& j = running[k];
-                    drain(j.out_fd, j.output);
-                    int status = 0;
-                    const pid_t r = ::waitpid(j.pid, &status, WNOHANG);
-                    const double secs =
-                        std::chrono::duration<double>(Clock::now() - j.started).count();
-                    if (r == 0) {
-                        if (secs > j.limit_s && !j.timed_out) {
-                            j.timed_out = true;
-                            ::kill(-j.pid, SIGKILL);  // the child leads its own process group
-                        }
-                        ++k;
-                        continue;
-                    }
-                    drain(j.out_fd, j.output);
-                    ::close(j.out_fd);
-                    bool valid = false;
-                    summary << summary_row(j, status, secs, valid) << "\n" << std::flush;
-                    solved += valid ? 1 : 0;
-                    all_valid = all_valid && valid;
-                    ++finished;
-                    ++finished_here;
-                    running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-                    progress();
-                }
-            }
-            if (tty)
-                std::cerr << "\n";
-            std::cout << csv.string() << "\n";
-            return all_valid ? kExitOk : kExitFailure;
+            BatchRun run({*paths, *out, *jobs, *timeout, *config, *threads, *budget});
+            return run.run();
         };
     });
 }

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <frenetix/common/spawn.hpp>
 #include <frenetix/sim/interactive_scenario.hpp>
 
 namespace frenetix::cli {
@@ -217,21 +218,19 @@ pid_t spawn_child(const std::vector<std::string>& args, const fs::path& log, int
         ::close(pipe_fd[1]);
         throw std::runtime_error(log.string() + ": " + std::strerror(errno));
     }
-    std::vector<char*> argv;
-    for (const auto& a : args)
-        argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const pid_t pid = ::fork();
-    if (pid < 0)
-        throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) {
-        ::setpgid(0, 0);
-        ::dup2(pipe_fd[1], STDOUT_FILENO);
-        ::dup2(log_fd, STDERR_FILENO);
-        ::execv(argv[0], argv.data());
-        ::_exit(127);
+    SpawnRequest r;
+    r.argv = args;
+    r.stdout_fd = pipe_fd[1];
+    r.stderr_fd = log_fd;
+    pid_t pid = -1;
+    try {
+        pid = spawn_process(r);
+    } catch (...) {
+        ::close(pipe_fd[0]);
+        ::close(pipe_fd[1]);
+        ::close(log_fd);
+        throw;
     }
-    ::setpgid(pid, pid);  // also here, so that a kill right after the fork finds the group
     ::close(pipe_fd[1]);
     ::close(log_fd);
     ::fcntl(pipe_fd[0], F_SETFL, ::fcntl(pipe_fd[0], F_GETFL) | O_NONBLOCK);

@@ -38,10 +38,12 @@ namespace frenetix::cli {
 [[nodiscard]] std::vector<std::filesystem::path> find_scenarios(
     const std::vector<std::string>& paths);
 
-/// Starts `args` in its own process group with stdout into a pipe (returned in out_fd,
-/// non-blocking) and stderr into `log`. Returns the pid; throws std::runtime_error on failure.
 /// Whether a path find_scenarios returned is an interactive scenario folder.
 [[nodiscard]] bool is_interactive(const std::filesystem::path& p);
+
+/// Starts `args` with spawn_process (its own process group) with stdout into a pipe (returned in
+/// out_fd, non-blocking) and stderr into `log`. Returns the pid; throws SpawnError when the
+/// program does not start, std::runtime_error when the pipe or the log cannot be opened.
 
 [[nodiscard]] pid_t spawn_child(const std::vector<std::string>& args,
                                 const std::filesystem::path& log, int& out_fd);

@@ -19,6 +19,7 @@
 
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/oriented_box.hpp>
+#include <frenetix/common/spawn.hpp>
 #include <frenetix/sim/sumo_simulator.hpp>
 
 namespace frenetix::sim {
@@ -58,7 +59,7 @@ class SigpipeBlock {
 
 /// The environment SUMO starts with: ours, plus SUMO_HOME where it is unset (SUMO validates its
 /// XML against schemas under SUMO_HOME and otherwise fetches them from the web, failing
-/// offline). Built before fork: the child only reads it.
+/// offline).
 std::vector<std::string> sumo_environment() {
     std::vector<std::string> env;
     for (char** e = environ; *e != nullptr; ++e)
@@ -174,33 +175,45 @@ int SumoSimulator::free_port() {
     return port;
 }
 
-SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
-    if (!std::filesystem::exists(o.config))
-        throw SimulationError(o.config.string() + ": SUMO configuration not found");
-    // A connection SUMO has closed must fail the next TraCI call, not kill us with SIGPIPE.
-    const SigpipeBlock block;
-    port_ = o.port > 0 ? o.port : free_port();
+namespace {
+
+/// SUMO's command line: the configuration, the TraCI port, the seed and step length, and
+/// --verbose, which prints "Starting server on port N" (what connect() waits for).
+std::vector<std::string> sumo_arguments(const SumoOptions& o, int port) {
     const std::string binary = !o.binary.empty() ? o.binary : (o.gui ? "sumo-gui" : "sumo");
     std::vector<std::string> args = {binary,
                                      "-c",
                                      o.config.string(),
                                      "--remote-port",
-                                     std::to_string(port_),
+                                     std::to_string(port),
                                      "--seed",
                                      std::to_string(o.seed),
                                      "--step-length",
                                      std::to_string(o.dt),
                                      "--no-step-log",
                                      "true",
-                                     "--verbose",  // prints "Starting server on port N"
+                                     "--verbose",
                                      "true"};
     if (o.gui) {
         args.insert(args.end(), {"--start", "--quit-on-end"});
     }
-    std::vector<char*> argv;
-    for (auto& a : args)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
+    return args;
+}
+
+}  // namespace
+
+SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
+    if (!std::filesystem::exists(o.config))
+        throw SimulationError(o.config.string() + ": SUMO configuration not found");
+    // A connection SUMO has closed must fail the next TraCI call, not kill us with SIGPIPE.
+    const SigpipeBlock block;
+    port_ = o.port > 0 ? o.port : free_port();
+    start();
+    connect();
+    presimulate();
+}
+
+void SumoSimulator::start() {
     // SUMO's output always goes to a file: the connection is attempted only once SUMO has said
     // that its server listens (another program may hold the port, and connecting to it would
     // hang), and its last error line explains a failure.
@@ -210,32 +223,27 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
             ("frenetix-sumo-" + std::to_string(::getpid()) + "-" + std::to_string(port_) + ".log");
         temp_log_ = true;
     }
-    const std::string log = options_.log.string();
-    std::vector<std::string> env = sumo_environment();
-    std::vector<char*> envp;
-    for (auto& e : env)
-        envp.push_back(e.data());
-    envp.push_back(nullptr);
-    pid_ = ::fork();
-    if (pid_ < 0)
-        throw SimulationError(std::string("fork: ") + std::strerror(errno));
-    if (pid_ == 0) {
-        ::setpgid(0, 0);
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-            ::dup2(fd, STDOUT_FILENO);
-            ::dup2(fd, STDERR_FILENO);
-        }
-        ::close_range(3, ~0U, 0);  // none of our descriptors (sockets, pipes) leak into SUMO
-        ::execvpe(argv[0], argv.data(), envp.data());
-        const std::string msg = "cannot run '" + binary + "': " + std::strerror(errno) + "\n";
-        (void)!::write(STDERR_FILENO, msg.data(), msg.size());
-        ::_exit(127);
+    const int log_fd = ::open(options_.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (log_fd < 0)
+        throw SimulationError(options_.log.string() + ": " + std::strerror(errno));
+    SpawnRequest spawn;
+    spawn.argv = sumo_arguments(options_, port_);
+    spawn.search_path = true;
+    spawn.environment = sumo_environment();
+    spawn.stdout_fd = spawn.stderr_fd = log_fd;
+    try {
+        pid_ = spawn_process(spawn);
+    } catch (const SpawnError& e) {  // e.g. no such binary
+        ::close(log_fd);
+        throw SimulationError(e.what());
     }
-    ::setpgid(pid_, pid_);
+    ::close(log_fd);
+}
+
+void SumoSimulator::connect() {
     // Connect once SUMO reports its server (single attempts every 50 ms after that), watching
-    // whether SUMO is still alive: a malformed network, a port in use or a missing binary end
-    // the process within a second.
+    // whether SUMO is still alive: a malformed network or a port in use end the process within a
+    // second.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     const std::string listening = "Starting server on port " + std::to_string(port_);
     for (;;) {
@@ -243,8 +251,9 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
         if (exited(pid_, status)) {
             pid_ = -1;
             const std::string why = last_line(options_.log);
-            throw SimulationError("SUMO (" + binary + " -c " + o.config.string() + ") exited (" +
-                                  describe_exit(status) +
+            const auto args = sumo_arguments(options_, port_);
+            throw SimulationError("SUMO (" + args.front() + " -c " + options_.config.string() +
+                                  ") exited (" + describe_exit(status) +
                                   ") before accepting a connection on port " +
                                   std::to_string(port_) + (why.empty() ? "" : ": " + why));
         }
@@ -258,14 +267,17 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
                 libtraci::Simulation::init(port_, 0, "localhost",
                                            "frenetix-" + std::to_string(port_));
                 connected_ = true;
-                break;
+                return;
             } catch (const std::exception&) {
             }
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+}
+
+void SumoSimulator::presimulate() {
     try {
-        for (int k = 0; k < o.presimulation_steps; ++k)
+        for (int k = 0; k < options_.presimulation_steps; ++k)
             libtraci::Simulation::step();
         for (const auto& id : libtraci::Vehicle::getIDList()) {
             libtraci::Vehicle::subscribe(

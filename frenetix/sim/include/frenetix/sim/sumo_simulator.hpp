@@ -46,6 +46,9 @@ class SumoSimulator final : public TrafficSimulator {
     [[nodiscard]] static int free_port();
 
   private:
+    void start();        ///< spawns SUMO, its output into options_.log
+    void connect();      ///< TraCI, once SUMO's server listens
+    void presimulate();  ///< the configured warm-up steps, then subscriptions
     void subscribe_new();
     [[noreturn]] void fail(const std::string& what, const std::exception* cause);
     void shutdown() noexcept;
