@@ -10,6 +10,7 @@
 #include <variant>
 
 #include <frenetix/checks/road.hpp>
+#include <frenetix/common/angle.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/common/vehicle.hpp>
 #include <frenetix/curvilinear/lanelet_geometry.hpp>
@@ -45,6 +46,12 @@ class Canvas {
             s += pt(p) + " ";
         return s;
     }
+    /// cx="..." cy="..." of a point.
+    [[nodiscard]] std::string centre(Vec2 p) const {
+        const std::string xy = pt(p);
+        const auto comma = xy.find(',');
+        return "cx=\"" + xy.substr(0, comma) + "\" cy=\"" + xy.substr(comma + 1) + "\"";
+    }
     [[nodiscard]] double scale() const { return scale_; }
     [[nodiscard]] double height() const { return height_; }
 
@@ -53,11 +60,7 @@ class Canvas {
     double scale_ = 1.0, height_ = 0.0;
 };
 
-}  // namespace
-
-std::string render_svg(const scenario::Scenario& s, const scenario::Solution* sol, int step,
-                       const std::filesystem::path& vehicles, std::span<const BundleLine> bundle) {
-    // Bounds: every lanelet.
+Aabb lanelet_bounds(const scenario::Scenario& s) {
     Aabb b{1e300, 1e300, -1e300, -1e300};
     for (const auto& l : s.lanelets()) {
         for (const auto* bound : {&l.left.points, &l.right.points}) {
@@ -67,13 +70,12 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
             }
         }
     }
-    const Canvas c(b, 1600.0);
-    std::ostringstream svg;
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1600\" height=\""
-        << static_cast<int>(c.height()) << "\" viewBox=\"0 0 1600 " << static_cast<int>(c.height())
-        << "\">\n"
-        << "<title>" << s.meta().benchmark_id << " at time step " << step << "</title>\n"
-        << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f0\"/>\n<g id=\"lanelets\">\n";
+    return b;
+}
+
+/// Lanelets the competition lets the ego drive on in grey, the others (sidewalks, bicycle lanes)
+/// in sand.
+void draw_lanelets(std::ostream& svg, const Canvas& c, const scenario::Scenario& s) {
     const auto strict = checks::RoadConfig::competition();
     for (const auto& l : s.lanelets()) {
         const bool drivable =
@@ -83,42 +85,47 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
             << l.id << "\" points=\"" << c.points(curvilinear::lanelet_polygon(l)) << "\" fill=\""
             << (drivable ? "#d9d9d9" : "#e8d6b0") << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
     }
-    svg << "</g>\n<g id=\"goals\">\n";
+}
+
+std::vector<Vec2> shape_ring(const scenario::Shape& shape) {
+    if (const auto* r = std::get_if<scenario::Rectangle>(&shape)) {
+        const auto cs = rectangle_corners(r->center, r->length, r->width, r->orientation);
+        return {cs.begin(), cs.end()};
+    }
+    if (const auto* ci = std::get_if<scenario::Circle>(&shape)) {
+        std::vector<Vec2> ring;
+        for (int k = 0; k < 24; ++k) {
+            const double a = kTwoPi * k / 24;
+            ring.push_back(ci->center + ci->radius * Vec2{std::cos(a), std::sin(a)});
+        }
+        return ring;
+    }
+    return std::get<scenario::Polygon>(shape).vertices;
+}
+
+/// Goal regions: their shapes and their lanelets.
+void draw_goals(std::ostream& svg, const Canvas& c, const scenario::Scenario& s) {
+    const auto goal = [&](const std::vector<Vec2>& ring) {
+        svg << "<polygon class=\"goal\" points=\"" << c.points(ring)
+            << "\" fill=\"#f2c94c\" fill-opacity=\"0.5\" stroke=\"#c9a227\"/>\n";
+    };
     for (const auto& p : s.planning_problems()) {
         for (const auto& g : p.goal_states) {
             if (!g.position)
                 continue;
-            for (const auto& shape : g.position->shapes) {
-                std::vector<Vec2> ring;
-                if (const auto* r = std::get_if<scenario::Rectangle>(&shape)) {
-                    const auto cs =
-                        rectangle_corners(r->center, r->length, r->width, r->orientation);
-                    ring.assign(cs.begin(), cs.end());
-                } else if (const auto* ci = std::get_if<scenario::Circle>(&shape)) {
-                    for (int k = 0; k < 24; ++k) {
-                        const double a = 6.283185307179586 * k / 24;
-                        ring.push_back(ci->center + ci->radius * Vec2{std::cos(a), std::sin(a)});
-                    }
-                } else {
-                    ring = std::get<scenario::Polygon>(shape).vertices;
-                }
-                svg << "<polygon class=\"goal\" points=\"" << c.points(ring)
-                    << "\" fill=\"#f2c94c\" fill-opacity=\"0.5\" stroke=\"#c9a227\"/>\n";
-            }
+            for (const auto& shape : g.position->shapes)
+                goal(shape_ring(shape));
             for (int id : g.position->lanelets) {
-                if (const auto* l = s.find_lanelet(id)) {
-                    svg << "<polygon class=\"goal\" points=\""
-                        << c.points(curvilinear::lanelet_polygon(*l))
-                        << "\" fill=\"#f2c94c\" fill-opacity=\"0.5\" stroke=\"#c9a227\"/>\n";
-                }
+                if (const auto* l = s.find_lanelet(id))
+                    goal(curvilinear::lanelet_polygon(*l));
             }
         }
     }
-    svg << "</g>\n<g id=\"obstacles\">\n";
-    // Paths of the dynamic obstacles from `step` on, then their occupancy at `step`.
+}
+
+/// Paths of the dynamic obstacles from `step` on, then every occupancy at `step`.
+void draw_obstacles(std::ostream& svg, const Canvas& c, const scenario::Scenario& s, int step) {
     for (const auto& o : s.obstacles()) {
-        if (o.trajectory.empty())
-            continue;
         std::vector<Vec2> path;
         for (const auto& st : o.trajectory) {
             if (st.time.start >= step)
@@ -140,17 +147,18 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
             const auto poly = world.polygon(sh);
             ring.assign(poly.begin(), poly.end());
         } else {
-            svg << "<circle class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" cx=\""
-                << c.pt(sh.center).substr(0, c.pt(sh.center).find(',')) << "\" cy=\""
-                << c.pt(sh.center).substr(c.pt(sh.center).find(',') + 1) << "\" r=\""
-                << sh.radius * c.scale() << "\" fill=\"#2f80ed\"/>\n";
+            svg << "<circle class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" "
+                << c.centre(sh.center) << " r=\"" << sh.radius * c.scale()
+                << "\" fill=\"#2f80ed\"/>\n";
             continue;
         }
         svg << "<polygon class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" points=\""
             << c.points(ring) << "\" fill=\"#2f80ed\" stroke=\"#1b4f91\"/>\n";
     }
-    svg << "</g>\n<g id=\"candidates\">\n";
-    // Infeasible first, chosen last, so the interesting lines are on top.
+}
+
+/// Candidates by fate: infeasible first, chosen last, so the interesting lines are on top.
+void draw_bundle(std::ostream& svg, const Canvas& c, std::span<const BundleLine> bundle) {
     for (const auto kind : {BundleLine::Kind::infeasible, BundleLine::Kind::collision,
                             BundleLine::Kind::feasible, BundleLine::Kind::chosen}) {
         static constexpr const char* kClass[] = {"feasible", "infeasible", "collision", "chosen"};
@@ -165,35 +173,59 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
                 << "\" stroke-opacity=\"0.8\"/>\n";
         }
     }
-    svg << "</g>\n<g id=\"ego\">\n";
+}
+
+/// The initial states, and the solution's trajectories with the ego's box at `step`.
+void draw_ego(std::ostream& svg, const Canvas& c, const scenario::Scenario& s,
+              const scenario::Solution* sol, int step, const std::filesystem::path& vehicles) {
     for (const auto& p : s.planning_problems()) {
-        svg << "<circle class=\"initial-state\" cx=\""
-            << c.pt(p.initial_state.position).substr(0, c.pt(p.initial_state.position).find(','))
-            << "\" cy=\""
-            << c.pt(p.initial_state.position).substr(c.pt(p.initial_state.position).find(',') + 1)
-            << "\" r=\"4\" fill=\"#eb5757\"/>\n";
+        svg << "<circle class=\"initial-state\" " << c.centre(p.initial_state.position)
+            << " r=\"4\" fill=\"#eb5757\"/>\n";
     }
-    if (sol) {
-        for (const auto& pp : sol->problems) {
-            std::vector<Vec2> path;
-            const scenario::SolutionState* now = nullptr;
-            for (const auto& st : pp.states) {
-                path.push_back({st.x, st.y});
-                if (st.time == step)
-                    now = &st;
-            }
-            svg << "<polyline class=\"ego-trajectory\" points=\"" << c.points(path)
-                << "\" fill=\"none\" stroke=\"#eb5757\" stroke-width=\"2\"/>\n";
-            if (now) {
-                const auto v = load_vehicle(vehicles, pp.vehicle_type);
-                const auto cs =
-                    rectangle_corners({now->x, now->y}, v.length, v.width, now->orientation);
-                svg << "<polygon class=\"ego\" points=\""
-                    << c.points(std::vector<Vec2>(cs.begin(), cs.end()))
-                    << "\" fill=\"#eb5757\" stroke=\"#9b2c2c\"/>\n";
-            }
+    if (!sol)
+        return;
+    for (const auto& pp : sol->problems) {
+        std::vector<Vec2> path;
+        const scenario::SolutionState* now = nullptr;
+        for (const auto& st : pp.states) {
+            path.push_back({st.x, st.y});
+            if (st.time == step)
+                now = &st;
+        }
+        svg << "<polyline class=\"ego-trajectory\" points=\"" << c.points(path)
+            << "\" fill=\"none\" stroke=\"#eb5757\" stroke-width=\"2\"/>\n";
+        if (now) {
+            const auto v = load_vehicle(vehicles, pp.vehicle_type);
+            const auto cs =
+                rectangle_corners({now->x, now->y}, v.length, v.width, now->orientation);
+            svg << "<polygon class=\"ego\" points=\""
+                << c.points(std::vector<Vec2>(cs.begin(), cs.end()))
+                << "\" fill=\"#eb5757\" stroke=\"#9b2c2c\"/>\n";
         }
     }
+}
+
+}  // namespace
+
+std::string render_svg(const scenario::Scenario& s, const scenario::Solution* sol, int step,
+                       const std::filesystem::path& vehicles, std::span<const BundleLine> bundle) {
+    const Canvas c(lanelet_bounds(s), 1600.0);
+    std::ostringstream svg;
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1600\" height=\""
+        << static_cast<int>(c.height()) << "\" viewBox=\"0 0 1600 " << static_cast<int>(c.height())
+        << "\">\n"
+        << "<title>" << s.meta().benchmark_id << " at time step " << step << "</title>\n"
+        << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f0\"/>\n";
+    svg << "<g id=\"lanelets\">\n";
+    draw_lanelets(svg, c, s);
+    svg << "</g>\n<g id=\"goals\">\n";
+    draw_goals(svg, c, s);
+    svg << "</g>\n<g id=\"obstacles\">\n";
+    draw_obstacles(svg, c, s, step);
+    svg << "</g>\n<g id=\"candidates\">\n";
+    draw_bundle(svg, c, bundle);
+    svg << "</g>\n<g id=\"ego\">\n";
+    draw_ego(svg, c, s, sol, step, vehicles);
     svg << "</g>\n</svg>\n";
     return svg.str();
 }
