@@ -411,5 +411,28 @@ TEST(CliPlan, ATimeLimitEndsTheRunAndStillWritesTheSolution) {
                                         "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml"));
 }
 
+TEST(CliRender, CandidatesAreDrawnByThePlannersOwnVerdicts) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto scen = dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml";
+    const auto svg = dir.path() / "bundle.svg";
+    const auto r = test::run_command(kExe + " render " + quote(scen) + " --out " + quote(svg) +
+                                     " --step 25 --candidates");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string text = test::read_text(svg);
+    auto count = [&](const std::string& needle) {
+        std::size_t n = 0;
+        for (auto pos = text.find(needle); pos != std::string::npos;
+             pos = text.find(needle, pos + 1))
+            ++n;
+        return n;
+    };
+    // The selection stops at its first valid candidate: exactly one, and the executed plan.
+    EXPECT_EQ(count("class=\"candidate valid\""), 1u);
+    EXPECT_EQ(count("class=\"candidate chosen\""), 1u);
+    EXPECT_GT(count("class=\"candidate unchecked\""), 0u);
+    EXPECT_GT(count("class=\"candidate infeasible\""), 0u);
+}
+
 }  // namespace
 }  // namespace frenetix

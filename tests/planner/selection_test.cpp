@@ -1,5 +1,8 @@
 // Selection: the cheapest collision-free candidate in cost order, whatever the threads and batch
 // size.
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <frenetix/checks/collision.hpp>
@@ -74,6 +77,24 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     const auto c = *a.candidate;
     EXPECT_FALSE(
         checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego).has_value());
+    // The fates it reports (what render draws) agree with its counts and its choice.
+    std::vector<CandidateFate> fates;
+    small_batches.fates = &fates;
+    const Selection f = select_collision_free(*one, world, 0, small_batches);
+    ASSERT_EQ(f.candidate, a.candidate);
+    ASSERT_EQ(fates.size(), one->candidate_count());
+    const auto count = [&](CandidateFate x) {
+        return static_cast<std::size_t>(std::count(fates.begin(), fates.end(), x));
+    };
+    const std::size_t feasible = one->result().feasible;
+    EXPECT_EQ(count(CandidateFate::infeasible), one->candidate_count() - feasible);
+    EXPECT_EQ(count(CandidateFate::colliding), f.colliding);
+    EXPECT_EQ(count(CandidateFate::off_road), 0u);  // no road given
+    EXPECT_EQ(count(CandidateFate::valid), 1u);
+    EXPECT_EQ(fates[*f.candidate], CandidateFate::valid);
+    EXPECT_EQ(count(CandidateFate::unchecked), feasible - f.checked);
+    for (std::size_t k = 0; k < f.rank; ++k)
+        EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;
 }
 
 }  // namespace

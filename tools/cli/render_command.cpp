@@ -6,9 +6,7 @@
 #include <memory>
 #include <string>
 
-#include <frenetix/checks/collision.hpp>
 #include <frenetix/planner/plan_config.hpp>
-#include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
@@ -21,8 +19,25 @@ namespace frenetix::cli {
 
 namespace {
 
+BundleLine::Kind bundle_kind(planner::CandidateFate fate) {
+    switch (fate) {
+        case planner::CandidateFate::infeasible:
+            return BundleLine::Kind::infeasible;
+        case planner::CandidateFate::unchecked:
+            return BundleLine::Kind::unchecked;
+        case planner::CandidateFate::colliding:
+            return BundleLine::Kind::collision;
+        case planner::CandidateFate::off_road:
+            return BundleLine::Kind::off_road;
+        case planner::CandidateFate::valid:
+            return BundleLine::Kind::valid;
+    }
+    return BundleLine::Kind::infeasible;
+}
+
 /// Replans the scenario (deterministic for a given configuration) up to the cycle at `step` of
-/// the first planning problem and returns that cycle's candidates by fate.
+/// the first planning problem and returns that cycle's candidates by the fate the planner gave
+/// them (its selection's verdicts, tracking and road check included).
 std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s,
                                          const planner::PlanConfig& cfg, int step) {
     std::vector<BundleLine> bundle;
@@ -34,20 +49,13 @@ std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s,
         found = true;
         const planner::Evaluator& e = cycle.evaluator();
         const auto& ranking = e.result().ranking;
-        const prediction::Occupancy world = prediction::Occupancy::build(
-            s, k, static_cast<int>(e.steps()), cfg.setup.planner.prediction);
+        const auto& fates = cycle.fates();
         // At most ~600 lines, evenly over the ranking, the cheapest always included.
         const std::size_t stride = std::max<std::size_t>(1, ranking.size() / 600);
         for (std::size_t r = 0; r < ranking.size(); r += stride) {
             const std::size_t c = ranking[r];
             BundleLine line;
-            line.kind = BundleLine::Kind::infeasible;
-            if (e.reason(c) == checks::Infeasibility::none) {
-                line.kind = checks::first_collision(world, k, e.x(c), e.y(c), e.theta(c),
-                                                    cycle.checks().ego)
-                                ? BundleLine::Kind::collision
-                                : BundleLine::Kind::feasible;
-            }
+            line.kind = c < fates.size() ? bundle_kind(fates[c]) : BundleLine::Kind::infeasible;
             for (std::size_t i = 0; i < e.steps(); ++i) {
                 if (line.kind != BundleLine::Kind::infeasible) {
                     line.points.push_back({e.x(c)[i], e.y(c)[i]});
@@ -101,8 +109,9 @@ void add_render_command(CLI::App& app, Action& action) {
         "lanes sand), the goal regions, every obstacle at K with the path it still drives, the "
         "initial state, and, with a solution, the ego trajectory and the ego box at K. With "
         "--candidates, the planner is run (deterministically, with --config) up to its cycle at "
-        "K and that cycle's sampled trajectories are drawn: feasible green, kinematically "
-        "infeasible grey, colliding purple, chosen black.");
+        "K and that cycle's sampled trajectories are drawn by what the planner made of them: "
+        "kinematically infeasible grey, feasible but not checked green, colliding purple, "
+        "off the road orange, chosen black.");
     cmd->add_option("SCENARIO", *scenario_file, "CommonRoad scenario XML")->required();
     cmd->add_option("SOLUTION", *solution_file, "CommonRoad solution XML (optional)");
     cmd->add_option("--out", *out, "output SVG file")->required();

@@ -159,17 +159,23 @@ void draw_obstacles(std::ostream& svg, const Canvas& c, const scenario::Scenario
 
 /// Candidates by fate: infeasible first, chosen last, so the interesting lines are on top.
 void draw_bundle(std::ostream& svg, const Canvas& c, std::span<const BundleLine> bundle) {
-    for (const auto kind : {BundleLine::Kind::infeasible, BundleLine::Kind::collision,
-                            BundleLine::Kind::feasible, BundleLine::Kind::chosen}) {
-        static constexpr const char* kClass[] = {"feasible", "infeasible", "collision", "chosen"};
-        static constexpr const char* kColour[] = {"#27ae60", "#bdbdbd", "#9b51e0", "#000000"};
+    using K = BundleLine::Kind;
+    for (const auto kind :
+         {K::infeasible, K::unchecked, K::off_road, K::collision, K::valid, K::chosen}) {
+        static constexpr const char* kClass[] = {"unchecked", "infeasible", "collision",
+                                                 "off-road",  "valid",      "chosen"};
+        static constexpr const char* kColour[] = {"#27ae60", "#bdbdbd", "#9b51e0",
+                                                  "#f2994a", "#000000", "#000000"};
         const auto k = static_cast<std::size_t>(kind);
         for (const auto& line : bundle) {
             if (line.kind != kind || line.points.size() < 2)
                 continue;
             svg << "<polyline class=\"candidate " << kClass[k] << "\" points=\""
                 << c.points(line.points) << "\" fill=\"none\" stroke=\"" << kColour[k]
-                << "\" stroke-width=\"" << (kind == BundleLine::Kind::chosen ? 2 : 0.6)
+                << "\" stroke-width=\""
+                << (kind == K::chosen  ? 2
+                    : kind == K::valid ? 1.2
+                                       : 0.6)
                 << "\" stroke-opacity=\"0.8\"/>\n";
         }
     }

@@ -13,15 +13,22 @@ namespace frenetix::cli {
 
 /// One sampled trajectory of a planning cycle, drawn by its fate.
 struct BundleLine {
-    enum class Kind { feasible, infeasible, collision, chosen };
+    enum class Kind {
+        unchecked,   ///< feasible; the selection stopped before it
+        infeasible,  ///< kinematically
+        collision,
+        off_road,
+        valid,   ///< passed every check (the candidate the selection chose)
+        chosen,  ///< the plan the cycle executes (possibly from a fallback rung)
+    };
     std::vector<Vec2> points;
-    Kind kind = Kind::feasible;
+    Kind kind = Kind::unchecked;
 };
 
 /// The scenario at time step `step` as SVG: lanelets (drivable grey, sidewalks and bicycle lanes
 /// sand), goal regions, obstacles at `step` with the paths they still drive, initial states, the
-/// solution's trajectories and ego boxes at `step`, and the candidate bundle (feasible green,
-/// infeasible grey, colliding purple, chosen black).
+/// solution's trajectories and ego boxes at `step`, and the candidate bundle (unchecked green,
+/// infeasible grey, colliding purple, off road orange, valid and chosen black).
 [[nodiscard]] std::string render_svg(const scenario::Scenario& s, const scenario::Solution* sol,
                                      int step, const std::filesystem::path& vehicles,
                                      std::span<const BundleLine> bundle = {});

@@ -193,7 +193,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
             if (result.rung != Rung::sampling)
                 ++run.fallbacks;
             if (!result.plan.empty()) {
-                plan = std::move(result.plan);
+                plan = result.plan;  // a copy: the observer below is shown the chosen plan too
                 plan_index = 0;
                 if (result.rung == Rung::emergency)
                     ++run.emergencies;

@@ -93,11 +93,16 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
             });
         for (std::size_t k = begin; k < end; ++k) {
             ++sel.checked;
-            if (verdict[k - begin] == collides) {
+            const auto fate = verdict[k - begin] == collides      ? CandidateFate::colliding
+                              : verdict[k - begin] == leaves_road ? CandidateFate::off_road
+                                                                  : CandidateFate::valid;
+            if (checks.fates != nullptr)
+                (*checks.fates)[ranking[order[k]]] = fate;
+            if (fate == CandidateFate::colliding) {
                 ++sel.colliding;
                 continue;
             }
-            if (verdict[k - begin] == leaves_road) {
+            if (fate == CandidateFate::off_road) {
                 ++sel.off_road;
                 continue;
             }
@@ -115,6 +120,11 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
     Selection sel;
     const auto& ranking = e.result().ranking;
     const std::size_t feasible = e.result().feasible;
+    if (checks.fates != nullptr) {
+        checks.fates->assign(e.candidate_count(), CandidateFate::infeasible);
+        for (std::size_t k = 0; k < feasible; ++k)
+            (*checks.fates)[ranking[k]] = CandidateFate::unchecked;
+    }
     std::vector<std::size_t> first_checked;  // ranking positions checked in the first pass
     // Candidates that reach the goal within the horizon come first (in cost order): the goal is
     // the point of the run, the costs only choose among ways of getting there.

@@ -70,6 +70,9 @@ class PlanningCycle {
                   const sampling::SamplingConfig& sampling, const costs::CostWeights& weights,
                   const EvaluatorConfig& evaluator, const LoopConfig& loop,
                   const checks::DrivableArea* road);
+    // Not copyable or movable: the selection checks point into the cycle (fates_, evaluator_).
+    PlanningCycle(const PlanningCycle&) = delete;
+    PlanningCycle& operator=(const PlanningCycle&) = delete;
 
     [[nodiscard]] CycleResult plan(const CycleRequest& request, const prediction::Occupancy& world);
 
@@ -81,6 +84,8 @@ class PlanningCycle {
     /// The evaluator of the last rung tried (for drawing the candidate bundle).
     [[nodiscard]] const Evaluator& evaluator() const { return *last_; }
     [[nodiscard]] const SelectionChecks& checks() const { return checks_; }
+    /// What the last selection made of each of evaluator()'s candidates (what render draws).
+    [[nodiscard]] const std::vector<CandidateFate>& fates() const { return fates_; }
     [[nodiscard]] const curvilinear::CurvilinearFrame& frame() const { return frame_; }
     /// The Frenet start of the last cycle (valid when start_in_frame).
     [[nodiscard]] const StartState& start() const { return start_; }
@@ -110,6 +115,7 @@ class PlanningCycle {
     Evaluator evaluator_;
     std::unique_ptr<Evaluator> relaxed_;  ///< checks with relaxed steering-rate bounds
     const Evaluator* last_ = &evaluator_;
+    std::vector<CandidateFate> fates_;  ///< last_'s candidates, as the last selection judged them
     SelectionChecks checks_;
     StartState start_;
     bool obstacle_cost_ = false;              ///< the distance-to-obstacles weight is set

@@ -1,8 +1,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <frenetix/checks/collision.hpp>
 #include <frenetix/checks/road.hpp>
@@ -11,6 +13,15 @@
 #include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::planner {
+
+/// What selection made of one evaluated candidate.
+enum class CandidateFate : std::uint8_t {
+    infeasible,  ///< failed the evaluator's kinematic checks
+    unchecked,   ///< feasible, but the search ended before it
+    colliding,   ///< checked: hits an obstacle
+    off_road,    ///< checked: collision-free, but leaves the road
+    valid,       ///< checked and passed: the choice
+};
 
 struct Selection {
     std::optional<std::size_t> candidate;  ///< the chosen candidate index, if any
@@ -39,6 +50,8 @@ struct SelectionChecks {
     double dt = 0.1;
     /// Only candidates that reach the goal count (reaches_goal must be set).
     bool goal_only = false;
+    /// When set, receives every evaluated candidate's fate (indexed by candidate).
+    std::vector<CandidateFate>* fates = nullptr;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
