@@ -155,22 +155,11 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
 
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
     CycleResult out;
-    const curvilinear::CartesianState cs{
-        q.ego.x, q.ego.y,        q.ego.psi,
-        q.ego.v, q.acceleration, std::tan(q.ego.delta) / vehicle_.wheelbase()};
     curvilinear::FrenetStateArc arc{};
-    const auto status = curvilinear::cartesian_to_frenet(frame_, cs, arc);
-    if (status != curvilinear::StateStatus::ok && status != curvilinear::StateStatus::low_speed) {
+    if (!start_from(q, arc)) {
         out.start_in_frame = false;
         return out;
     }
-    checks_.tracking = &vehicle_;
-    checks_.start = q.ego;
-    checks_.dt = sampling_.dt;
-    start_.frenet = curvilinear::to_time_form(arc);
-    start_.d_prime = arc.d_prime;
-    start_.d_pprime = arc.d_pprime;
-
     EvaluationRequest req;
     req.start = start_;
     if (obstacle_cost_) {
@@ -183,42 +172,13 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     req.goal = q.goal;
     out.margin_m = loop_.safety_margin_m;
     set_margin(loop_.safety_margin_m);
+    // The ladder, each rung tried only when the ones before found nothing valid.
     for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
         if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
-            if (q.goal_due && !out.reaches_goal && checks_.reaches_goal) {
-                // The deadline is within the horizon and this choice misses the goal: a denser
-                // grid may hold a way into it (e.g. a quick lane change into a goal lanelet).
-                // The search may also speed up harder than the regular grid offers (end speeds up
-                // to v0 + a_max * horizon / 2): a deadline is worth the acceleration. Last, the
-                // same search with the smaller margins: a valid solution with little clearance
-                // beats a missed goal.
-                CycleResult denser;
-                sampling::SamplingConfig reach = sampling_;
-                reach.accel_up_fraction = std::max(reach.accel_up_fraction, 0.5);
-                std::vector<double> margins{loop_.safety_margin_m};
-                margins.insert(margins.end(), loop_.last_resort_margins_m.begin(),
-                               loop_.last_resort_margins_m.end());
-                for (std::size_t m = 0; m < margins.size(); ++m) {
-                    set_margin(margins[m]);
-                    const int first = m == 0 ? level + 1 : sampling_.level_min;
-                    const std::string suffix =
-                        m == 0 ? " (goal)" : " (goal, margin " + std::to_string(margins[m]) + ")";
-                    if (try_levels(req, arc, reach, first, loop_.goal_search_level_max, world,
-                                   q.step, suffix, denser, true)) {
-                        denser.rung = m == 0 ? Rung::densified : Rung::reduced_margin;
-                        denser.reaches_goal = true;
-                        denser.margin_m = margins[m];
-                        denser.rungs.insert(denser.rungs.begin(), out.rungs.begin(),
-                                            out.rungs.end());
-                        set_margin(loop_.safety_margin_m);
-                        return denser;
-                    }
-                }
-                set_margin(loop_.safety_margin_m);
-                out.rungs.insert(out.rungs.end(), denser.rungs.begin(), denser.rungs.end());
-            }
+            if (q.goal_due && !out.reaches_goal && checks_.reaches_goal)
+                search_goal(req, arc, level, q, world, out);
             return out;
         }
     }
@@ -230,6 +190,70 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
             return out;
         }
     }
+    if (try_reduced_margins(req, arc, q, world, out) || try_emergency(req, arc, q, world, out))
+        return out;
+    if (try_manoeuvres(q, world, out)) {
+        out.rung = Rung::manoeuvre;
+        return out;
+    }
+    out.rung = Rung::previous_plan;  // the loop decides whether a previous plan exists
+    return out;
+}
+
+bool PlanningCycle::start_from(const CycleRequest& q, curvilinear::FrenetStateArc& arc) {
+    const curvilinear::CartesianState cs{
+        q.ego.x, q.ego.y,        q.ego.psi,
+        q.ego.v, q.acceleration, std::tan(q.ego.delta) / vehicle_.wheelbase()};
+    const auto status = curvilinear::cartesian_to_frenet(frame_, cs, arc);
+    if (status != curvilinear::StateStatus::ok && status != curvilinear::StateStatus::low_speed)
+        return false;
+    checks_.tracking = &vehicle_;
+    checks_.start = q.ego;
+    checks_.dt = sampling_.dt;
+    start_.frenet = curvilinear::to_time_form(arc);
+    start_.d_prime = arc.d_prime;
+    start_.d_pprime = arc.d_pprime;
+    return true;
+}
+
+void PlanningCycle::search_goal(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                                int level, const CycleRequest& q,
+                                const prediction::Occupancy& world, CycleResult& out) {
+    // The deadline is within the horizon and this choice misses the goal: a denser grid may hold
+    // a way into it (e.g. a quick lane change into a goal lanelet). The search may also speed up
+    // harder than the regular grid offers (end speeds up to v0 + a_max * horizon / 2): a
+    // deadline is worth the acceleration. Last, the same search with the smaller margins: a
+    // valid solution with little clearance beats a missed goal.
+    CycleResult denser;
+    sampling::SamplingConfig reach = sampling_;
+    reach.accel_up_fraction = std::max(reach.accel_up_fraction, 0.5);
+    std::vector<double> margins{loop_.safety_margin_m};
+    margins.insert(margins.end(), loop_.last_resort_margins_m.begin(),
+                   loop_.last_resort_margins_m.end());
+    for (std::size_t m = 0; m < margins.size(); ++m) {
+        set_margin(margins[m]);
+        const int first = m == 0 ? level + 1 : sampling_.level_min;
+        const std::string suffix =
+            m == 0 ? " (goal)" : " (goal, margin " + std::to_string(margins[m]) + ")";
+        if (try_levels(req, arc, reach, first, loop_.goal_search_level_max, world, q.step, suffix,
+                       denser, true)) {
+            denser.rung = m == 0 ? Rung::densified : Rung::reduced_margin;
+            denser.reaches_goal = true;
+            denser.margin_m = margins[m];
+            denser.rungs.insert(denser.rungs.begin(), out.rungs.begin(), out.rungs.end());
+            set_margin(loop_.safety_margin_m);
+            out = std::move(denser);
+            return;
+        }
+    }
+    set_margin(loop_.safety_margin_m);
+    out.rungs.insert(out.rungs.end(), denser.rungs.begin(), denser.rungs.end());
+}
+
+bool PlanningCycle::try_reduced_margins(EvaluationRequest& req,
+                                        const curvilinear::FrenetStateArc& arc,
+                                        const CycleRequest& q, const prediction::Occupancy& world,
+                                        CycleResult& out) {
     // Nothing clears the obstacles with the normal margin, not even with relaxed steering: the
     // sampling levels again with the smaller margins, before stopping.
     for (double margin : loop_.last_resort_margins_m) {
@@ -239,11 +263,17 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
             out.rung = Rung::reduced_margin;
             out.margin_m = margin;
             set_margin(loop_.safety_margin_m);
-            return out;
+            return true;
         }
     }
     set_margin(loop_.safety_margin_m);
-    // Emergency: stopping profiles at the configured decelerations across the lateral bundle.
+    return false;
+}
+
+bool PlanningCycle::try_emergency(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                                  const CycleRequest& q, const prediction::Occupancy& world,
+                                  CycleResult& out) {
+    // Stopping profiles at the configured decelerations across the lateral bundle.
     req.grid = sampling::level_grid(sampling_, sampling_.level_min, arc.s_dot, arc.d, vehicle_);
     req.mode = LongitudinalMode::stopping;
     req.desired_speed = 0.0;
@@ -253,15 +283,10 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
         if (try_rung(relaxed_ ? *relaxed_ : evaluator_, req, world, q.step,
                      "emergency " + std::to_string(f), out)) {
             out.rung = Rung::emergency;
-            return out;
+            return true;
         }
     }
-    if (try_manoeuvres(q, world, out)) {
-        out.rung = Rung::manoeuvre;
-        return out;
-    }
-    out.rung = Rung::previous_plan;  // the loop decides whether a previous plan exists
-    return out;
+    return false;
 }
 
 bool PlanningCycle::try_manoeuvres(const CycleRequest& q, const prediction::Occupancy& world,

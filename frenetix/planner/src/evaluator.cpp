@@ -75,15 +75,30 @@ void Evaluator::generate(const EvaluationRequest& req) {
     const std::vector<double> stop_time{(std::floor(t_stop / dt + 1e-9) + 1.0) * dt};
     const auto& times = stopping ? stop_time : req.grid.end_times;
     const std::size_t n_lon_per_T = stopping ? 1 : req.grid.end_speeds.size();
+    build_longitudinal_set(times, n_lon_per_T);
+    build_lateral_set(times);
+    pair_profiles(times.size(), n_lon_per_T);
+    const std::size_t need = pairs_.size() * steps_;
+    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_, &kappa_dot_}) {
+        if (ch->size() < need)
+            ch->resize(need);
+    }
+    cost_.resize(pairs_.size());
+    reason_.resize(pairs_.size());
+}
 
-    // Longitudinal set: one profile per (T, end speed), checked in 1-D before pairing.
+void Evaluator::build_longitudinal_set(std::span<const double> times, std::size_t per_time) {
+    // One profile per (T, end speed), checked in 1-D before pairing.
+    const auto& st = request_.start.frenet;
+    const bool stopping = request_.mode == LongitudinalMode::stopping;
+    const double dt = sampling_.dt;
     lon_poly_.clear();
     lon_T_.clear();
     lon_reject_.clear();
     for (double T : times) {
-        for (std::size_t k = 0; k < n_lon_per_T; ++k) {
+        for (std::size_t k = 0; k < per_time; ++k) {
             sampling::Quintic p;
-            const double v_end = stopping ? 0.0 : req.grid.end_speeds[k];
+            const double v_end = stopping ? 0.0 : request_.grid.end_speeds[k];
             const auto q =
                 sampling::quartic_velocity_keeping(st.s, st.s_dot, st.s_ddot, v_end, 0.0, T);
             std::copy(q.c.begin(), q.c.end(), p.c.begin());  // c5 stays 0
@@ -102,19 +117,24 @@ void Evaluator::generate(const EvaluationRequest& req) {
             lon_reject_.push_back(reject);
         }
     }
-    // Lateral set: one quintic per (T, end offset), to rest at the offset (time domain). In
-    // low-velocity mode the lateral motion is a quintic over arc length whose length depends on
-    // the longitudinal profile, so it is built per candidate instead.
+}
+
+void Evaluator::build_lateral_set(std::span<const double> times) {
+    // One quintic per (T, end offset), to rest at the offset (time domain). In low-velocity mode
+    // the lateral motion is a quintic over arc length whose length depends on the longitudinal
+    // profile, so it is built per candidate instead.
+    const auto& st = request_.start.frenet;
+    const auto& grid = request_.grid;
+    const bool stopping = request_.mode == LongitudinalMode::stopping;
     lat_poly_.clear();
     lat_second_.clear();
     lat_T_.clear();
     lat_d1_.clear();
     lat_split_.clear();
     lat_begin_.clear();
-    std::size_t lat_total = 0;
     for (double T : times) {
         lat_begin_.push_back(lat_poly_.size());
-        for (double d1 : req.grid.end_offsets) {
+        for (double d1 : grid.end_offsets) {
             lat_poly_.push_back(low_velocity_ ? sampling::Quintic{}
                                               : sampling::quintic_boundary(
                                                     st.d, st.d_dot, st.d_ddot, d1, 0.0, 0.0, T));
@@ -125,8 +145,8 @@ void Evaluator::generate(const EvaluationRequest& req) {
             // Delayed moves (time domain only): settle at the current offset, then move.
             if (low_velocity_ || stopping)
                 continue;
-            for (double delay : req.grid.lateral_delays) {
-                if (!(delay > 0.0 && T - delay >= req.grid.min_move_time - 1e-9))
+            for (double delay : grid.lateral_delays) {
+                if (!(delay > 0.0 && T - delay >= grid.min_move_time - 1e-9))
                     continue;
                 lat_poly_.push_back(
                     sampling::quintic_boundary(st.d, st.d_dot, st.d_ddot, st.d, 0.0, 0.0, delay));
@@ -137,16 +157,19 @@ void Evaluator::generate(const EvaluationRequest& req) {
                 lat_d1_.push_back(d1);
             }
         }
-        lat_total += (lat_poly_.size() - lat_begin_.back()) * n_lon_per_T;
     }
     lat_begin_.push_back(lat_poly_.size());
-    // Pairs with the same T, in (T, speed, lateral profile) order.
+}
+
+void Evaluator::pair_profiles(std::size_t n_times, std::size_t per_time) {
+    // Pairs with the same T, in (T, speed, lateral profile) order; a longitudinal profile the
+    // prefilter rejected counts all its pairs as rejected.
     pairs_.clear();
-    result_.sampled = lat_total;
-    for (std::size_t t = 0; t < times.size(); ++t) {
+    for (std::size_t t = 0; t < n_times; ++t) {
         const std::size_t n_lat = lat_begin_[t + 1] - lat_begin_[t];
-        for (std::size_t k = 0; k < n_lon_per_T; ++k) {
-            const std::size_t lon = t * n_lon_per_T + k;
+        result_.sampled += n_lat * per_time;
+        for (std::size_t k = 0; k < per_time; ++k) {
+            const std::size_t lon = t * per_time + k;
             if (lon_reject_[lon] != Infeasibility::none) {
                 result_.prefiltered += n_lat;
                 result_.rejections[static_cast<std::size_t>(lon_reject_[lon])] += n_lat;
@@ -158,13 +181,6 @@ void Evaluator::generate(const EvaluationRequest& req) {
         }
     }
     result_.evaluated = pairs_.size();
-    const std::size_t need = pairs_.size() * steps_;
-    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_, &kappa_dot_}) {
-        if (ch->size() < need)
-            ch->resize(need);
-    }
-    cost_.resize(pairs_.size());
-    reason_.resize(pairs_.size());
 }
 
 void Evaluator::lateral_at(std::size_t l, double t, double& d, double& d_dot,
@@ -226,13 +242,25 @@ FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
     return f;
 }
 
+/// Per-candidate values the cost terms need beyond the channels, on the task's stack.
+struct Evaluator::Scratch {
+    std::array<double, kMaxSteps> d;        ///< lateral offset of the planned point
+    std::array<double, kMaxSteps> s;        ///< arc length of the ego box centre
+    std::array<double, kMaxSteps> heading;  ///< theta - theta_ref (0 unless weighted)
+};
+
 void Evaluator::evaluate_one(std::size_t c) {
+    Scratch scratch;  // 24 KB on the stack: nothing allocated per candidate
+    Infeasibility reason = convert(c, scratch);
+    if (reason == Infeasibility::none)
+        reason = check_whole(c);
+    reason_[c] = reason;
+    cost_[c] = reason == Infeasibility::none ? cost_of(c, scratch) : 0.0;
+}
+
+Infeasibility Evaluator::convert(std::size_t c, Scratch& scratch) {
     const std::size_t n = steps_;
     const std::size_t base = c * n;
-    std::array<double, kMaxSteps> d_scratch;
-    std::array<double, kMaxSteps> s_scratch;
-    std::array<double, kMaxSteps> heading_scratch;
-    Infeasibility reason = Infeasibility::none;
     // High-velocity mode inline (the common case): both polynomials up to T, the state at T
     // evaluated once for the constant-speed tail. frenet_at() is the same computation for one
     // point and is what the tests compare this loop against.
@@ -269,15 +297,12 @@ void Evaluator::evaluate_one(std::size_t c) {
                 f.d_pprime = (d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
             }
         }
-        if (f.s_dot < -1e-5) {
-            reason = Infeasibility::negative_speed;
-            break;
-        }
+        if (f.s_dot < -1e-5)
+            return Infeasibility::negative_speed;
         curvilinear::CartesianState out{};
         if (curvilinear::frenet_to_cartesian(frame_, f, out) ==
             curvilinear::StateStatus::out_of_domain) {
-            reason = Infeasibility::out_of_domain;
-            break;
+            return Infeasibility::out_of_domain;
         }
         x_[base + i] = out.x;
         y_[base + i] = out.y;
@@ -285,63 +310,70 @@ void Evaluator::evaluate_one(std::size_t c) {
         v_[base + i] = out.v;
         a_[base + i] = out.a;
         kappa_[base + i] = out.kappa;
-        d_scratch[i] = f.d;
-        s_scratch[i] = f.s + request_.centre_offset;
+        scratch.d[i] = f.d;
+        scratch.s[i] = f.s + request_.centre_offset;
         // Check as we go: an infeasible candidate stops at its first violating point.
-        reason = checks::check_step(vehicle_, dt,
-                                    {{theta_.data() + base, i + 1},
-                                     {v_.data() + base, i + 1},
-                                     {a_.data() + base, i + 1},
-                                     {kappa_.data() + base, i + 1}},
-                                    i);
-        if (reason != Infeasibility::none) {
-            break;
-        }
-        if (weights_.orientation_offset > 0.0) {
-            heading_scratch[i] = out.theta - frame_.at(f.s).theta;
-        } else {
-            heading_scratch[i] = 0.0;
-        }
+        const Infeasibility reason = checks::check_step(vehicle_, dt,
+                                                        {{theta_.data() + base, i + 1},
+                                                         {v_.data() + base, i + 1},
+                                                         {a_.data() + base, i + 1},
+                                                         {kappa_.data() + base, i + 1}},
+                                                        i);
+        if (reason != Infeasibility::none)
+            return reason;
+        scratch.heading[i] =
+            weights_.orientation_offset > 0.0 ? out.theta - frame_.at(f.s).theta : 0.0;
     }
-    if (reason == Infeasibility::none) {
-        const double inv_dt = 1.0 / dt;
-        kappa_dot_[base] = 0.0;
-        for (std::size_t i = 1; i < n; ++i) {
-            kappa_dot_[base + i] = (kappa_[base + i] - kappa_[base + i - 1]) * inv_dt;
-        }
-        reason = checks::check_kinematics(vehicle_, sampling_.dt,
-                                          {{theta_.data() + base, n},
-                                           {v_.data() + base, n},
-                                           {a_.data() + base, n},
-                                           {kappa_.data() + base, n}});
+    return Infeasibility::none;
+}
+
+Infeasibility Evaluator::check_whole(std::size_t c) {
+    const std::size_t n = steps_;
+    const std::size_t base = c * n;
+    const double inv_dt = 1.0 / sampling_.dt;
+    kappa_dot_[base] = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+        kappa_dot_[base + i] = (kappa_[base + i] - kappa_[base + i - 1]) * inv_dt;
     }
-    reason_[c] = reason;
-    if (reason != Infeasibility::none) {
-        cost_[c] = 0.0;
-        return;
-    }
-    // Costs only for feasible candidates.
+    return checks::check_kinematics(vehicle_, sampling_.dt,
+                                    {{theta_.data() + base, n},
+                                     {v_.data() + base, n},
+                                     {a_.data() + base, n},
+                                     {kappa_.data() + base, n}});
+}
+
+double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {
+    const std::size_t n = steps_;
+    const std::size_t base = c * n;
+    const double dt = sampling_.dt;
+    const double T = lon_T_[pairs_[c].lon];
+    const auto& lon = lon_poly_[pairs_[c].lon];
+    const auto& lat = lat_poly_[pairs_[c].lat];
+    const auto& second = lat_second_[pairs_[c].lat];
+    const double split = lat_split_[pairs_[c].lat];
+    double sT = 0.0, vT = 0.0, aT = 0.0;
+    lon.eval2(T, sT, vT, aT);
     costs::CostInputs in;
-    in.longitudinal_jerk_integral = lon_poly_[pairs_[c].lon].squared_jerk_integral(T);
+    in.longitudinal_jerk_integral = lon.squared_jerk_integral(T);
     in.lateral_jerk_integral =
         low_velocity_ ? 0.0
                       : lat.squared_jerk_integral(std::min(split, T)) +
                             (split < T ? second.squared_jerk_integral(T - split) : 0.0);
     in.v = {v_.data() + base, n};
     in.a = {a_.data() + base, n};
-    in.d = {d_scratch.data(), n};
-    in.heading_offset = {heading_scratch.data(), n};
+    in.d = {scratch.d.data(), n};
+    in.heading_offset = {scratch.heading.data(), n};
     in.desired_speed = request_.desired_speed;
-    in.dt = sampling_.dt;
+    in.dt = dt;
     in.obstacles = request_.obstacles;
-    in.s_centre = {s_scratch.data(), n};
+    in.s_centre = {scratch.s.data(), n};
     in.gap_offset = request_.gap_offset;
     auto s_at = [&](double t) { return t <= T ? lon.eval(t).x : sT + vT * (t - T); };
     in.goal = request_.goal;
     in.horizon = static_cast<double>(n - 1) * dt;
     in.s_at_late = s_at(request_.goal.t_late);
     in.s_at_early = s_at(request_.goal.t_early);
-    cost_[c] = costs::evaluate_costs(weights_, in).total;
+    return costs::evaluate_costs(weights_, in).total;
 }
 
 void Evaluator::evaluate_candidates() {

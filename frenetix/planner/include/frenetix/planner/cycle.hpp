@@ -91,6 +91,17 @@ class PlanningCycle {
     [[nodiscard]] const StartState& start() const { return start_; }
 
   private:
+    /// Projects the ego into the frame (false: it lies outside) and sets the Frenet start.
+    bool start_from(const CycleRequest& q, curvilinear::FrenetStateArc& arc);
+    /// A choice at `level` misses a goal due within the horizon: denser levels (and then smaller
+    /// margins) searched for one that reaches it; `out` becomes that one if found.
+    void search_goal(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc, int level,
+                     const CycleRequest& q, const prediction::Occupancy& world, CycleResult& out);
+    bool try_reduced_margins(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                             const CycleRequest& q, const prediction::Occupancy& world,
+                             CycleResult& out);
+    bool try_emergency(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
+                       const CycleRequest& q, const prediction::Occupancy& world, CycleResult& out);
     /// Fills obstacles_ with the world's obstacle centres for the plan's steps.
     void locate_obstacles(const prediction::Occupancy& world, int step);
     /// The collision box: the vehicle grown by `margin` in length and width.

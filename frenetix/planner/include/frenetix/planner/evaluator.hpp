@@ -134,7 +134,18 @@ class Evaluator {
                                                   std::size_t c) const {
         return {ch.data() + c * steps_, steps_};
     }
+    struct Scratch;
     void evaluate_one(std::size_t c);
+    /// Frenet -> Cartesian into the channels, each step checked as it is converted; stops at the
+    /// first failing step.
+    [[nodiscard]] checks::Infeasibility convert(std::size_t c, Scratch& scratch);
+    /// The checks that need the whole trajectory (and the kappa_dot channel).
+    [[nodiscard]] checks::Infeasibility check_whole(std::size_t c);
+    [[nodiscard]] double cost_of(std::size_t c, const Scratch& scratch) const;
+    // generate()'s steps.
+    void build_longitudinal_set(std::span<const double> times, std::size_t per_time);
+    void build_lateral_set(std::span<const double> times);
+    void pair_profiles(std::size_t n_times, std::size_t per_time);
     /// Lateral profile l at time t (t <= its T).
     void lateral_at(std::size_t l, double t, double& d, double& d_dot, double& d_ddot) const;
 
