@@ -75,4 +75,9 @@ RouteReport analyze_route(const scenario::Scenario& s, const scenario::PlanningP
     return r;
 }
 
+RouteReport analyze_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                          const RouteSettings& settings) {
+    return analyze_route(s, p, settings.route, settings.reference_path, settings.frame);
+}
+
 }  // namespace frenetix::curvilinear

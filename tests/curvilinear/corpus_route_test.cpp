@@ -31,8 +31,7 @@ TEST(CorpusRoutes, EveryPlanningProblemHasARouteAndADomainCoveringStartAndGoal) 
         const auto s = scenario::read_scenario(row.scenario_file(*dir));
         for (const auto& p : s.planning_problems()) {
             ++problems;
-            const RouteReport r =
-                analyze_route(s, p, settings.route, settings.reference_path, settings.frame);
+            const RouteReport r = analyze_route(s, p, settings);
             if (!r.frame || !r.initial_in_domain || !r.goal_covered) {
                 exceptions.push_back(row.benchmark_id + " problem " + std::to_string(p.id) + ": " +
                                      r.reason);

@@ -178,7 +178,7 @@ TEST(GoalAim, RegionIntervalIsWhereTheReferenceRunsInsideTheGoal) {
     const auto s = test::straight_road_scenario(false);
     const auto rs = curvilinear::load_route_settings(kConfigs + "/route.yaml");
     const auto& p = s.planning_problems()[0];
-    const auto r = curvilinear::analyze_route(s, p, rs.route, rs.reference_path, rs.frame);
+    const auto r = curvilinear::analyze_route(s, p, rs);
     ASSERT_TRUE(r.frame);
     const GoalAim aim = make_goal_aim(s, p, *r.frame);
     ASSERT_TRUE(aim.has_position);
@@ -195,7 +195,7 @@ TEST(DefaultScenario, ReferenceLineBoxesLieOnTheRoad) {
     const auto s = scenario::make_default_scenario();
     const auto rs = curvilinear::load_route_settings(kConfigs + "/route.yaml");
     const auto& p = s.planning_problems()[0];
-    const auto r = curvilinear::analyze_route(s, p, rs.route, rs.reference_path, rs.frame);
+    const auto r = curvilinear::analyze_route(s, p, rs);
     ASSERT_TRUE(r.frame);
     const auto road = checks::DrivableArea::build(s, checks::RoadConfig::competition());
     for (double sv = 70.0; sv < 300.0; sv += 1.0) {

@@ -60,8 +60,7 @@ void add_route_command(CLI::App& app, Action& action) {
                 std::cerr << "warning: " << w << "\n";
             bool all = true;
             for (const auto& p : scenario.planning_problems()) {
-                const auto r = curvilinear::analyze_route(scenario, p, settings.route,
-                                                          settings.reference_path, settings.frame);
+                const auto r = curvilinear::analyze_route(scenario, p, settings);
                 all = all && r.route.found && r.frame.has_value();
                 std::cout << report_json(r) << "\n";
             }

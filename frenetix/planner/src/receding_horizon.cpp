@@ -83,6 +83,154 @@ WorldSource ground_truth_world(const scenario::Scenario& scenario,
     };
 }
 
+namespace {
+
+/// The initial state in the KS model's convention (rear axle), and as the solution's first
+/// state: the initial state as given (the checker compares them).
+KsState initial_ego(const VehicleParameters& veh, const scenario::PlanningProblem& p,
+                    ProblemRun& run) {
+    const auto& init = p.initial_state;
+    const KsState ego =
+        centre_to_rear(veh, init.position.x, init.position.y,
+                       init.steering_angle ? init.steering_angle->value() : 0.0,
+                       init.velocity ? init.velocity->value() : 0.0, init.orientation.value());
+    run.states.push_back(scenario::solution_state_of(veh, ego, init.time.start));
+    run.states[0].x = init.position.x;
+    run.states[0].y = init.position.y;
+    return ego;
+}
+
+/// The problem gives no steering angle (the checker compares none): start with the wheels turned
+/// as the reference curves under the ego, no more than the friction circle allows at the initial
+/// speed.
+void steer_as_reference(const VehicleParameters& veh, const curvilinear::CurvilinearFrame& frame,
+                        KsState& ego, ProblemRun& run) {
+    double cx = 0.0, cy = 0.0;
+    rear_to_centre(veh, ego, cx, cy);
+    const auto f = frame.to_frenet({cx, cy});
+    if (f.status != curvilinear::FrameStatus::ok)
+        return;
+    const double wanted = std::atan(veh.wheelbase() * frame.at(f.s).kappa);
+    const double friction = ego.v > 1e-6
+                                ? std::atan(0.99 * veh.a_max * veh.wheelbase() / (ego.v * ego.v))
+                                : veh.delta_max;
+    const double limit = std::min({friction, 0.99 * veh.delta_max, -0.99 * veh.delta_min});
+    ego.delta = std::clamp(wanted, -limit, limit);
+    run.states[0].steering_angle = ego.delta;
+}
+
+/// The last time step the loop plans for: the latest goal time (or a fixed run without one),
+/// plus the allowed extra steps.
+int last_time_step(const scenario::PlanningProblem& p, const LoopConfig& loop) {
+    int last = std::numeric_limits<int>::min();
+    for (const auto& g : p.goal_states)
+        last = std::max(last, g.time.end);
+    if (p.goal_states.empty())
+        last = p.initial_state.time.start + loop.steps_without_goal_time;
+    return last + loop.max_extra_steps;
+}
+
+/// "<id> problem P step K: fallback <rung> [rung: sampled N, feasible N, colliding N, off road
+/// N]..." for every rung the cycle tried.
+void log_fallback(const std::string& benchmark_id, int problem, int step,
+                  const CycleResult& result) {
+    std::string rungs;
+    for (const auto& r : result.rungs) {
+        rungs += " [" + r.name + ": sampled " + std::to_string(r.sampled) + ", feasible " +
+                 std::to_string(r.feasible) + ", colliding " + std::to_string(r.colliding) +
+                 ", off road " + std::to_string(r.off_road) + "]";
+    }
+    spdlog::info("{} problem {} step {}: fallback {}{}", benchmark_id, problem, step,
+                 to_string(result.rung), rungs);
+}
+
+/// The plan the ego follows from here: the cycle's, else the rest of the previous one, else none
+/// (brake); counted in `run`.
+void adopt(CycleResult& result, Plan& plan, std::size_t& plan_index, ProblemRun& run) {
+    ++run.cycles;
+    if (result.rung != Rung::sampling)
+        ++run.fallbacks;
+    if (!result.plan.empty()) {
+        plan = result.plan;  // a copy: the cycle observer is shown the chosen plan too
+        plan_index = 0;
+        if (result.rung == Rung::emergency)
+            ++run.emergencies;
+    } else if (plan_index + 1 < plan.size()) {
+        result.rung = Rung::previous_plan;
+        ++run.previous_plans;
+    } else {
+        result.rung = Rung::brake;
+        plan.x.clear();
+        ++run.brakes;
+    }
+}
+
+/// One step of the KS-driven ego tracking the plan's next point (or braking along the current
+/// curvature without a plan).
+KsInput track(const VehicleParameters& veh, const KsState& ego, const Plan& plan,
+              std::size_t plan_index, double dt) {
+    TrackingTarget target{ego.x, ego.y, ego.psi, std::max(0.0, ego.v - veh.a_max * dt),
+                          std::tan(ego.delta) / veh.wheelbase()};
+    if (plan_index + 1 < plan.size()) {
+        const std::size_t k = plan_index + 1;
+        target = {plan.x[k], plan.y[k], plan.theta[k], plan.v[k], plan.kappa[k]};
+    }
+    return tracking_input(veh, ego, target, dt);
+}
+
+/// Whether the run ends before planning at this state: goal reached, the last time step passed,
+/// or the wall-time limit used up (status and message set in `run`).
+bool run_ends(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+              const checks::GoalQuery& now, int last_step, double elapsed_s, double limit_s,
+              ProblemRun& run) {
+    if (checks::is_goal_reached(now, p, s)) {
+        run.status = RunStatus::goal_reached;
+        return true;
+    }
+    if (now.time_step >= last_step) {
+        run.status = RunStatus::goal_not_reached;
+        run.message = "goal not reached by time step " + std::to_string(last_step);
+        return true;
+    }
+    if (elapsed_s > limit_s) {
+        run.status = RunStatus::time_limit;
+        run.message = "wall-time limit of " + std::to_string(limit_s) + " s reached at time step " +
+                      std::to_string(now.time_step);
+        return true;
+    }
+    return false;
+}
+
+/// The executed state against the world at its time step (the bare box).
+bool collides(const prediction::Occupancy& world, int step, const KsState& ego,
+              const checks::EgoFootprint& bare, ProblemRun& run) {
+    const double xs[1] = {ego.x}, ys[1] = {ego.y}, th[1] = {ego.psi};
+    const auto hit = checks::first_collision(world, step, xs, ys, th, bare);
+    if (!hit)
+        return false;
+    run.status = RunStatus::collision;
+    run.message = "collision with obstacle " + std::to_string(hit->obstacle_id) + " at time step " +
+                  std::to_string(hit->step);
+    return true;
+}
+
+/// The selection's goal test on a planned point (rear axle): its box centre against the goal.
+std::function<bool(int, double, double, double, double)> goal_test(
+    const scenario::Scenario& s, const scenario::PlanningProblem& p, const VehicleParameters& veh) {
+    return [&s, &p, &veh](int step, double x, double y, double theta, double v) {
+        return checks::is_goal_reached({ahead_of({x, y}, theta, veh.b_r), theta, v, step}, p, s);
+    };
+}
+
+/// Where the ego can be within the horizon: obstacles farther away are not needed this cycle.
+prediction::ReachFilter reach_of(Vec2 centre, double v, int horizon, double dt,
+                                 const VehicleParameters& veh, const LoopConfig& loop) {
+    const double reach = v * horizon * dt + 0.5 * veh.a_max * std::pow(horizon * dt, 2);
+    return {centre, reach + veh.length + loop.reach_margin_m};
+}
+
+}  // namespace
+
 ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProblem& p,
                        const PlannerSetup& setup, const checks::DrivableArea& road,
                        const WorldSource& world, const CycleObserver& observer,
@@ -97,139 +245,61 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
 
     ProblemRun run;
     run.planning_problem_id = p.id;
-    const int t0 = p.initial_state.time.start;
-    KsState ego = centre_to_rear(
-        veh, p.initial_state.position.x, p.initial_state.position.y,
-        p.initial_state.steering_angle ? p.initial_state.steering_angle->value() : 0.0,
-        p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
-        p.initial_state.orientation.value());
+    KsState ego = initial_ego(veh, p, run);
     double accel = p.initial_state.acceleration ? p.initial_state.acceleration->value() : 0.0;
-    run.states.push_back(scenario::solution_state_of(veh, ego, t0));
-    // The first state is the initial state as given (the checker compares them).
-    run.states[0].x = p.initial_state.position.x;
-    run.states[0].y = p.initial_state.position.y;
-
-    const auto report = curvilinear::analyze_route(s, p, setup.route.route,
-                                                   setup.route.reference_path, setup.route.frame);
+    const auto report = curvilinear::analyze_route(s, p, setup.route);
     if (!report.route.found || !report.frame) {
         run.status = RunStatus::no_route;
         run.message = report.reason;
         return run;
     }
     const curvilinear::CurvilinearFrame& frame = *report.frame;
-    if (loop.initial_steering_from_reference && !p.initial_state.steering_angle) {
-        // The problem gives no steering angle (the checker compares none): start with the wheels
-        // turned as the reference curves under the ego, no more than the friction circle allows
-        // at the initial speed.
-        double cx = 0.0, cy = 0.0;
-        rear_to_centre(veh, ego, cx, cy);
-        const auto f = frame.to_frenet({cx, cy});
-        if (f.status == curvilinear::FrameStatus::ok) {
-            const double wanted = std::atan(veh.wheelbase() * frame.at(f.s).kappa);
-            const double friction =
-                ego.v > 1e-6 ? std::atan(0.99 * veh.a_max * veh.wheelbase() / (ego.v * ego.v))
-                             : veh.delta_max;
-            const double limit = std::min({friction, 0.99 * veh.delta_max, -0.99 * veh.delta_min});
-            ego.delta = std::clamp(wanted, -limit, limit);
-            run.states[0].steering_angle = ego.delta;
-        }
-    }
+    if (loop.initial_steering_from_reference && !p.initial_state.steering_angle)
+        steer_as_reference(veh, frame, ego, run);
     const GoalAim aim = make_goal_aim(s, p, frame);
-    int last_step = std::numeric_limits<int>::min();
-    for (const auto& g : p.goal_states)
-        last_step = std::max(last_step, g.time.end);
-    if (p.goal_states.empty())
-        last_step = t0 + loop.steps_without_goal_time;
-    last_step += loop.max_extra_steps;
+    const int last_step = last_time_step(p, loop);
     SpeedLimits limits(s, report.route, std::max(loop.default_speed_mps, ego.v));
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
                         &road);
     const checks::EgoFootprint bare{veh.length, veh.width, veh.b_r};
-    cycle.set_goal_test([&s, &p, &veh](int step, double x, double y, double theta, double v) {
-        const Vec2 centre{x + veh.b_r * std::cos(theta), y + veh.b_r * std::sin(theta)};
-        return checks::is_goal_reached({centre, theta, v, step}, p, s);
-    });
+    cycle.set_goal_test(goal_test(s, p, veh));
 
     Plan plan;
     std::size_t plan_index = 0;  // index into plan of the executed state
     int since_replan = loop.replan_every_steps;
-    for (int step = t0;; ++step) {
+    for (int step = p.initial_state.time.start;; ++step) {
         double cx = 0.0, cy = 0.0;
         rear_to_centre(veh, ego, cx, cy);
-        if (checks::is_goal_reached({{cx, cy}, ego.psi, ego.v, step}, p, s)) {
-            run.status = RunStatus::goal_reached;
+        if (run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step,
+                     std::chrono::duration<double>(Clock::now() - started).count(),
+                     loop.wall_time_limit_s, run))
             break;
-        }
-        if (step >= last_step) {
-            run.status = RunStatus::goal_not_reached;
-            run.message = "goal not reached by time step " + std::to_string(last_step);
-            break;
-        }
-        if (std::chrono::duration<double>(Clock::now() - started).count() >
-            loop.wall_time_limit_s) {
-            run.status = RunStatus::time_limit;
-            run.message = "wall-time limit of " + std::to_string(loop.wall_time_limit_s) +
-                          " s reached at time step " + std::to_string(step);
-            break;
-        }
-        const double reach_len = ego.v * horizon * dt + 0.5 * veh.a_max * std::pow(horizon * dt, 2);
         const prediction::Occupancy occupancy =
-            world(step, horizon + 1, {{cx, cy}, reach_len + veh.length + loop.reach_margin_m});
+            world(step, horizon + 1, reach_of({cx, cy}, ego.v, horizon, dt, veh, loop));
         if (since_replan >= loop.replan_every_steps || plan_index + 1 >= plan.size()) {
             const auto cycle_start = Clock::now();
             const auto f = frame.to_frenet({cx, cy});
             const double v_cap = limits.at({cx, cy});
-            CycleRequest req{
+            const CycleRequest req{
                 ego,
                 accel,
                 step,
                 desired_speed(aim, f.s, ego.v, step, dt, v_cap, sampling.horizon, loop),
                 goal_window(aim, step, dt, veh.b_r, loop),
-                (last_step - step) * dt <= sampling.horizon};
+                (last_step - step) * dt <= sampling.horizon};  // goal due within the horizon
             spdlog::debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step,
                           f.s, f.d, ego.v, req.desired_speed, v_cap);
             CycleResult result = cycle.plan(req, occupancy);
-            ++run.cycles;
-            if (result.rung != Rung::sampling)
-                ++run.fallbacks;
-            if (!result.plan.empty()) {
-                plan = result.plan;  // a copy: the observer below is shown the chosen plan too
-                plan_index = 0;
-                if (result.rung == Rung::emergency)
-                    ++run.emergencies;
-            } else if (plan_index + 1 < plan.size()) {
-                result.rung = Rung::previous_plan;
-                ++run.previous_plans;
-            } else {
-                result.rung = Rung::brake;
-                plan.x.clear();
-                ++run.brakes;
-            }
+            adopt(result, plan, plan_index, run);
             since_replan = 0;
             run.cycle_ms.push_back(
                 std::chrono::duration<double, std::milli>(Clock::now() - cycle_start).count());
-            if (result.rung != Rung::sampling) {
-                std::string rungs;
-                for (const auto& r : result.rungs) {
-                    rungs += " [" + r.name + ": sampled " + std::to_string(r.sampled) +
-                             ", feasible " + std::to_string(r.feasible) + ", colliding " +
-                             std::to_string(r.colliding) + ", off road " +
-                             std::to_string(r.off_road) + "]";
-                }
-                spdlog::info("{} problem {} step {}: fallback {}{}", s.meta().benchmark_id, p.id,
-                             step, to_string(result.rung), rungs);
-            }
+            if (result.rung != Rung::sampling)
+                log_fallback(s.meta().benchmark_id, p.id, step, result);
             if (observer && !observer(step, cycle, result))
                 break;
         }
-        // Track the next plan point (or brake along the current curvature without a plan).
-        TrackingTarget target{ego.x, ego.y, ego.psi, std::max(0.0, ego.v - veh.a_max * dt),
-                              std::tan(ego.delta) / veh.wheelbase()};
-        if (plan_index + 1 < plan.size()) {
-            const std::size_t k = plan_index + 1;
-            target = {plan.x[k], plan.y[k], plan.theta[k], plan.v[k], plan.kappa[k]};
-        }
-        const KsInput u = tracking_input(veh, ego, target, dt);
+        const KsInput u = track(veh, ego, plan, plan_index, dt);
         ego = ks_integrate(veh, ego, u, dt);
         accel = u.a;
         ++plan_index;
@@ -240,14 +310,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
             run.message = "stopped by the simulation at time step " + std::to_string(step + 1);
             break;
         }
-        // The executed state against the world at its time step (the bare box).
-        const double xs[1] = {ego.x}, ys[1] = {ego.y}, th[1] = {ego.psi};
-        if (const auto hit = checks::first_collision(occupancy, step + 1, xs, ys, th, bare)) {
-            run.status = RunStatus::collision;
-            run.message = "collision with obstacle " + std::to_string(hit->obstacle_id) +
-                          " at time step " + std::to_string(hit->step);
+        if (collides(occupancy, step + 1, ego, bare, run))
             break;
-        }
     }
     return run;
 }

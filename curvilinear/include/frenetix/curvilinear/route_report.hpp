@@ -8,6 +8,7 @@
 #include <frenetix/curvilinear/frame.hpp>
 #include <frenetix/curvilinear/reference_path.hpp>
 #include <frenetix/curvilinear/route.hpp>
+#include <frenetix/curvilinear/settings.hpp>
 
 namespace frenetix::curvilinear {
 
@@ -33,5 +34,9 @@ struct RouteReport {
                                         const RouteConfig& route_config,
                                         const ReferencePathConfig& path_config,
                                         const FrameConfig& frame_config);
+/// The same with the three sections of route.yaml together.
+[[nodiscard]] RouteReport analyze_route(const scenario::Scenario& s,
+                                        const scenario::PlanningProblem& p,
+                                        const RouteSettings& settings);
 
 }  // namespace frenetix::curvilinear
