@@ -216,11 +216,16 @@ bool reachable(const Aabb& b, const ReachFilter& f) {
 
 Occupancy Occupancy::build(const scenario::Scenario& s, int first_step, int steps,
                            const PredictionConfig& config, std::optional<ReachFilter> filter) {
+    return build(s.obstacles(), s.dt(), first_step, steps, config, filter);
+}
+
+Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double dt, int first_step,
+                           int steps, const PredictionConfig& config,
+                           std::optional<ReachFilter> filter) {
     Occupancy out;
     out.first_step_ = first_step;
     Builder b(first_step, steps);
-    const double dt = s.dt();
-    for (const Obstacle& o : s.obstacles()) {
+    for (const Obstacle& o : obstacles) {
         if (o.role != ObstacleRole::static_obstacle && o.role != ObstacleRole::dynamic_obstacle) {
             continue;
         }

@@ -4,6 +4,7 @@
 
 #include <frenetix/checks/road.hpp>
 #include <frenetix/common/angle.hpp>
+#include <frenetix/common/vec2.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 
 namespace frenetix::sim {
@@ -77,6 +78,120 @@ class Recorder {
     std::vector<scenario::Obstacle> obstacles_;
 };
 
+/// SUMO's numbers checked before they become obstacles: a non-finite position, heading, speed
+/// or size ends the simulation with an error naming the vehicle (never a silent wrong world).
+void require_finite(const std::vector<VehicleState>& vehicles) {
+    for (const auto& v : vehicles) {
+        if (!is_finite(v.center) || !std::isfinite(v.theta) || !std::isfinite(v.v) ||
+            !std::isfinite(v.length) || !std::isfinite(v.width)) {
+            throw SimulationError("the simulator reported a non-finite state for vehicle '" + v.id +
+                                  "'");
+        }
+    }
+}
+
+/// One co-simulation run: the traffic as the simulator reports it, the world the planner sees,
+/// and what the ego's executed states do to the simulation.
+class Cosimulation {
+  public:
+    Cosimulation(const scenario::Scenario& s, TrafficSimulator& sim,
+                 const planner::PlannerSetup& setup, const SimulationConfig& config)
+        : s_(s), sim_(sim), setup_(setup), config_(config), recorder_(s.max_id() + 1) {}
+
+    /// Inserts the ego and reads the traffic at the end of the presimulation (= step t0).
+    void start(const EgoPose& ego, int t0, CosimResult& out) {
+        try {
+            sim_.insert_ego(ego, config_.ego_length, config_.ego_width);
+            current_ = sim_.vehicles();
+            require_finite(current_);
+            recorder_.record(t0, current_);
+        } catch (const SimulationError& e) {
+            out.error = e.what();
+        }
+    }
+
+    /// The vehicles as SUMO has them now, predicted from their states.
+    prediction::Occupancy world(int step, int steps, const prediction::ReachFilter& reach) {
+        step_start_ = Clock::now();
+        obstacles_.clear();
+        int id = s_.max_id() + 1;
+        for (const auto& v : current_) {
+            scenario::Obstacle o = obstacle_of(v, id++, step);
+            // The turn rate from the last two headings: a vehicle turning at a junction is
+            // predicted along its arc (CTRV), not straight across the neighbouring lanes.
+            if (const auto it = previous_heading_.find(v.id); it != previous_heading_.end()) {
+                const double w = std::remainder(v.theta - it->second, kTwoPi) / config_.dt;
+                o.initial_state->yaw_rate = scenario::RealRange::of(w);
+            }
+            obstacles_.push_back(std::move(o));
+        }
+        return prediction::Occupancy::build(obstacles_, s_.dt(), step, steps,
+                                            setup_.planner.prediction, reach);
+    }
+
+    /// Moves the ego in the simulator and advances it one step; false ends the run.
+    bool executed(const scenario::SolutionState& st, CosimResult& out) {
+        if (!out.error.empty())
+            return false;
+        try {
+            sim_.move_ego({{st.x, st.y}, st.orientation, st.velocity});
+            sim_.step();
+            previous_heading_.clear();
+            for (const auto& v : current_)
+                previous_heading_[v.id] = v.theta;
+            current_ = sim_.vehicles();
+            require_finite(current_);
+            recorder_.record(st.time, current_);
+        } catch (const SimulationError& e) {
+            out.error = e.what();
+            return false;
+        }
+        out.step_ms.push_back(
+            std::chrono::duration<double, std::milli>(Clock::now() - step_start_).count());
+        return true;
+    }
+
+    [[nodiscard]] const std::vector<scenario::Obstacle>& recorded() const {
+        return recorder_.obstacles();
+    }
+
+  private:
+    const scenario::Scenario& s_;
+    TrafficSimulator& sim_;
+    const planner::PlannerSetup& setup_;
+    const SimulationConfig& config_;
+    Recorder recorder_;
+    std::vector<VehicleState> current_;
+    std::map<std::string, double> previous_heading_;  ///< of current_'s vehicles a step earlier
+    std::vector<scenario::Obstacle> obstacles_;       ///< world()'s, reused every step
+    Clock::time_point step_start_ = Clock::now();
+};
+
+/// The KS/TR1 solution of the run; a run that failed before its first step keeps the initial
+/// state as given.
+scenario::Solution solution_of(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                               const planner::PlannerSetup& setup, CosimResult& out) {
+    if (!out.error.empty() && out.run.states.empty()) {
+        scenario::SolutionState first;
+        first.time = p.initial_state.time.start;
+        first.x = p.initial_state.position.x;
+        first.y = p.initial_state.position.y;
+        first.orientation = p.initial_state.orientation.value();
+        first.velocity = p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0;
+        out.run.states.push_back(first);
+    }
+    scenario::Solution solution;
+    solution.scenario_id = s.meta().benchmark_id;
+    scenario::PlanningProblemSolution sol;
+    sol.planning_problem_id = p.id;
+    sol.vehicle_model = scenario::VehicleModel::KS;
+    sol.vehicle_type = setup.vehicle.type;
+    sol.cost_function = scenario::CostFunction::TR1;
+    sol.states = out.run.states;
+    solution.problems.push_back(std::move(sol));
+    return solution;
+}
+
 }  // namespace
 
 CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
@@ -86,59 +201,16 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
                                     ": an interactive scenario has one planning problem");
     const scenario::PlanningProblem& p = s.planning_problems()[0];
     CosimResult out;
-    scenario::ScenarioData base = s.data();
-    base.obstacles.clear();  // SUMO owns the traffic; the .cr.xml's states are its snapshot
-    const int t0 = p.initial_state.time.start;
-    Recorder recorder(s.max_id() + 1);
-    std::vector<VehicleState> current;
-    std::map<std::string, double> previous_heading;  // of `current`'s vehicles one step earlier
-    Clock::time_point step_start = Clock::now();
-
-    const EgoPose start{p.initial_state.position, p.initial_state.orientation.value(),
-                        p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0};
-    try {
-        sim.insert_ego(start, config.ego_length, config.ego_width);
-        current = sim.vehicles();  // the traffic at the end of the presimulation = step t0
-        recorder.record(t0, current);
-    } catch (const SimulationError& e) {
-        out.error = e.what();
-    }
-    const planner::WorldSource world = [&](int step, int steps,
-                                           const prediction::ReachFilter& reach) {
-        step_start = Clock::now();
-        scenario::ScenarioData d = base;
-        int id = s.max_id() + 1;
-        for (const auto& v : current) {
-            scenario::Obstacle o = obstacle_of(v, id++, step);
-            // The turn rate from the last two headings: a vehicle turning at a junction is
-            // predicted along its arc (CTRV), not straight across the neighbouring lanes.
-            if (const auto it = previous_heading.find(v.id); it != previous_heading.end()) {
-                const double w = std::remainder(v.theta - it->second, kTwoPi) / config.dt;
-                o.initial_state->yaw_rate = scenario::RealRange::of(w);
-            }
-            d.obstacles.push_back(std::move(o));
-        }
-        const auto now = scenario::Scenario::create(std::move(d), s.origin());
-        return prediction::Occupancy::build(now, step, steps, setup.planner.prediction, reach);
+    Cosimulation co(s, sim, setup, config);
+    co.start({p.initial_state.position, p.initial_state.orientation.value(),
+              p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0},
+             p.initial_state.time.start, out);
+    const planner::WorldSource world = [&co](int step, int steps,
+                                             const prediction::ReachFilter& reach) {
+        return co.world(step, steps, reach);
     };
-    const planner::ExecutionHook executed = [&](const scenario::SolutionState& st) {
-        if (!out.error.empty())
-            return false;
-        try {
-            sim.move_ego({{st.x, st.y}, st.orientation, st.velocity});
-            sim.step();
-            previous_heading.clear();
-            for (const auto& v : current)
-                previous_heading[v.id] = v.theta;
-            current = sim.vehicles();
-            recorder.record(st.time, current);
-        } catch (const SimulationError& e) {
-            out.error = e.what();
-            return false;
-        }
-        out.step_ms.push_back(
-            std::chrono::duration<double, std::milli>(Clock::now() - step_start).count());
-        return true;
+    const planner::ExecutionHook executed = [&co, &out](const scenario::SolutionState& st) {
+        return co.executed(st, out);
     };
     const auto road = checks::DrivableArea::build(s, setup.planner.road);
     if (out.error.empty()) {
@@ -148,25 +220,10 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
         out.run.status = planner::RunStatus::aborted;
         out.run.message = out.error;
     }
-    if (!out.error.empty() && out.run.states.empty()) {
-        scenario::SolutionState first;
-        first.time = t0;
-        first.x = p.initial_state.position.x;
-        first.y = p.initial_state.position.y;
-        first.orientation = p.initial_state.orientation.value();
-        first.velocity = start.v;
-        out.run.states.push_back(first);
-    }
-    out.solution.scenario_id = s.meta().benchmark_id;
-    scenario::PlanningProblemSolution sol;
-    sol.planning_problem_id = p.id;
-    sol.vehicle_model = scenario::VehicleModel::KS;
-    sol.vehicle_type = setup.vehicle.type;
-    sol.cost_function = scenario::CostFunction::TR1;
-    sol.states = out.run.states;
-    out.solution.problems.push_back(std::move(sol));
-    scenario::ScenarioData sim_data = base;
-    sim_data.obstacles = recorder.obstacles();
+    out.solution = solution_of(s, p, setup, out);
+    // SUMO owns the traffic: the .cr.xml's obstacles are its snapshot, replaced by the recording.
+    scenario::ScenarioData sim_data = s.data();
+    sim_data.obstacles = co.recorded();
     out.simulated = scenario::Scenario::create(std::move(sim_data), s.origin() + " (simulated)");
     return out;
 }

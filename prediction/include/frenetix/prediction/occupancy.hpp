@@ -60,6 +60,12 @@ class Occupancy {
     [[nodiscard]] static Occupancy build(const scenario::Scenario& s, int first_step, int steps,
                                          const PredictionConfig& config,
                                          std::optional<ReachFilter> filter = std::nullopt);
+    /// The same from obstacles alone (time step dt), for a world that is not a whole scenario
+    /// (the co-simulation's traffic, re-read every step). The caller vouches for the obstacles:
+    /// they are not validated as a scenario's are.
+    [[nodiscard]] static Occupancy build(std::span<const scenario::Obstacle> obstacles, double dt,
+                                         int first_step, int steps, const PredictionConfig& config,
+                                         std::optional<ReachFilter> filter = std::nullopt);
 
   private:
     int first_step_ = 0;

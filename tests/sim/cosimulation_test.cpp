@@ -1,0 +1,87 @@
+// The co-simulation loop against a scripted traffic simulator (no SUMO): the traffic is recorded
+// as the simulated scenario, and a non-finite number from the simulator ends the run with an
+// error naming the vehicle, the executed states kept.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <frenetix/common/vehicle.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/settings.hpp>
+#include <frenetix/sim/cosimulation.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::sim {
+namespace {
+
+const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
+
+/// One car in the left lane driving at 8 m/s; from step `broken_from` on its position is NaN.
+class ScriptedTraffic : public TrafficSimulator {
+  public:
+    explicit ScriptedTraffic(int broken_from) : broken_from_(broken_from) {}
+    void insert_ego(const EgoPose&, double, double) override {}
+    void move_ego(const EgoPose&) override {}
+    void step() override { ++steps_; }
+    std::vector<VehicleState> vehicles() override {
+        VehicleState v;
+        v.id = "lead";
+        v.center = {40.0 + 0.8 * steps_, 3.5};
+        if (steps_ >= broken_from_)
+            v.center.x = std::numeric_limits<double>::quiet_NaN();
+        v.v = 8.0;
+        v.length = 4.5;
+        v.width = 1.8;
+        v.vehicle_class = "passenger";
+        return {v};
+    }
+
+  private:
+    int broken_from_;
+    int steps_ = 0;
+};
+
+planner::PlannerSetup setup() {
+    planner::PlannerSetup s;
+    s.planner = planner::load_planner_settings(kConfigs + "/planner.yaml");
+    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
+    s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
+    return s;
+}
+
+TEST(Cosimulation, RecordsTheTrafficItDroveAmong) {
+    const auto scenario = test::straight_road_scenario(false);
+    ScriptedTraffic traffic(std::numeric_limits<int>::max());
+    const CosimResult r = cosimulate(scenario, traffic, setup(), SimulationConfig{});
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ(r.run.status, planner::RunStatus::goal_reached) << r.run.message;
+    ASSERT_TRUE(r.simulated.has_value());
+    ASSERT_EQ(r.simulated->obstacles().size(), 1u);
+    // Its initial state and one state per executed step.
+    const auto& lead = r.simulated->obstacles()[0];
+    EXPECT_EQ(lead.trajectory.size() + 1, r.run.states.size());
+    EXPECT_DOUBLE_EQ(lead.trajectory.back().position.x,
+                     40.0 + 0.8 * static_cast<double>(lead.trajectory.size()));
+}
+
+TEST(Cosimulation, ANonFiniteStateFromTheSimulatorEndsTheRunNamingTheVehicle) {
+    const auto scenario = test::straight_road_scenario(false);
+    ScriptedTraffic traffic(5);
+    const CosimResult r = cosimulate(scenario, traffic, setup(), SimulationConfig{});
+    EXPECT_NE(r.error.find("non-finite state for vehicle 'lead'"), std::string::npos) << r.error;
+    EXPECT_EQ(r.run.status, planner::RunStatus::aborted);
+    EXPECT_EQ(r.run.states.size(), 6u);  // the initial state and the 5 steps executed before
+    ASSERT_TRUE(r.simulated.has_value());
+    for (const auto& st : r.simulated->obstacles()[0].trajectory)
+        EXPECT_TRUE(std::isfinite(st.position.x));
+    // Broken from the start: the initial state is kept and nothing is planned.
+    ScriptedTraffic broken(0);
+    const CosimResult b = cosimulate(scenario, broken, setup(), SimulationConfig{});
+    EXPECT_NE(b.error.find("non-finite"), std::string::npos);
+    EXPECT_EQ(b.run.states.size(), 1u);
+}
+
+}  // namespace
+}  // namespace frenetix::sim
