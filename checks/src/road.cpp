@@ -106,6 +106,9 @@ struct DrivableArea::Impl {
     Grid segment_grid;
     double area = 0.0;
 
+    /// Adds a closed outline (repeated closing points dropped; degenerate rings skipped).
+    void add_ring(std::vector<Vec2> ring);
+
     [[nodiscard]] bool on_road(Vec2 p) const {
         bool inside = false;
         ring_grid.query(Aabb{p.x, p.y, p.x, p.y}, [&](std::uint32_t i) {
@@ -153,6 +156,120 @@ OrientedBounds oriented(const scenario::Lanelet& l, bool same_direction) {
             {l.left.points.rbegin(), l.left.points.rend()}};
 }
 
+/// The outline of l's lane section (its laterally adjacent drivable lanelets, either driving
+/// direction): rightmost right bound, end edge, leftmost left bound, start edge. Empty for a lone
+/// lanelet (its own outline is the section). The section's lanelets join `in_section`.
+template <class Drivable>
+std::vector<Vec2> section_outline(const scenario::Scenario& s, const scenario::Lanelet& l,
+                                  const Drivable& drivable, std::vector<int>& in_section) {
+    // Walk to the rightmost lanelet, then collect the section from right to left.
+    const scenario::Lanelet* cur = &l;
+    bool same = true;
+    auto step = [&](bool to_right) -> bool {
+        const auto& adj = (to_right == same) ? cur->adjacent_right : cur->adjacent_left;
+        if (!adj)
+            return false;
+        const scenario::Lanelet* next = s.find_lanelet(adj->ref);
+        if (!drivable(next))
+            return false;
+        same = (same == (adj->direction == scenario::DrivingDirection::same));
+        cur = next;
+        return true;
+    };
+    const std::size_t limit = s.lanelets().size();
+    for (std::size_t k = 0; k < limit && step(true); ++k) {
+    }
+    std::vector<OrientedBounds> section{oriented(*cur, same)};
+    std::vector<int> ids{cur->id};
+    for (std::size_t k = 0; k < limit && step(false); ++k) {
+        if (std::find(ids.begin(), ids.end(), cur->id) != ids.end())
+            break;  // an adjacency cycle (malformed map): the section ends here
+        section.push_back(oriented(*cur, same));
+        ids.push_back(cur->id);
+    }
+    in_section.insert(in_section.end(), ids.begin(), ids.end());
+    std::vector<Vec2> sec;
+    if (section.size() < 2)
+        return sec;
+    for (const Vec2 p : section.front().right)
+        push_distinct(sec, p);
+    for (const auto& b : section)
+        if (!b.left.empty())
+            push_distinct(sec, b.left.back());
+    for (auto it = section.back().left.rbegin(); it != section.back().left.rend(); ++it)
+        push_distinct(sec, *it);
+    for (auto it = section.rbegin(); it != section.rend(); ++it)
+        if (!it->left.empty())
+            push_distinct(sec, it->left.front());
+    return sec;
+}
+
+struct Edge {
+    Vec2 a, b;
+};
+
+/// Every outline edge once, in one direction (an edge two outlines share, e.g. a section and its
+/// own lanelet, is one boundary, not two).
+std::vector<Edge> unique_edges(const std::vector<std::vector<Vec2>>& rings) {
+    std::vector<Edge> edges;
+    auto before = [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); };
+    for (const auto& ring : rings) {
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            Edge e{ring[i], ring[(i + 1) % ring.size()]};
+            if (before(e.b, e.a))
+                std::swap(e.a, e.b);  // one direction per edge, so twins compare equal
+            edges.push_back(e);
+        }
+    }
+    std::sort(edges.begin(), edges.end(), [&](const Edge& e, const Edge& f) {
+        return before(e.a, f.a) || (!before(f.a, e.a) && before(e.b, f.b));
+    });
+    edges.erase(std::unique(edges.begin(), edges.end(),
+                            [](const Edge& e, const Edge& f) {
+                                return e.a.x == f.a.x && e.a.y == f.a.y && e.b.x == f.b.x &&
+                                       e.b.y == f.b.y;
+                            }),
+                edges.end());
+    return edges;
+}
+
+/// Where along edge k (as fractions, 0 and 1 included, sorted) other edges touch or cross it.
+void cut_points(const std::vector<Edge>& edges, const std::vector<Aabb>& edge_boxes,
+                const Grid& edge_grid, std::size_t k, std::vector<double>& cuts,
+                std::vector<std::uint32_t>& near) {
+    const Vec2 a = edges[k].a, b = edges[k].b;
+    const Vec2 ab = b - a;
+    const double len2 = dot(ab, ab);
+    cuts.assign({0.0, 1.0});
+    near.clear();
+    Aabb q = edge_boxes[k];
+    q.min_x -= kOnEdge, q.min_y -= kOnEdge, q.max_x += kOnEdge, q.max_y += kOnEdge;
+    edge_grid.query(q, [&](std::uint32_t j) { near.push_back(j); });
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (const std::uint32_t j : near) {
+        if (j == k)
+            continue;
+        const Vec2 c = edges[j].a, d = edges[j].b;
+        // Endpoints of the other edge on this one (collinear overlaps, T-joints).
+        for (const Vec2 p : {c, d}) {
+            const double t = dot(p - a, ab) / len2;
+            if (t > 0.0 && t < 1.0 && distance(a + t * ab, p) <= kOnEdge)
+                cuts.push_back(t);
+        }
+        // A proper crossing.
+        const Vec2 cd = d - c;
+        const double den = cross(ab, cd);
+        if (den != 0.0) {
+            const double t = cross(c - a, cd) / den;
+            const double u = cross(c - a, ab) / den;
+            if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0)
+                cuts.push_back(t);
+        }
+    }
+    std::sort(cuts.begin(), cuts.end());
+}
+
 }  // namespace
 
 // The road is the union of lane sections: laterally adjacent lanelets (adjacentLeft/Right, either
@@ -170,6 +287,23 @@ OrientedBounds oriented(const scenario::Lanelet& l, bool same_direction) {
 // it only (probed kSide away). Inside/outside of a point is the point-in-polygon test against the
 // outlines themselves. Both steps are local, so one bad lanelet cannot spoil the rest of the map.
 // Lane ends without a continuation stay closed, as in the public checker.
+void DrivableArea::Impl::add_ring(std::vector<Vec2> ring) {
+    while (ring.size() > 1 && distance(ring.front(), ring.back()) == 0.0)
+        ring.pop_back();
+    double twice_area = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i)
+        twice_area += cross(ring[i], ring[(i + 1) % ring.size()]);
+    if (ring.size() < 3 || std::abs(twice_area) <= 2e-9)
+        return;
+    Aabb b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+    for (const Vec2 q : ring) {
+        b.min_x = std::min(b.min_x, q.x), b.max_x = std::max(b.max_x, q.x);
+        b.min_y = std::min(b.min_y, q.y), b.max_y = std::max(b.max_y, q.y);
+    }
+    rings.push_back(std::move(ring));
+    ring_boxes.push_back(b);
+}
+
 DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& config) {
     auto impl = std::make_unique<Impl>();
     auto drivable = [&](const scenario::Lanelet* l) {
@@ -177,22 +311,7 @@ DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& 
                std::none_of(config.excluded_types.begin(), config.excluded_types.end(),
                             [&](scenario::LaneletType t) { return l->has_type(t); });
     };
-    auto add_ring = [&](std::vector<Vec2> ring) {
-        while (ring.size() > 1 && distance(ring.front(), ring.back()) == 0.0)
-            ring.pop_back();
-        double twice_area = 0.0;
-        for (std::size_t i = 0; i < ring.size(); ++i)
-            twice_area += cross(ring[i], ring[(i + 1) % ring.size()]);
-        if (ring.size() < 3 || std::abs(twice_area) <= 2e-9)
-            return;
-        Aabb b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
-        for (const Vec2 q : ring) {
-            b.min_x = std::min(b.min_x, q.x), b.max_x = std::max(b.max_x, q.x);
-            b.min_y = std::min(b.min_y, q.y), b.max_y = std::max(b.max_y, q.y);
-        }
-        impl->rings.push_back(std::move(ring));
-        impl->ring_boxes.push_back(b);
-    };
+    // 1. Outlines: every drivable lanelet's, and every lane section's.
     std::vector<int> in_section;
     for (const auto& l : s.lanelets()) {
         if (!drivable(&l))
@@ -202,116 +321,27 @@ DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& 
             push_distinct(ring, p);
         for (auto it = l.left.points.rbegin(); it != l.left.points.rend(); ++it)
             push_distinct(ring, *it);
-        add_ring(std::move(ring));
-        if (std::find(in_section.begin(), in_section.end(), l.id) != in_section.end())
-            continue;
-        // Walk to the rightmost lanelet, then collect the section from right to left.
-        const scenario::Lanelet* cur = &l;
-        bool same = true;
-        auto step = [&](bool to_right) -> bool {
-            const auto& adj = (to_right == same) ? cur->adjacent_right : cur->adjacent_left;
-            if (!adj)
-                return false;
-            const scenario::Lanelet* next = s.find_lanelet(adj->ref);
-            if (!drivable(next))
-                return false;
-            same = (same == (adj->direction == scenario::DrivingDirection::same));
-            cur = next;
-            return true;
-        };
-        const std::size_t limit = s.lanelets().size();
-        for (std::size_t k = 0; k < limit && step(true); ++k) {
+        impl->add_ring(std::move(ring));
+        if (std::find(in_section.begin(), in_section.end(), l.id) == in_section.end()) {
+            if (auto sec = section_outline(s, l, drivable, in_section); !sec.empty())
+                impl->add_ring(std::move(sec));
         }
-        std::vector<OrientedBounds> section{oriented(*cur, same)};
-        std::vector<int> ids{cur->id};
-        for (std::size_t k = 0; k < limit && step(false); ++k) {
-            if (std::find(ids.begin(), ids.end(), cur->id) != ids.end())
-                break;  // an adjacency cycle (malformed map): the section ends here
-            section.push_back(oriented(*cur, same));
-            ids.push_back(cur->id);
-        }
-        in_section.insert(in_section.end(), ids.begin(), ids.end());
-        if (section.size() < 2)
-            continue;  // a lone lanelet: its own outline is the section
-        std::vector<Vec2> sec;
-        for (const Vec2 p : section.front().right)
-            push_distinct(sec, p);
-        for (const auto& b : section)
-            if (!b.left.empty())
-                push_distinct(sec, b.left.back());
-        for (auto it = section.back().left.rbegin(); it != section.back().left.rend(); ++it)
-            push_distinct(sec, *it);
-        for (auto it = section.rbegin(); it != section.rend(); ++it)
-            if (!it->left.empty())
-                push_distinct(sec, it->left.front());
-        add_ring(std::move(sec));
     }
     impl->ring_grid.build(impl->ring_boxes);
-
-    struct Edge {
-        Vec2 a, b;
-    };
-    std::vector<Edge> edges;
+    // 2. Boundary: each outline edge cut where others touch it; a piece with road on one side
+    // only is boundary, oriented with the road on its left.
+    const std::vector<Edge> edges = unique_edges(impl->rings);
     std::vector<Aabb> edge_boxes;
-    auto before = [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); };
-    for (const auto& ring : impl->rings) {
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-            Edge e{ring[i], ring[(i + 1) % ring.size()]};
-            if (before(e.b, e.a))
-                std::swap(e.a, e.b);  // one direction per edge, so twins compare equal
-            edges.push_back(e);
-        }
-    }
-    // An edge that two outlines share (a section and its own lanelet) is one boundary, not two.
-    std::sort(edges.begin(), edges.end(), [&](const Edge& e, const Edge& f) {
-        return before(e.a, f.a) || (!before(f.a, e.a) && before(e.b, f.b));
-    });
-    edges.erase(std::unique(edges.begin(), edges.end(),
-                            [](const Edge& e, const Edge& f) {
-                                return e.a.x == f.a.x && e.a.y == f.a.y && e.b.x == f.b.x &&
-                                       e.b.y == f.b.y;
-                            }),
-                edges.end());
     for (const auto& e : edges)
         edge_boxes.push_back(box_of(e.a, e.b));
     Grid edge_grid;
     edge_grid.build(edge_boxes);
-
     std::vector<double> cuts;
     std::vector<std::uint32_t> near;
     for (std::size_t k = 0; k < edges.size(); ++k) {
-        const Vec2 a = edges[k].a, b = edges[k].b;
-        const Vec2 ab = b - a;
-        const double len2 = dot(ab, ab);
-        cuts.assign({0.0, 1.0});
-        near.clear();
-        Aabb q = edge_boxes[k];
-        q.min_x -= kOnEdge, q.min_y -= kOnEdge, q.max_x += kOnEdge, q.max_y += kOnEdge;
-        edge_grid.query(q, [&](std::uint32_t j) { near.push_back(j); });
-        std::sort(near.begin(), near.end());
-        near.erase(std::unique(near.begin(), near.end()), near.end());
-        for (const std::uint32_t j : near) {
-            if (j == k)
-                continue;
-            const Vec2 c = edges[j].a, d = edges[j].b;
-            // Endpoints of the other edge on this one (collinear overlaps, T-joints).
-            for (const Vec2 p : {c, d}) {
-                const double t = dot(p - a, ab) / len2;
-                if (t > 0.0 && t < 1.0 && distance(a + t * ab, p) <= kOnEdge)
-                    cuts.push_back(t);
-            }
-            // A proper crossing.
-            const Vec2 cd = d - c;
-            const double den = cross(ab, cd);
-            if (den != 0.0) {
-                const double t = cross(c - a, cd) / den;
-                const double u = cross(c - a, ab) / den;
-                if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0)
-                    cuts.push_back(t);
-            }
-        }
-        std::sort(cuts.begin(), cuts.end());
-        const double n = std::sqrt(len2);
+        cut_points(edges, edge_boxes, edge_grid, k, cuts, near);
+        const Vec2 a = edges[k].a, ab = edges[k].b - edges[k].a;
+        const double n = std::sqrt(dot(ab, ab));
         const Vec2 left{-ab.y * kSide / n, ab.x * kSide / n};
         for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
             const Vec2 p0 = a + cuts[i] * ab, p1 = a + cuts[i + 1] * ab;
