@@ -108,9 +108,14 @@ void CurvilinearFrame::build_domain() {
     const std::size_t n = size();
     extent_left_.assign(n, config_.lateral_limit);
     extent_right_.assign(n, config_.lateral_limit);
+    probe_extents();
+    limit_by_clearance();
+}
+
+double CurvilinearFrame::probed_extent(std::size_t i, double side) const {
     // A preimage counts as the vertex's own while its s stays within a few segments of it.
     const double local = std::max(2.0 * mean_spacing_, 0.5);
-    auto good = [&](std::size_t i, double side, double d) {
+    auto good = [&](double d) {
         if (1.0 - kappa_[i] * side * d < config_.min_q) {
             return false;
         }
@@ -118,8 +123,30 @@ void CurvilinearFrame::build_domain() {
         const FrenetPoint f = nearest_preimage(p);
         return f.status == FrameStatus::ok && std::abs(f.s - s_[i]) <= local;
     };
+    // Outward in 1 m steps to the first bad offset, then bisection to ~3 cm.
+    const double step = std::min(1.0, config_.lateral_limit);
+    double lo = 0.0;
+    double hi = -1.0;
+    for (int m = 1; m * step <= config_.lateral_limit + 1e-9; ++m) {
+        if (!good(m * step)) {
+            hi = m * step;
+            break;
+        }
+        lo = m * step;
+    }
+    if (hi <= 0.0)
+        return config_.lateral_limit;
+    for (int it = 0; it < 5; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (good(mid) ? lo : hi) = mid;
+    }
+    return lo;
+}
+
+void CurvilinearFrame::probe_extents() {
     // Sample every ~2 m of path (the medial axis moves slowly); the vertices in between take the
     // smaller extent of the two samples around them.
+    const std::size_t n = size();
     const std::size_t stride =
         std::max<std::size_t>(1, static_cast<std::size_t>(2.0 / mean_spacing_));
     std::vector<std::size_t> samples;
@@ -129,32 +156,12 @@ void CurvilinearFrame::build_domain() {
     if (samples.back() != n - 1) {
         samples.push_back(n - 1);
     }
-    const double step = std::min(1.0, config_.lateral_limit);
     for (int side_index = 0; side_index < 2; ++side_index) {
         const double side = side_index == 0 ? 1.0 : -1.0;
         std::vector<double>& extent = side_index == 0 ? extent_left_ : extent_right_;
         std::vector<double> at_sample(samples.size());
-        for (std::size_t k = 0; k < samples.size(); ++k) {
-            const std::size_t i = samples[k];
-            double lo = 0.0;
-            double hi = -1.0;
-            for (int m = 1; m * step <= config_.lateral_limit + 1e-9; ++m) {
-                if (!good(i, side, m * step)) {
-                    hi = m * step;
-                    break;
-                }
-                lo = m * step;
-            }
-            if (hi > 0.0) {
-                for (int it = 0; it < 5; ++it) {  // bisection to ~3 cm
-                    const double mid = 0.5 * (lo + hi);
-                    (good(i, side, mid) ? lo : hi) = mid;
-                }
-            } else {
-                lo = config_.lateral_limit;
-            }
-            at_sample[k] = lo;
-        }
+        for (std::size_t k = 0; k < samples.size(); ++k)
+            at_sample[k] = probed_extent(samples[k], side);
         for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
             const double e = std::min(at_sample[k], at_sample[k + 1]);
             for (std::size_t i = samples[k]; i <= samples[k + 1]; ++i) {
@@ -162,13 +169,16 @@ void CurvilinearFrame::build_domain() {
             }
         }
     }
-    // Where the path crosses (or nearly touches) another part of itself, the probes above, taken
-    // every ~2 m and from 1 m out, can miss the crossing. Every vertex therefore also keeps
-    // within half its clearance: the distance to the nearest part of the path that is not its own
+}
+
+void CurvilinearFrame::limit_by_clearance() {
+    // Where the path crosses (or nearly touches) another part of itself, the probes, taken every
+    // ~2 m and from 1 m out, can miss the crossing. Every vertex therefore also keeps within half
+    // its clearance: the distance to the nearest part of the path that is not its own
     // neighbourhood (an arc length more than twice the distance plus 2 m away, which a path can
     // only reach by leaving and coming back). Inside half the clearance the nearest preimage is
     // the vertex's own part.
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < size(); ++i) {
         const Vec2 p{x_[i], y_[i]};
         const auto cx = static_cast<std::int64_t>((p.x - grid_x0_) / cell_);
         const auto cy = static_cast<std::int64_t>((p.y - grid_y0_) / cell_);

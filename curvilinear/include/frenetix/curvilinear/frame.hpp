@@ -99,6 +99,12 @@ class CurvilinearFrame {
 
   private:
     void build_grid();
+    // build_domain()'s steps: the extent probed from sampled vertices, then each vertex's
+    // clearance to other parts of the path.
+    void probe_extents();
+    void limit_by_clearance();
+    /// How far from vertex i, on `side` (+1 left, -1 right), points still project back to it.
+    [[nodiscard]] double probed_extent(std::size_t i, double side) const;
     void build_domain();
     /// Nearest preimage within the lateral limit (status ok), or why there is none.
     [[nodiscard]] FrenetPoint nearest_preimage(Vec2 p) const;
