@@ -269,21 +269,17 @@ class Planner {
     std::map<int, int> implicit_left_, implicit_right_;  // shared bound, no declared adjacency
 };
 
-}  // namespace
-
-Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
-                 const RouteConfig& config) {
-    Planner planner(s, config);
-    Route r;
+/// The drivable lanelets under the start that the ego faces along (within 90 degrees); where
+/// lanes of both directions overlap (e.g. a junction's turning lanes) and none faces, all of them.
+/// Sets r.reason when there is none.
+void find_start_lanelets(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                         const Planner& planner, Route& r) {
     const Vec2 start = p.initial_state.position;
     const auto under = lanelets_containing(s, start);
     for (int id : under) {
         if (planner.drivable(id))
             r.start_lanelets.push_back(id);
     }
-    // Where lanes of both directions overlap under the start (e.g. a junction's turning lanes),
-    // only those the ego faces along (within 90 degrees) can start its route; when none does,
-    // all of them stay.
     std::vector<int> facing;
     for (int id : r.start_lanelets) {
         const double heading = lanelet_heading_at(*s.find_lanelet(id), start);
@@ -299,8 +295,14 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
         if (!under.empty())
             os << "; it lies only on excluded lanelet(s) " << join(under);
         r.reason = os.str();
-        return r;
     }
+}
+
+/// The drivable lanelets a goal region names or touches (its shapes, its points); nullopt when
+/// no goal has a position.
+std::optional<std::set<int>> goal_lanelets(const scenario::Scenario& s,
+                                           const scenario::PlanningProblem& p,
+                                           const Planner& planner) {
     bool any_position = false;
     std::set<int> goal_ids;
     for (const auto& g : p.goal_states) {
@@ -324,19 +326,15 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
                 goal_ids.insert(l.id);
         }
     }
-    if (any_position) {
-        r.goal_lanelets.assign(goal_ids.begin(), goal_ids.end());
-        if (r.goal_lanelets.empty()) {
-            r.reason = "the goal region touches no drivable lanelet";
-            return r;
-        }
-        r = planner.to_goal(std::move(r));
-        if (r.found)
-            planner.add_lead_in_out(r);
-        return r;
-    }
-    // No goal position: the longest continuation ahead from the first start lanelet that gives
-    // the longest one.
+    if (!any_position)
+        return std::nullopt;
+    return goal_ids;
+}
+
+/// No goal position: the longest continuation ahead from the first start lanelet that gives the
+/// longest one, no longer than the ego can drive by the goal's last time step.
+void longest_continuation(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                          const RouteConfig& config, const Planner& planner, Route& r) {
     double limit = config.max_continuation_m;
     if (!p.goal_states.empty()) {
         int last = 0;
@@ -360,7 +358,29 @@ Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p
     r.steps.assign(r.lanelets.size(), Step::successor);
     r.steps.front() = Step::start;
     r.found = true;
-    planner.add_lead_in_out(r);
+}
+
+}  // namespace
+
+Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                 const RouteConfig& config) {
+    Planner planner(s, config);
+    Route r;
+    find_start_lanelets(s, p, planner, r);
+    if (r.start_lanelets.empty())
+        return r;
+    if (const auto goals = goal_lanelets(s, p, planner)) {
+        r.goal_lanelets.assign(goals->begin(), goals->end());
+        if (r.goal_lanelets.empty()) {
+            r.reason = "the goal region touches no drivable lanelet";
+            return r;
+        }
+        r = planner.to_goal(std::move(r));
+    } else {
+        longest_continuation(s, p, config, planner, r);
+    }
+    if (r.found)
+        planner.add_lead_in_out(r);
     return r;
 }
 
