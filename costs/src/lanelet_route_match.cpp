@@ -176,6 +176,89 @@ void commit(std::vector<int>& sequence, const Path& p) {
     sequence.insert(sequence.end(), p.ids.begin() + 1, p.ids.end());
 }
 
+/// How candidate c continues into the lanelets `here` of state i: itself when it already reaches
+/// one; else every successor path (within one step's travel) up to its first lanelet here; else a
+/// lane change to a same-direction neighbour here (ascending ID, as a Python set of small
+/// integers iterates). Appends to `next`.
+void extend(Matcher& m, const scenario::Scenario& s, const Path& c, const std::vector<int>& here,
+            double max_dist, std::vector<Path>& next) {
+    if (intersects(c.ids, here)) {
+        next.push_back(c);
+        return;
+    }
+    const int last = c.ids.back();
+    bool reached = false;
+    for (const auto& sp : m.successors_in_range(last, max_dist)) {
+        if (!intersects(sp, here))
+            continue;
+        Path p = c;
+        for (int id : sp) {
+            p.ids.push_back(id);
+            if (std::find(here.begin(), here.end(), id) != here.end())
+                break;
+        }
+        next.push_back(std::move(p));
+        reached = true;
+    }
+    if (reached)
+        return;
+    const scenario::Lanelet* prev = s.find_lanelet(last);
+    std::set<int> adjacent;
+    for (const auto& adj : {prev->adjacent_left, prev->adjacent_right}) {
+        if (adj && adj->direction == scenario::DrivingDirection::same &&
+            std::find(here.begin(), here.end(), adj->ref) != here.end())
+            adjacent.insert(adj->ref);
+    }
+    for (int id : adjacent) {
+        Path p = c;
+        p.ids.push_back(id);
+        next.push_back(std::move(p));
+    }
+}
+
+/// The trajectory left every candidate (a diagonal successor, a U-turn): keep a candidate whose
+/// last lanelet's frame still holds state i, or continue along the best-aligned successor path
+/// whose frames hold it; failing both, commit the best-aligned candidate and start afresh from
+/// the lanelets here.
+void recover(Matcher& m, std::size_t i, const std::vector<Path>& current,
+             const std::vector<int>& here, std::vector<int>& sequence, std::vector<Path>& next) {
+    for (const Path& c : current) {
+        if (intersects(c.ids, here))
+            continue;
+        if (m.in_domain(c.ids.back(), i)) {
+            next.push_back(c);
+            continue;
+        }
+        std::vector<Path> continued;
+        for (const auto& path : m.successors_in_range(c.ids.back(), 10.0)) {
+            // The checker keeps the path up to and including the first lanelet whose frame does
+            // not hold the state, if the first one does.
+            if (path.empty() || !m.in_domain(path[0], i))
+                continue;
+            std::size_t k = 0;
+            while (k + 1 < path.size() && m.in_domain(path[k], i))
+                ++k;
+            Path p = c;
+            p.ids.insert(p.ids.end(), path.begin(),
+                         path.begin() + static_cast<std::ptrdiff_t>(k + 1));
+            continued.push_back(std::move(p));
+        }
+        if (!continued.empty()) {
+            if (auto best = m.best_aligned(continued)) {
+                best->ids.erase(best->ids.begin());  // the checker's best_path[1:]
+                next.push_back(std::move(*best));
+            }
+        }
+    }
+    if (next.empty() && !current.empty()) {
+        if (auto best = m.best_aligned(current)) {
+            commit(sequence, *best);
+            for (int id : here)
+                next.push_back(Path{{kNone, id}});
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<int> match_lanelet_route(const scenario::Scenario& s,
@@ -200,88 +283,10 @@ std::vector<int> match_lanelet_route(const scenario::Scenario& s,
             for (int id : here)
                 next.push_back(Path{{kNone, id}});
         } else {
-            for (const Path& c : current) {
-                if (intersects(c.ids, here)) {
-                    next.push_back(c);
-                    continue;
-                }
-                // Successor paths reaching a lanelet of this state (short ones may be skipped).
-                const int last = c.ids.back();
-                std::vector<std::vector<int>> reaching;
-                for (const auto& sp : m.successors_in_range(last, max_dist)) {
-                    if (!intersects(sp, here))
-                        continue;
-                    std::vector<int> prefix;
-                    for (int id : sp) {
-                        prefix.push_back(id);
-                        if (std::find(here.begin(), here.end(), id) != here.end())
-                            break;
-                    }
-                    reaching.push_back(std::move(prefix));
-                }
-                if (!reaching.empty()) {
-                    for (const auto& r : reaching) {
-                        Path p = c;
-                        p.ids.insert(p.ids.end(), r.begin(), r.end());
-                        next.push_back(std::move(p));
-                    }
-                    continue;
-                }
-                // A lane change to a same-direction neighbour (ascending ID, as a Python set of
-                // small integers iterates).
-                const scenario::Lanelet* prev = s.find_lanelet(last);
-                std::set<int> adjacent;
-                for (const auto& adj : {prev->adjacent_left, prev->adjacent_right}) {
-                    if (adj && adj->direction == scenario::DrivingDirection::same &&
-                        std::find(here.begin(), here.end(), adj->ref) != here.end())
-                        adjacent.insert(adj->ref);
-                }
-                for (int id : adjacent) {
-                    Path p = c;
-                    p.ids.push_back(id);
-                    next.push_back(std::move(p));
-                }
-            }
-            if (next.empty()) {
-                // The trajectory left every candidate (a diagonal successor, a U-turn): keep a
-                // candidate whose last lanelet's frame still holds the state, or continue along
-                // the best-aligned successor path whose frames hold it.
-                for (const Path& c : current) {
-                    if (intersects(c.ids, here))
-                        continue;
-                    if (m.in_domain(c.ids.back(), i)) {
-                        next.push_back(c);
-                        continue;
-                    }
-                    std::vector<Path> continued;
-                    for (const auto& path : m.successors_in_range(c.ids.back(), 10.0)) {
-                        // The checker keeps the path up to and including the first lanelet
-                        // whose frame does not hold the state, if the first one does.
-                        if (path.empty() || !m.in_domain(path[0], i))
-                            continue;
-                        std::size_t k = 0;
-                        while (k + 1 < path.size() && m.in_domain(path[k], i))
-                            ++k;
-                        Path p = c;
-                        p.ids.insert(p.ids.end(), path.begin(),
-                                     path.begin() + static_cast<std::ptrdiff_t>(k + 1));
-                        continued.push_back(std::move(p));
-                    }
-                    if (!continued.empty()) {
-                        if (auto best = m.best_aligned(continued)) {
-                            best->ids.erase(best->ids.begin());  // the checker's best_path[1:]
-                            next.push_back(std::move(*best));
-                        }
-                    }
-                }
-                if (next.empty() && !current.empty()) {
-                    if (auto best = m.best_aligned(current)) {
-                        commit(sequence, *best);
-                        for (int id : here)
-                            next.push_back(Path{{kNone, id}});
-                    }
-                }
-            }
+            for (const Path& c : current)
+                extend(m, s, c, here, max_dist, next);
+            if (next.empty())
+                recover(m, i, current, here, sequence, next);
         }
         if (next.size() == 1) {
             commit(sequence, next.front());
