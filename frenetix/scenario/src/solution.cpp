@@ -228,23 +228,20 @@ void write_solution(const Solution& solution, const std::filesystem::path& file)
 
 namespace {
 
-Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument& doc) {
-    using tinyxml2::XMLElement;
-    const XMLElement* root = doc.RootElement();
-    if (root == nullptr || std::strcmp(root->Name(), "CommonRoadSolution") != 0) {
-        x.fail(root, "the root element must be <CommonRoadSolution>");
-    }
-    Solution s;
+using tinyxml2::XMLElement;
+
+/// benchmark_id = VEHICLES:COSTS:SCENARIO:VERSION; sets the scenario and version, returns the
+/// vehicle IDs and cost functions (as many of each).
+std::pair<std::vector<std::string>, std::vector<std::string>> parse_benchmark_id(
+    const detail::XmlContext& x, const XMLElement* root, Solution& s) {
     const std::string id = x.attribute(root, "benchmark_id");
     std::vector<std::string> parts;
-    {
-        std::size_t start = 0;
-        for (std::size_t i = 0; i <= id.size(); ++i) {
-            // Colons inside [..] never occur; split on every colon.
-            if (i == id.size() || id[i] == ':') {
-                parts.push_back(id.substr(start, i - start));
-                start = i + 1;
-            }
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= id.size(); ++i) {
+        // Colons inside [..] never occur; split on every colon.
+        if (i == id.size() || id[i] == ':') {
+            parts.push_back(id.substr(start, i - start));
+            start = i + 1;
         }
     }
     if (parts.size() != 4) {
@@ -253,12 +250,81 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
     }
     s.scenario_id = parts[2];
     s.version = parts[3];
-    const auto vehicles = list_items(parts[0]);
-    const auto costs = list_items(parts[1]);
+    auto vehicles = list_items(parts[0]);
+    auto costs = list_items(parts[1]);
     if (vehicles.size() != costs.size()) {
         x.fail(root, "benchmark_id '" + id + "' names " + std::to_string(vehicles.size()) +
                          " vehicles but " + std::to_string(costs.size()) + " cost functions");
     }
+    return {std::move(vehicles), std::move(costs)};
+}
+
+/// Model, type and cost function of one trajectory from its benchmark_id entries ("KS1", "TR1").
+void parse_vehicle(const detail::XmlContext& x, const XMLElement* root, const std::string& vid,
+                   const std::string& cost_name, PlanningProblemSolution& pp) {
+    const auto digit = vid.find_first_of("0123456789");
+    if (digit == std::string::npos || digit == 0) {
+        x.fail(root, "unknown vehicle ID '" + vid + "' in benchmark_id");
+    }
+    const auto model = vehicle_model_from(vid.substr(0, digit));
+    const auto type = detail::parse_int(vid.substr(digit));
+    const auto cost = cost_function_from(cost_name);
+    if (!model.has_value() || !type.has_value() || *type < 1 || *type > 4) {
+        x.fail(root, "unknown vehicle ID '" + vid + "' in benchmark_id");
+    }
+    if (!cost) {
+        x.fail(root, "unknown cost function '" + cost_name + "' in benchmark_id");
+    }
+    pp.vehicle_model = *model;
+    pp.vehicle_type = *type;
+    pp.cost_function = *cost;
+}
+
+void parse_inputs(const detail::XmlContext& x, const XMLElement* t, PlanningProblemSolution& pp) {
+    pp.is_input_vector = true;
+    for (const XMLElement* in = t->FirstChildElement("input"); in;
+         in = in->NextSiblingElement("input")) {
+        SolutionInput si;
+        si.acceleration = x.real_child(in, "acceleration");
+        si.steering_angle_speed = x.real_child(in, "steeringAngleSpeed");
+        si.time = x.int_child(in, "time");
+        pp.inputs.push_back(si);
+    }
+    if (pp.inputs.empty())
+        x.fail(t, "missing required element <input>");
+}
+
+/// The states of a <xxTrajectory>: the model's fields, consecutive time steps.
+void parse_states(const detail::XmlContext& x, const XMLElement* t, const std::string& prefix,
+                  PlanningProblemSolution& pp) {
+    if (pp.vehicle_model == VehicleModel::MB) {
+        x.fail(t, "MB trajectories are not supported");
+    }
+    const std::string state_name = prefix + "State";
+    for (const XMLElement* st = t->FirstChildElement(state_name.c_str()); st;
+         st = st->NextSiblingElement(state_name.c_str())) {
+        SolutionState ss;
+        for (const char* f : fields_of(pp.vehicle_model)) {
+            field(ss, f) = x.real_child(st, f);
+        }
+        ss.time = x.int_child(st, "time");
+        if (!pp.states.empty() && ss.time != pp.states.back().time + 1) {
+            x.fail(st, "time " + std::to_string(ss.time) + " does not follow time " +
+                           std::to_string(pp.states.back().time));
+        }
+        pp.states.push_back(ss);
+    }
+    if (pp.states.empty())
+        x.fail(t, "missing required element <" + state_name + ">");
+}
+
+Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument& doc) {
+    const XMLElement* root = doc.RootElement();
+    if (root == nullptr || std::strcmp(root->Name(), "CommonRoadSolution") != 0) {
+        x.fail(root, "the root element must be <CommonRoadSolution>");
+    }
+    Solution s;
+    const auto [vehicles, costs] = parse_benchmark_id(x, root, s);
     if (auto d = x.opt_attribute(root, "date"))
         s.date = *d;
     if (root->Attribute("computation_time")) {
@@ -273,60 +339,17 @@ Solution parse_solution(const detail::XmlContext& x, const tinyxml2::XMLDocument
                           " vehicles named in benchmark_id");
         }
         PlanningProblemSolution pp;
-        const std::string& vid = vehicles[index];
-        const auto digit = vid.find_first_of("0123456789");
-        if (digit == std::string::npos || digit == 0) {
-            x.fail(root, "unknown vehicle ID '" + vid + "' in benchmark_id");
-        }
-        const auto model = vehicle_model_from(vid.substr(0, digit));
-        const auto type = detail::parse_int(vid.substr(digit));
-        const auto cost = cost_function_from(costs[index]);
-        if (!model.has_value() || !type.has_value() || *type < 1 || *type > 4) {
-            x.fail(root, "unknown vehicle ID '" + vid + "' in benchmark_id");
-        }
-        if (!cost) {
-            x.fail(root, "unknown cost function '" + costs[index] + "' in benchmark_id");
-        }
-        pp.vehicle_model = *model;
-        pp.vehicle_type = *type;
-        pp.cost_function = *cost;
+        parse_vehicle(x, root, vehicles[index], costs[index], pp);
         pp.planning_problem_id = x.int_attribute(t, "planningProblem");
         const std::string name = t->Name();
-        const std::string prefix = lower_prefix(*model);
+        const std::string prefix = lower_prefix(pp.vehicle_model);
         if (name == "inputVector") {
-            pp.is_input_vector = true;
-            for (const XMLElement* in = t->FirstChildElement("input"); in;
-                 in = in->NextSiblingElement("input")) {
-                SolutionInput si;
-                si.acceleration = x.real_child(in, "acceleration");
-                si.steering_angle_speed = x.real_child(in, "steeringAngleSpeed");
-                si.time = x.int_child(in, "time");
-                pp.inputs.push_back(si);
-            }
-            if (pp.inputs.empty())
-                x.fail(t, "missing required element <input>");
+            parse_inputs(x, t, pp);
         } else if (name == prefix + "Trajectory") {
-            if (*model == VehicleModel::MB) {
-                x.fail(t, "MB trajectories are not supported");
-            }
-            const std::string state_name = prefix + "State";
-            for (const XMLElement* st = t->FirstChildElement(state_name.c_str()); st;
-                 st = st->NextSiblingElement(state_name.c_str())) {
-                SolutionState ss;
-                for (const char* f : fields_of(*model)) {
-                    field(ss, f) = x.real_child(st, f);
-                }
-                ss.time = x.int_child(st, "time");
-                if (!pp.states.empty() && ss.time != pp.states.back().time + 1) {
-                    x.fail(st, "time " + std::to_string(ss.time) + " does not follow time " +
-                                   std::to_string(pp.states.back().time));
-                }
-                pp.states.push_back(ss);
-            }
-            if (pp.states.empty())
-                x.fail(t, "missing required element <" + state_name + ">");
+            parse_states(x, t, prefix, pp);
         } else {
-            x.fail(t, "expected <" + prefix + "Trajectory> or <inputVector> for vehicle " + vid);
+            x.fail(t, "expected <" + prefix + "Trajectory> or <inputVector> for vehicle " +
+                          vehicles[index]);
         }
         s.problems.push_back(std::move(pp));
         ++index;
