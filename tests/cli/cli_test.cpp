@@ -13,6 +13,14 @@
 namespace frenetix {
 namespace {
 
+/// How often `needle` occurs in `text` (overlaps counted).
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+    std::size_t n = 0;
+    for (auto pos = text.find(needle); pos != std::string::npos; pos = text.find(needle, pos + 1))
+        ++n;
+    return n;
+}
+
 const std::string kExe = FRENETIX_CLI_PATH;
 
 std::string quote(const std::filesystem::path& p) {
@@ -227,13 +235,7 @@ TEST(CliRender, DrawsLaneletsGoalObstaclesAndTheSolution) {
     const std::string text = test::read_text(svg);
     EXPECT_EQ(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 5, true);
-    auto count = [&](const std::string& needle) {
-        std::size_t n = 0;
-        for (auto pos = text.find(needle); pos != std::string::npos;
-             pos = text.find(needle, pos + 1))
-            ++n;
-        return n;
-    };
+    auto count = [&](const std::string& needle) { return occurrences(text, needle); };
     EXPECT_EQ(count("class=\"drivable\""), 2u);  // both lanelets
     EXPECT_EQ(count("class=\"goal\""), 1u);
     EXPECT_EQ(count("class=\"obstacle\" data-id=\"50\""), 1u);  // the car at step 20
@@ -420,13 +422,7 @@ TEST(CliRender, CandidatesAreDrawnByThePlannersOwnVerdicts) {
                                      " --step 25 --candidates");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string text = test::read_text(svg);
-    auto count = [&](const std::string& needle) {
-        std::size_t n = 0;
-        for (auto pos = text.find(needle); pos != std::string::npos;
-             pos = text.find(needle, pos + 1))
-            ++n;
-        return n;
-    };
+    auto count = [&](const std::string& needle) { return occurrences(text, needle); };
     // The selection stops at its first valid candidate: exactly one, and the executed plan.
     EXPECT_EQ(count("class=\"candidate valid\""), 1u);
     EXPECT_EQ(count("class=\"candidate chosen\""), 1u);

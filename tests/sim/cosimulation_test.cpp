@@ -6,17 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include <frenetix/common/vehicle.hpp>
-#include <frenetix/curvilinear/settings.hpp>
-#include <frenetix/planner/settings.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 
 #include "../support/test_support.hpp"
+#include "sumo_fixture.hpp"
 
 namespace frenetix::sim {
 namespace {
-
-const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
 
 /// One car in the left lane driving at 8 m/s; from step `broken_from` on its position is NaN.
 class ScriptedTraffic : public TrafficSimulator {
@@ -44,11 +40,7 @@ class ScriptedTraffic : public TrafficSimulator {
 };
 
 planner::PlannerSetup setup() {
-    planner::PlannerSetup s;
-    s.planner = planner::load_planner_settings(kConfigs + "/planner.yaml");
-    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
-    s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
-    return s;
+    return test::shipped_setup();
 }
 
 TEST(Cosimulation, RecordsTheTrafficItDroveAmong) {

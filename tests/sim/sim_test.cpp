@@ -39,11 +39,7 @@ bool sumo_gone(int port) {
 }
 
 planner::PlannerSetup setup() {
-    planner::PlannerSetup s;
-    s.planner = planner::load_planner_settings(kConfigs + "/planner.yaml");
-    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
-    s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
-    return s;
+    return test::shipped_setup();
 }
 
 SumoOptions options_for(const InteractiveScenario& is, const std::filesystem::path& log) {

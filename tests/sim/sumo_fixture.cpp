@@ -3,6 +3,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <frenetix/common/vehicle.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/settings.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
@@ -121,6 +124,15 @@ fs::path write_sumo_fixture(const fs::path& dir, const SumoFixtureOptions& o) {
     d.planning_problems.push_back(p);
     scenario::write_scenario(scenario::Scenario::create(std::move(d)), folder / (id + ".cr.xml"));
     return folder;
+}
+
+planner::PlannerSetup shipped_setup() {
+    const std::string configs = FRENETIX_TEST_CONFIG_DIR;
+    planner::PlannerSetup s;
+    s.planner = planner::load_planner_settings(configs + "/planner.yaml");
+    s.route = curvilinear::load_route_settings(configs + "/route.yaml");
+    s.vehicle = load_vehicle(configs + "/vehicles", 1);
+    return s;
 }
 
 }  // namespace frenetix::test

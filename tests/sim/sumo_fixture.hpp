@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <frenetix/planner/receding_horizon.hpp>
+
 namespace frenetix::test {
 
 struct SumoFixtureOptions {
@@ -23,5 +25,8 @@ struct SumoFixtureOptions {
 /// Returns the folder. Throws std::runtime_error when netconvert fails.
 std::filesystem::path write_sumo_fixture(const std::filesystem::path& dir,
                                          const SumoFixtureOptions& options = {});
+
+/// The shipped configs/ (planner.yaml, route.yaml, vehicle 1) as the co-simulation takes them.
+planner::PlannerSetup shipped_setup();
 
 }  // namespace frenetix::test

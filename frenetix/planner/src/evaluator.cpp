@@ -242,6 +242,21 @@ FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
     return f;
 }
 
+Evaluator::Profiles Evaluator::profiles(std::size_t c) const {
+    const Pair p = pairs_[c];
+    Profiles pr{lon_poly_[p.lon],
+                lat_poly_[p.lat],
+                lat_second_[p.lat],
+                lon_T_[p.lon],
+                lat_d1_[p.lat],
+                lat_split_[p.lat],
+                0.0,
+                0.0};
+    double aT = 0.0;
+    pr.lon.eval2(pr.T, pr.sT, pr.vT, aT);
+    return pr;
+}
+
 /// Per-candidate values the cost terms need beyond the channels, on the task's stack.
 struct Evaluator::Scratch {
     std::array<double, kMaxSteps> d;        ///< lateral offset of the planned point
@@ -265,21 +280,16 @@ Infeasibility Evaluator::convert(std::size_t c, Scratch& scratch) {
     // evaluated once for the constant-speed tail. frenet_at() is the same computation for one
     // point and is what the tests compare this loop against.
     const double dt = sampling_.dt;
-    const double T = lon_T_[pairs_[c].lon];
-    const double d1 = lat_d1_[pairs_[c].lat];
-    const auto& lon = lon_poly_[pairs_[c].lon];
-    const auto& lat = lat_poly_[pairs_[c].lat];
-    const auto& second = lat_second_[pairs_[c].lat];
-    const double split = lat_split_[pairs_[c].lat];
-    double sT = 0.0, vT = 0.0, aT = 0.0;
-    lon.eval2(T, sT, vT, aT);
+    const Profiles pr = profiles(c);
+    const double T = pr.T, split = pr.split, sT = pr.sT, vT = pr.vT;
+    const auto &lon = pr.lon, &lat = pr.lat, &second = pr.second;
     for (std::size_t i = 0; i < n; ++i) {
         FrenetStateArc f{};
         if (low_velocity_) {
             f = frenet_at(c, i);
         } else {
             const double t = static_cast<double>(i) * dt;
-            double d = d1, d_dot = 0.0, d_ddot = 0.0;
+            double d = pr.d1, d_dot = 0.0, d_ddot = 0.0;
             if (t <= T) {
                 lon.eval2(t, f.s, f.s_dot, f.s_ddot);
                 if (t <= split)
@@ -344,23 +354,17 @@ Infeasibility Evaluator::check_whole(std::size_t c) {
 
 double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {
     const std::size_t n = steps_;
-    const std::size_t base = c * n;
     const double dt = sampling_.dt;
-    const double T = lon_T_[pairs_[c].lon];
-    const auto& lon = lon_poly_[pairs_[c].lon];
-    const auto& lat = lat_poly_[pairs_[c].lat];
-    const auto& second = lat_second_[pairs_[c].lat];
-    const double split = lat_split_[pairs_[c].lat];
-    double sT = 0.0, vT = 0.0, aT = 0.0;
-    lon.eval2(T, sT, vT, aT);
+    const Profiles pr = profiles(c);
+    const double T = pr.T, split = pr.split;
     costs::CostInputs in;
-    in.longitudinal_jerk_integral = lon.squared_jerk_integral(T);
+    in.longitudinal_jerk_integral = pr.lon.squared_jerk_integral(T);
     in.lateral_jerk_integral =
         low_velocity_ ? 0.0
-                      : lat.squared_jerk_integral(std::min(split, T)) +
-                            (split < T ? second.squared_jerk_integral(T - split) : 0.0);
-    in.v = {v_.data() + base, n};
-    in.a = {a_.data() + base, n};
+                      : pr.lat.squared_jerk_integral(std::min(split, T)) +
+                            (split < T ? pr.second.squared_jerk_integral(T - split) : 0.0);
+    in.v = {v_.data() + c * n, n};
+    in.a = {a_.data() + c * n, n};
     in.d = {scratch.d.data(), n};
     in.heading_offset = {scratch.heading.data(), n};
     in.desired_speed = request_.desired_speed;
@@ -368,7 +372,7 @@ double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {
     in.obstacles = request_.obstacles;
     in.s_centre = {scratch.s.data(), n};
     in.gap_offset = request_.gap_offset;
-    auto s_at = [&](double t) { return t <= T ? lon.eval(t).x : sT + vT * (t - T); };
+    auto s_at = [&](double t) { return t <= T ? pr.lon.eval(t).x : pr.sT + pr.vT * (t - T); };
     in.goal = request_.goal;
     in.horizon = static_cast<double>(n - 1) * dt;
     in.s_at_late = s_at(request_.goal.t_late);

@@ -134,6 +134,15 @@ class Evaluator {
                                                   std::size_t c) const {
         return {ch.data() + c * steps_, steps_};
     }
+    /// Candidate c's two profiles, and the longitudinal state at its end time T.
+    struct Profiles {
+        const sampling::Quintic& lon;
+        const sampling::Quintic& lat;     ///< up to split
+        const sampling::Quintic& second;  ///< after split (a delayed move)
+        double T, d1, split;
+        double sT, vT;  ///< s and s_dot at T (the constant-speed tail starts there)
+    };
+    [[nodiscard]] Profiles profiles(std::size_t c) const;
     struct Scratch;
     void evaluate_one(std::size_t c);
     /// Frenet -> Cartesian into the channels, each step checked as it is converted; stops at the
