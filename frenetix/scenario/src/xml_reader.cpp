@@ -9,6 +9,7 @@
 
 #include <frenetix/scenario/xml_reader.hpp>
 
+#include "state_fields.hpp"
 #include "xml_util.hpp"
 
 namespace frenetix::scenario {
@@ -528,27 +529,18 @@ class ScenarioReader {
         }
         s.orientation = real_range(x_.child(e, "orientation"));
         s.time = step_range(x_.child(e, "time"));
-        s.velocity = opt_real_range(e, "velocity");
-        s.acceleration = opt_real_range(e, "acceleration");
-        s.yaw_rate = opt_real_range(e, "yawRate");
-        s.slip_angle = opt_real_range(e, "slipAngle");
-        s.steering_angle = opt_real_range(e, "steeringAngle");
+        for (const auto& f : detail::kOptionalStateFields)
+            s.*f.member = opt_real_range(e, f.xml);
         return s;
     }
 
     SignalState read_signal_state(const XMLElement* e) {
         SignalState s;
         s.time = step_range(x_.child(e, "time"));
-        auto flag = [&](const char* n, std::optional<bool>& out) {
-            if (const auto* c = x_.opt_child(e, n))
-                out = x_.boolean(c);
-        };
-        flag("horn", s.horn);
-        flag("indicatorLeft", s.indicator_left);
-        flag("indicatorRight", s.indicator_right);
-        flag("brakingLights", s.braking_lights);
-        flag("hazardWarningLights", s.hazard_warning_lights);
-        flag("flashingBlueLights", s.flashing_blue_lights);
+        for (const auto& f : detail::kSignalFields) {
+            if (const auto* c = x_.opt_child(e, f.xml))
+                s.*f.member = x_.boolean(c);
+        }
         return s;
     }
 

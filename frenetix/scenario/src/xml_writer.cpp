@@ -8,6 +8,8 @@
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
+#include "state_fields.hpp"
+
 namespace frenetix::scenario {
 
 std::string format_real(double v) {
@@ -363,27 +365,18 @@ class Writer {
         p_.CloseElement();
         range("orientation", s.orientation);
         range("time", s.time);
-        opt_range("velocity", s.velocity);
-        opt_range("acceleration", s.acceleration);
-        opt_range("yawRate", s.yaw_rate);
-        opt_range("slipAngle", s.slip_angle);
-        opt_range("steeringAngle", s.steering_angle);
+        for (const auto& f : detail::kOptionalStateFields)
+            opt_range(f.xml, s.*f.member);
         p_.CloseElement();
     }
 
     void signal_state(const char* name, const SignalState& s) {
         p_.OpenElement(name);
         range("time", s.time);
-        auto flag = [&](const char* n, const std::optional<bool>& v) {
-            if (v)
-                boolean(n, *v);
-        };
-        flag("horn", s.horn);
-        flag("indicatorLeft", s.indicator_left);
-        flag("indicatorRight", s.indicator_right);
-        flag("brakingLights", s.braking_lights);
-        flag("hazardWarningLights", s.hazard_warning_lights);
-        flag("flashingBlueLights", s.flashing_blue_lights);
+        for (const auto& f : detail::kSignalFields) {
+            if (const auto& v = s.*f.member)
+                boolean(f.xml, *v);
+        }
         p_.CloseElement();
     }
 
