@@ -1,8 +1,12 @@
 // The receding-horizon loop: tracking inputs, goal aim, whole runs judged by the checker.
 #include <cmath>
+#include <memory>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <frenetix/checks/ks_feasibility.hpp>
 #include <frenetix/checks/road.hpp>
@@ -214,6 +218,29 @@ TEST(Planner, SolvesTheDefaultScenario) {
     EXPECT_TRUE(v.valid()) << reasons(v);
     EXPECT_EQ(run.problems[0].cycles, run.problems[0].states.size() - 1);  // replans every step
     EXPECT_EQ(run.problems[0].cycle_ms.size(), run.problems[0].cycles);
+}
+
+TEST(Planner, LogsIntoTheLoggerItIsGivenNotTheDefaultOne) {
+    std::ostringstream given_text, default_text;
+    auto given = std::make_shared<spdlog::logger>(
+        "given", std::make_shared<spdlog::sinks::ostream_sink_st>(given_text));
+    given->set_level(spdlog::level::debug);
+    const auto previous = spdlog::default_logger();
+    auto other = std::make_shared<spdlog::logger>(
+        "default", std::make_shared<spdlog::sinks::ostream_sink_st>(default_text));
+    other->set_level(spdlog::level::debug);
+    spdlog::set_default_logger(other);
+    PlannerSetup with_logger = setup();
+    with_logger.logger = given;
+    const auto s = scenario::make_default_scenario();
+    const ScenarioRun run = plan_scenario(s, with_logger);
+    spdlog::set_default_logger(previous);
+    ASSERT_EQ(run.problems[0].status, RunStatus::goal_reached);
+    given->flush();
+    other->flush();
+    // Every cycle's rungs at debug level went to the given logger; nothing to the default one.
+    EXPECT_NE(given_text.str().find("step 0: level 2: sampled"), std::string::npos);
+    EXPECT_EQ(default_text.str(), "");
 }
 
 TEST(Planner, OvertakesOrStopsForAStandingCar) {

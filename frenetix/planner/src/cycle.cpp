@@ -125,7 +125,7 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
     RungLog log{
         std::move(name),          r.sampled, r.feasible, sel.colliding, sel.off_road, r.rejections,
         sel.candidate.has_value()};
-    if (spdlog::should_log(spdlog::level::debug)) {
+    if (logger().should_log(spdlog::level::debug)) {
         std::string why;
         for (std::size_t k = 1; k < log.rejections.size(); ++k) {
             if (log.rejections[k] > 0) {
@@ -133,9 +133,9 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
                        "=" + std::to_string(log.rejections[k]);
             }
         }
-        spdlog::debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {};{}{}", step,
-                      log.name, log.sampled, log.feasible, log.colliding, log.off_road, why,
-                      log.chosen ? " -> chosen" : "");
+        logger().debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {};{}{}", step,
+                       log.name, log.sampled, log.feasible, log.colliding, log.off_road, why,
+                       log.chosen ? " -> chosen" : "");
     }
     out.rungs.push_back(std::move(log));
     if (!sel.candidate)
@@ -151,6 +151,10 @@ bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
     copy(ev.a(c), out.plan.a);
     copy(ev.kappa(c), out.plan.kappa);
     return true;
+}
+
+spdlog::logger& PlanningCycle::logger() const {
+    return logger_ != nullptr ? *logger_ : *spdlog::default_logger_raw();
 }
 
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
@@ -346,8 +350,8 @@ bool PlanningCycle::try_manoeuvres(const CycleRequest& q, const prediction::Occu
             }
         }
         log.chosen = best.has_value();
-        spdlog::debug("step {}: {}: sampled {}, colliding {}, off road {}{}", q.step, log.name,
-                      log.sampled, log.colliding, log.off_road, log.chosen ? " -> chosen" : "");
+        logger().debug("step {}: {}: sampled {}, colliding {}, off road {}{}", q.step, log.name,
+                       log.sampled, log.colliding, log.off_road, log.chosen ? " -> chosen" : "");
         out.rungs.push_back(std::move(log));
         if (best) {
             drive_manoeuvre(vehicle_, q.ego, manoeuvres_[*best], sampling_.dt, n, out.plan);

@@ -132,7 +132,7 @@ int last_time_step(const scenario::PlanningProblem& p, const LoopConfig& loop) {
 
 /// "<id> problem P step K: fallback <rung> [rung: sampled N, feasible N, colliding N, off road
 /// N]..." for every rung the cycle tried.
-void log_fallback(const std::string& benchmark_id, int problem, int step,
+void log_fallback(spdlog::logger& log, const std::string& benchmark_id, int problem, int step,
                   const CycleResult& result) {
     std::string rungs;
     for (const auto& r : result.rungs) {
@@ -140,8 +140,8 @@ void log_fallback(const std::string& benchmark_id, int problem, int step,
                  std::to_string(r.feasible) + ", colliding " + std::to_string(r.colliding) +
                  ", off road " + std::to_string(r.off_road) + "]";
     }
-    spdlog::info("{} problem {} step {}: fallback {}{}", benchmark_id, problem, step,
-                 to_string(result.rung), rungs);
+    log.info("{} problem {} step {}: fallback {}{}", benchmark_id, problem, step,
+             to_string(result.rung), rungs);
 }
 
 /// The plan the ego follows from here: the cycle's, else the rest of the previous one, else none
@@ -263,6 +263,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
                         &road);
     const checks::EgoFootprint bare{veh.length, veh.width, veh.b_r};
     cycle.set_goal_test(goal_test(s, p, veh));
+    spdlog::logger& log = setup.logger ? *setup.logger : *spdlog::default_logger_raw();
+    cycle.set_logger(&log);
 
     Plan plan;
     std::size_t plan_index = 0;  // index into plan of the executed state
@@ -287,15 +289,15 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
                 desired_speed(aim, f.s, ego.v, step, dt, v_cap, sampling.horizon, loop),
                 goal_window(aim, step, dt, veh.b_r, loop),
                 (last_step - step) * dt <= sampling.horizon};  // goal due within the horizon
-            spdlog::debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step,
-                          f.s, f.d, ego.v, req.desired_speed, v_cap);
+            log.debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step, f.s,
+                      f.d, ego.v, req.desired_speed, v_cap);
             CycleResult result = cycle.plan(req, occupancy);
             adopt(result, plan, plan_index, run);
             since_replan = 0;
             run.cycle_ms.push_back(
                 std::chrono::duration<double, std::milli>(Clock::now() - cycle_start).count());
             if (result.rung != Rung::sampling)
-                log_fallback(s.meta().benchmark_id, p.id, step, result);
+                log_fallback(log, s.meta().benchmark_id, p.id, step, result);
             if (observer && !observer(step, cycle, result))
                 break;
         }

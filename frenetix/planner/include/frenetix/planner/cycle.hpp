@@ -17,6 +17,10 @@
 #include <frenetix/planner/selection.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 
+namespace spdlog {
+class logger;
+}
+
 namespace frenetix::planner {
 
 /// Which rung of the fallback ladder produced the plan.
@@ -76,6 +80,9 @@ class PlanningCycle {
 
     [[nodiscard]] CycleResult plan(const CycleRequest& request, const prediction::Occupancy& world);
 
+    /// Where the rungs are logged (debug); null: spdlog's default logger. Not owned.
+    void set_logger(spdlog::logger* logger) { logger_ = logger; }
+
     /// See SelectionChecks::reaches_goal (the loop sets it once per problem).
     void set_goal_test(std::function<bool(int, double, double, double, double)> test) {
         checks_.reaches_goal = std::move(test);
@@ -126,6 +133,8 @@ class PlanningCycle {
     Evaluator evaluator_;
     std::unique_ptr<Evaluator> relaxed_;  ///< checks with relaxed steering-rate bounds
     const Evaluator* last_ = &evaluator_;
+    spdlog::logger* logger_ = nullptr;
+    [[nodiscard]] spdlog::logger& logger() const;
     std::vector<CandidateFate> fates_;  ///< last_'s candidates, as the last selection judged them
     SelectionChecks checks_;
     StartState start_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,10 @@
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
 
+namespace spdlog {
+class logger;
+}
+
 namespace frenetix::planner {
 
 /// Everything the loop needs besides the scenario.
@@ -21,6 +26,9 @@ struct PlannerSetup {
     PlannerSettings planner;
     curvilinear::RouteSettings route;
     VehicleParameters vehicle;
+    /// Where the loop reports fallback cycles (info) and every rung it tried (debug); null:
+    /// spdlog's default logger. Give each run its own to keep parallel runs apart.
+    std::shared_ptr<spdlog::logger> logger;
 };
 
 /// How a planning problem's run ended.
