@@ -106,3 +106,13 @@ set_tests_properties(Consumer.InstallFindPackagePlanAndRelocate PROPERTIES TIMEO
 add_test(NAME Package.DebUnpacksAndRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(Package.DebUnpacksAndRuns PROPERTIES TIMEOUT 600)
+
+# What clang-format cannot check: the .clang-tidy rules (no function over 80 lines) over the
+# libraries and tools of this build. tools/setup_deps.sh installs clang-tidy.
+find_program(FRENETIX_CLANG_TIDY clang-tidy)
+if(FRENETIX_CLANG_TIDY)
+  add_test(NAME Lint.FunctionSize COMMAND ${PROJECT_SOURCE_DIR}/tools/lint.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(Lint.FunctionSize PROPERTIES TIMEOUT 900)
+else()
+  message(WARNING "clang-tidy not found: the Lint.FunctionSize test is not defined")
+endif()

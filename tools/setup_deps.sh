@@ -9,6 +9,8 @@ packages=(
   libbenchmark-dev libgtest-dev libcli11-dev
   # JSON reader for the tests that compare with the public checker's verdicts.json
   nlohmann-json3-dev
+  # the function-size rule of .clang-tidy (tools/lint.sh, ctest Lint.FunctionSize)
+  clang-tidy
   # SUMO for interactive scenarios: sumo (simulator, libtracicpp), sumo-tools (its CMake config)
   sumo sumo-tools
 )

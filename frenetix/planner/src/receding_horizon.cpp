@@ -201,6 +201,16 @@ bool run_ends(const scenario::Scenario& s, const scenario::PlanningProblem& p,
     return false;
 }
 
+/// The execution hook (an interactive simulation) refused the state just executed.
+bool stopped_by_simulation(const ExecutionHook& executed, ProblemRun& run) {
+    if (!executed || executed(run.states.back()))
+        return false;
+    run.status = RunStatus::aborted;
+    run.message =
+        "stopped by the simulation at time step " + std::to_string(run.states.back().time);
+    return true;
+}
+
 /// The executed state against the world at its time step (the bare box).
 bool collides(const prediction::Occupancy& world, int step, const KsState& ego,
               const checks::EgoFootprint& bare, ProblemRun& run) {
@@ -307,12 +317,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         ++plan_index;
         ++since_replan;
         run.states.push_back(scenario::solution_state_of(veh, ego, step + 1));
-        if (executed && !executed(run.states.back())) {
-            run.status = RunStatus::aborted;
-            run.message = "stopped by the simulation at time step " + std::to_string(step + 1);
-            break;
-        }
-        if (collides(occupancy, step + 1, ego, bare, run))
+        if (stopped_by_simulation(executed, run) || collides(occupancy, step + 1, ego, bare, run))
             break;
     }
     return run;

@@ -440,7 +440,9 @@ std::vector<VehicleState> SumoSimulator::vehicles() {
     } catch (const std::exception& e) {
         fail("subscription read", &e);
     }
-    for (const auto& [id, vars] : all) {
+    for (const auto& entry : all) {
+        const std::string& id = entry.first;
+        const auto& vars = entry.second;  // a named reference: lambdas may not capture bindings
         if (id == kEgo || std::find(removed_.begin(), removed_.end(), id) != removed_.end())
             continue;
         auto get = [&](int var) -> const libsumo::TraCIResult* {
