@@ -25,6 +25,7 @@ frenetix_add_test(scenario_tests
   scenario/corpus_test.cpp
   scenario/default_scenario_test.cpp
   scenario/malformed_test.cpp
+  scenario/obstacle_builder_test.cpp
   scenario/reader_test.cpp
   scenario/solution_test.cpp
   scenario/writer_test.cpp)

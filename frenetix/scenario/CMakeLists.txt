@@ -5,6 +5,7 @@ frenetix_add_library(scenario
   src/enums.cpp
   src/ks_solution_state.cpp
   src/model.cpp
+  src/obstacle_builder.cpp
   src/scenario.cpp
   src/scenario_error.cpp
   src/shape.cpp

@@ -8,8 +8,7 @@
 #include <sys/wait.h>
 
 #include <frenetix/corpus/manifest.hpp>
-
-#include <frenetix/corpus/manifest.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 
 namespace frenetix::test {
 
@@ -313,21 +312,12 @@ scenario::Scenario straight_road_scenario(bool with_car) {
     d.lanelets[0].adjacent_left = scenario::Adjacent{2, scenario::DrivingDirection::same};
     d.lanelets[1].adjacent_right = scenario::Adjacent{1, scenario::DrivingDirection::same};
     if (with_car) {
-        scenario::Obstacle o;
-        o.id = 50;
-        o.role = scenario::ObstacleRole::dynamic_obstacle;
-        o.type = scenario::ObstacleType::car;
-        o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
-        scenario::State st;
-        st.position = {60.0, 0.0};
-        st.orientation = scenario::RealRange::of(0.0);
-        st.velocity = scenario::RealRange::of(0.0);
-        st.time = scenario::StepRange::of(0);
-        o.initial_state = st;
-        for (int k = 1; k <= 120; ++k) {
-            st.time = scenario::StepRange::of(k);
-            o.trajectory.push_back(st);
-        }
+        std::vector<scenario::State> states;
+        for (int k = 0; k <= 120; ++k)
+            states.push_back(scenario::exact_state({60.0, 0.0}, 0.0, 0.0, k));
+        scenario::Obstacle o =
+            scenario::rectangle_obstacle(50, scenario::ObstacleRole::dynamic_obstacle,
+                                         scenario::ObstacleType::car, 4.5, 1.8, std::move(states));
         d.obstacles.push_back(o);
     }
     scenario::PlanningProblem p;

@@ -13,6 +13,7 @@
 #include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/planner/tracking.hpp>
 #include <frenetix/scenario/ks_solution_state.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 
 namespace frenetix::planner {
 
@@ -345,23 +346,13 @@ ScenarioRun plan_scenario(const scenario::Scenario& scenario, const PlannerSetup
         // Later egos see this one as a dynamic obstacle.
         if (run.states.size() > 1 && &p != &scenario.planning_problems().back()) {
             scenario::ScenarioData data = world_scenario.data();
-            scenario::Obstacle o;
-            o.id = next_id++;
-            o.role = scenario::ObstacleRole::dynamic_obstacle;
-            o.type = scenario::ObstacleType::car;
-            o.shape = {scenario::Rectangle{setup.vehicle.length, setup.vehicle.width, {}, 0.0}};
-            auto to_state = [](const scenario::SolutionState& st) {
-                scenario::State x;
-                x.position = {st.x, st.y};
-                x.orientation = scenario::RealRange::of(st.orientation);
-                x.time = scenario::StepRange::of(st.time);
-                x.velocity = scenario::RealRange::of(st.velocity);
-                return x;
-            };
-            o.initial_state = to_state(run.states.front());
-            for (std::size_t i = 1; i < run.states.size(); ++i)
-                o.trajectory.push_back(to_state(run.states[i]));
-            data.obstacles.push_back(std::move(o));
+            std::vector<scenario::State> states;
+            for (const auto& st : run.states)
+                states.push_back(
+                    scenario::exact_state({st.x, st.y}, st.orientation, st.velocity, st.time));
+            data.obstacles.push_back(scenario::rectangle_obstacle(
+                next_id++, scenario::ObstacleRole::dynamic_obstacle, scenario::ObstacleType::car,
+                setup.vehicle.length, setup.vehicle.width, std::move(states)));
             world_scenario = scenario::Scenario::create(std::move(data), scenario.origin());
         }
         out.problems.push_back(std::move(run));

@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include <frenetix/scenario/default_scenario.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 
 namespace frenetix::scenario {
 namespace {
@@ -67,27 +68,18 @@ Lanelet lane_segment(int id, double s0, double s1, bool left_lane) {
 }
 
 State on_lane(double s, double d, double v, int step) {
-    State st;
-    st.position = at(s, d);
-    st.orientation = RealRange::of(heading(s));
-    st.time = StepRange::of(step);
-    st.velocity = RealRange::of(v);
+    State st = exact_state(at(s, d), heading(s), v, step);
     st.acceleration = RealRange::of(0.0);
     return st;
 }
 
 Obstacle vehicle(int id, ObstacleType type, double length, double width, double s0, double d,
                  double v) {
-    Obstacle o;
-    o.id = id;
-    o.role = ObstacleRole::dynamic_obstacle;
-    o.type = type;
-    o.shape = {Rectangle{length, width, {}, 0.0}};
-    o.initial_state = on_lane(s0, d, v, 0);
-    for (int k = 1; k <= kSteps; ++k) {
-        o.trajectory.push_back(on_lane(s0 + v * k * kDt, d, v, k));
-    }
-    return o;
+    std::vector<State> states;
+    for (int k = 0; k <= kSteps; ++k)
+        states.push_back(on_lane(s0 + v * k * kDt, d, v, k));
+    return rectangle_obstacle(id, ObstacleRole::dynamic_obstacle, type, length, width,
+                              std::move(states));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <frenetix/checks/road.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 
 namespace frenetix::sim {
@@ -28,26 +29,15 @@ scenario::ObstacleType type_of(const std::string& vclass) {
     return ObstacleType::car;
 }
 
-scenario::State state_of(const VehicleState& v, int step);
+scenario::State state_of(const VehicleState& v, int step) {
+    return scenario::exact_state(v.center, v.theta, v.v, step);
+}
 
 /// A vehicle as a dynamic obstacle with its state at `step`.
 scenario::Obstacle obstacle_of(const VehicleState& v, int id, int step) {
-    scenario::Obstacle o;
-    o.id = id;
-    o.role = scenario::ObstacleRole::dynamic_obstacle;
-    o.type = type_of(v.vehicle_class);
-    o.shape = {scenario::Rectangle{v.length, v.width, {}, 0.0}};
-    o.initial_state = state_of(v, step);
-    return o;
-}
-
-scenario::State state_of(const VehicleState& v, int step) {
-    scenario::State st;
-    st.position = v.center;
-    st.orientation = scenario::RealRange::of(v.theta);
-    st.time = scenario::StepRange::of(step);
-    st.velocity = scenario::RealRange::of(v.v);
-    return st;
+    return scenario::rectangle_obstacle(id, scenario::ObstacleRole::dynamic_obstacle,
+                                        type_of(v.vehicle_class), v.length, v.width,
+                                        {state_of(v, step)});
 }
 
 /// Every vehicle's states as CommonRoad dynamic obstacles; a vehicle that leaves and comes back
