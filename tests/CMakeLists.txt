@@ -16,7 +16,7 @@ function(frenetix_add_test name)
 endfunction()
 
 frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/config_dir_test.cpp
-  common/polygon_test.cpp common/spawn_test.cpp
+  common/polygon_test.cpp common/spawn_test.cpp common/cell_index_test.cpp
   common/vehicle_test.cpp)
 target_link_libraries(common_tests PRIVATE frenetix::common)
 target_compile_definitions(common_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include <frenetix/checks/road.hpp>
+#include <frenetix/common/cell_index.hpp>
 #include <frenetix/common/polygon.hpp>
 
 namespace frenetix::checks {
@@ -47,26 +48,16 @@ class Grid {
         x0_ = all.min_x, y0_ = all.min_y;
         nx_ = static_cast<std::int64_t>((all.max_x - all.min_x) / kCell) + 1;
         ny_ = static_cast<std::int64_t>((all.max_y - all.min_y) / kCell) + 1;
-        std::vector<std::uint32_t> count(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
-        for (const auto& b : boxes)
-            for_cells(b, [&](std::size_t c) { ++count[c + 1]; });
-        for (std::size_t c = 1; c < count.size(); ++c)
-            count[c] += count[c - 1];
-        start_ = count;
-        items_.resize(count.back());
-        std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-        for (std::size_t k = 0; k < boxes.size(); ++k) {
-            for_cells(boxes[k],
-                      [&](std::size_t c) { items_[fill[c]++] = static_cast<std::uint32_t>(k); });
-        }
+        index_.build(static_cast<std::size_t>(nx_ * ny_), boxes.size(),
+                     [&](std::size_t k, auto&& f) { for_cells(boxes[k], f); });
     }
 
     /// Calls f(item) for every item registered in a cell the box touches (an item may repeat).
     template <class F>
     void query(const Aabb& b, F&& f) const {
         for_cells(b, [&](std::size_t c) {
-            for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
-                f(items_[k]);
+            for (const std::uint32_t k : index_.items(c))
+                f(k);
         });
     }
 
@@ -90,7 +81,7 @@ class Grid {
 
     double x0_ = 0.0, y0_ = 0.0;
     std::int64_t nx_ = 0, ny_ = 0;
-    std::vector<std::uint32_t> start_, items_;
+    CellIndex index_;
 };
 
 }  // namespace

@@ -190,8 +190,7 @@ void CurvilinearFrame::limit_by_clearance() {
         double clear_left = 2.0 * config_.lateral_limit, clear_right = clear_left;
         const Vec2 tangent{std::cos(theta_[i]), std::sin(theta_[i])};
         auto side_of = [&](Vec2 v) { return tangent.x * (v.y - p.y) - tangent.y * (v.x - p.x); };
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const std::size_t j = cell_segments_[k];
+        for (const std::uint32_t j : cells_.items(c)) {
             const Vec2 a{x_[j], y_[j]}, b{x_[j + 1], y_[j + 1]};
             const Vec2 ab = b - a;
             const double len2 = ab.x * ab.x + ab.y * ab.y;
@@ -249,7 +248,6 @@ void CurvilinearFrame::build_grid() {
     grid_nx_ = static_cast<std::int64_t>((*xmax - *xmin + 2 * grow) / cell_) + 1;
     grid_ny_ = static_cast<std::int64_t>((*ymax - *ymin + 2 * grow) / cell_) + 1;
     const std::size_t cells = static_cast<std::size_t>(grid_nx_ * grid_ny_);
-    std::vector<std::uint32_t> counts(cells + 1, 0);
     auto for_cells = [&](std::size_t seg, auto&& f) {
         const double x0 = std::min(x_[seg], x_[seg + 1]) - grow;
         const double x1 = std::max(x_[seg], x_[seg + 1]) + grow;
@@ -265,19 +263,7 @@ void CurvilinearFrame::build_grid() {
             }
         }
     };
-    for (std::size_t seg = 0; seg + 1 < size(); ++seg) {
-        for_cells(seg, [&](std::size_t c) { ++counts[c + 1]; });
-    }
-    for (std::size_t c = 0; c < cells; ++c)
-        counts[c + 1] += counts[c];
-    cell_start_ = counts;
-    cell_segments_.resize(counts.back());
-    std::vector<std::uint32_t> fill(counts.begin(), counts.end() - 1);
-    for (std::size_t seg = 0; seg + 1 < size(); ++seg) {
-        for_cells(seg, [&](std::size_t c) {
-            cell_segments_[fill[c]++] = static_cast<std::uint32_t>(seg);
-        });
-    }
+    cells_.build(cells, size() - 1, for_cells);
 }
 
 double CurvilinearFrame::max_abs_kappa() const {
@@ -382,8 +368,7 @@ FrenetPoint CurvilinearFrame::nearest_preimage(Vec2 p) const {
     constexpr double kTol = 1e-9;  // accepts roots a hair outside [0, 1] at shared vertices
     FrenetPoint best{0.0, std::numeric_limits<double>::infinity(), FrameStatus::too_far_lateral};
     bool before = false, beyond = false;
-    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-        const std::size_t i = cell_segments_[k];
+    for (const std::uint32_t i : cells_.items(cell)) {
         // Solve cross(n(t), p - r(t)) = 0 with r(t) = P_i + t D, n(t) = a + t b (unnormalised).
         const double ax = nx_[i], ay = ny_[i];
         const double bx = nx_[i + 1] - ax, by = ny_[i + 1] - ay;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include <frenetix/common/cell_index.hpp>
 #include <frenetix/common/vec2.hpp>
 
 namespace frenetix::curvilinear {
@@ -120,8 +121,7 @@ class CurvilinearFrame {
     double cell_ = 10.0;
     double grid_x0_ = 0.0, grid_y0_ = 0.0;
     std::int64_t grid_nx_ = 0, grid_ny_ = 0;
-    std::vector<std::uint32_t> cell_start_;  // CSR layout: cell_start_[c]..cell_start_[c+1]
-    std::vector<std::uint32_t> cell_segments_;
+    CellIndex cells_;  ///< the segments per grid cell
 };
 
 }  // namespace frenetix::curvilinear
