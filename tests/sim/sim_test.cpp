@@ -190,33 +190,32 @@ TEST(SumoFaults, MissingBinaryFailsWithTheCauseAndWritesTheInitialState) {
     EXPECT_EQ(sol.problems[0].states.size(), 1u);
 }
 
+/// `frenetix simulate` on a folder SUMO cannot run: exit 2, an error saying SUMO exited and
+/// naming `what`, and no SUMO left behind.
+void expect_sumo_exits_naming(const std::filesystem::path& folder, const std::filesystem::path& out,
+                              const std::string& what) {
+    const int port = SumoSimulator::free_port();
+    const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                                     out.string() + "' --sumo-port " + std::to_string(port));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_TRUE(sumo_gone(port));
+}
+
 TEST(SumoFaults, MalformedNetworkFailsNamingSumosError) {
     test::TempDir dir;
     test::SumoFixtureOptions fo;
     fo.corrupt_network = true;
     const auto folder = test::write_sumo_fixture(dir.path(), fo);
-    const int port = SumoSimulator::free_port();
-    const auto r =
-        test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                          (dir.path() / "out").string() + "' --sumo-port " + std::to_string(port));
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("rror"), std::string::npos) << r.err;  // SUMO's own error line
-    EXPECT_TRUE(sumo_gone(port));
+    expect_sumo_exits_naming(folder, dir.path() / "out", "rror");  // SUMO's own error line
 }
 
 TEST(SumoFaults, MalformedSumoConfigFailsNamingSumosError) {
     test::TempDir dir;
     const auto folder = test::write_sumo_fixture(dir.path());
     std::ofstream(folder / "ZAM_SumoFixture-1_1_I-1.sumo.cfg") << "<configuration><input><net-file";
-    const int port = SumoSimulator::free_port();
-    const auto r =
-        test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                          (dir.path() / "out").string() + "' --sumo-port " + std::to_string(port));
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("exited"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(".sumo.cfg"), std::string::npos) << r.err;
-    EXPECT_TRUE(sumo_gone(port));
+    expect_sumo_exits_naming(folder, dir.path() / "out", ".sumo.cfg");
 }
 
 TEST(SumoFaults, PortInUseFails) {
