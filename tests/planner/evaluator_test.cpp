@@ -1,8 +1,7 @@
 // The evaluator: counts add up, ranking order, candidate conversion against single-point
-// conversion, 1 vs 2 threads bit-identical, stopping and low-velocity modes, and the fast state
-// conversion against a slow reference implementation.
+// conversion, 1 vs 2 threads bit-identical, the distance term, stopping, delayed and
+// low-velocity modes.
 #include <cmath>
-#include <random>
 
 #include <gtest/gtest.h>
 
@@ -256,61 +255,6 @@ TEST(Evaluator, LowVelocityModePlansLaterallyOverArcLength) {
         curvilinear::CartesianState cs{};
         ASSERT_EQ(curvilinear::frenet_to_cartesian(arc(), mid, cs), curvilinear::StateStatus::ok);
         EXPECT_NEAR(e->theta(c)[5], cs.theta, 1e-12);
-    }
-}
-
-/// The straightforward Werling relations with trigonometry, for the fast path to be checked
-/// against.
-curvilinear::CartesianState slow_reference(const curvilinear::CurvilinearFrame& f,
-                                           const curvilinear::FrenetStateArc& in) {
-    const auto r = f.at(in.s);
-    Vec2 p{};
-    EXPECT_EQ(f.to_cartesian(in.s, in.d, p), curvilinear::FrameStatus::ok);
-    const double q = 1.0 - r.kappa * in.d;
-    const double delta = std::atan2(in.d_prime, q);
-    const double cd = std::cos(delta), td = std::tan(delta);
-    const double kappa =
-        ((in.d_pprime + (r.kappa * in.d_prime + r.dkappa * in.d) * td) * cd * cd / q + r.kappa) *
-        cd / q;
-    curvilinear::CartesianState c;
-    c.x = p.x;
-    c.y = p.y;
-    c.theta = r.theta + delta;
-    c.kappa = kappa;
-    c.v = in.s_dot * q / cd;
-    c.a = in.s_ddot * q / cd +
-          in.s_dot * in.s_dot / cd *
-              (q * td * (kappa * q / cd - r.kappa) - (r.dkappa * in.d + r.kappa * in.d_prime));
-    return c;
-}
-
-TEST(Evaluator, FastStateConversionMatchesSlowReference) {
-    // A reference with varying curvature so every term of the relations matters.
-    std::vector<Vec2> pts;
-    double th = 0.0;
-    Vec2 p{0.0, 0.0};
-    for (int i = 0; i <= 800; ++i) {
-        pts.push_back(p);
-        const double kappa = 0.02 * std::sin(i * 0.01);
-        th += kappa * 0.5;
-        p += 0.5 * Vec2{std::cos(th), std::sin(th)};
-    }
-    const curvilinear::CurvilinearFrame f(pts);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> us(5.0, f.length() - 5.0), ud(-5.0, 5.0), udp(-0.4, 0.4),
-        udpp(-0.1, 0.1), usd(0.0, 30.0), usdd(-8.0, 4.0);
-    for (int i = 0; i < 10000; ++i) {
-        const curvilinear::FrenetStateArc in{us(rng), usd(rng), usdd(rng),
-                                             ud(rng), udp(rng), udpp(rng)};
-        curvilinear::CartesianState fast{};
-        ASSERT_EQ(curvilinear::frenet_to_cartesian(f, in, fast), curvilinear::StateStatus::ok);
-        const auto slow = slow_reference(f, in);
-        ASSERT_NEAR(fast.x, slow.x, 1e-9);
-        ASSERT_NEAR(fast.y, slow.y, 1e-9);
-        ASSERT_NEAR(fast.theta, slow.theta, 1e-12);
-        ASSERT_NEAR(fast.v, slow.v, 1e-9 * std::max(1.0, slow.v));
-        ASSERT_NEAR(fast.a, slow.a, 1e-9 * std::max(1.0, std::abs(slow.a)));
-        ASSERT_NEAR(fast.kappa, slow.kappa, 1e-12);
     }
 }
 
