@@ -63,22 +63,20 @@ Scenario Scenario::create(ScenarioData data, std::string origin,
     auto impl = std::make_shared<Impl>();
     impl->origin = std::move(origin);
     impl->warnings = std::move(warnings);
+    // The largest ID of any element (new elements, e.g. simulated vehicles, are numbered above).
     int max_id = 0;
-    for (const auto& l : data.lanelets)
-        max_id = std::max(max_id, l.id);
-    for (const auto& s : data.traffic_signs)
-        max_id = std::max(max_id, s.id);
-    for (const auto& t : data.traffic_lights)
-        max_id = std::max(max_id, t.id);
-    for (const auto& x : data.intersections) {
-        max_id = std::max(max_id, x.id);
-        for (const auto& in : x.incomings)
-            max_id = std::max(max_id, in.id);
-    }
-    for (const auto& o : data.obstacles)
-        max_id = std::max(max_id, o.id);
-    for (const auto& p : data.planning_problems)
-        max_id = std::max(max_id, p.id);
+    const auto raise = [&max_id](const auto& elements) {
+        for (const auto& e : elements)
+            max_id = std::max(max_id, e.id);
+    };
+    raise(data.lanelets);
+    raise(data.traffic_signs);
+    raise(data.traffic_lights);
+    raise(data.intersections);
+    for (const auto& x : data.intersections)
+        raise(x.incomings);
+    raise(data.obstacles);
+    raise(data.planning_problems);
     impl->max_id = max_id;
     impl->lanelet_index = index_of(data.lanelets);
     impl->obstacle_index = index_of(data.obstacles);
