@@ -1,15 +1,18 @@
 // Selection: the cheapest collision-free candidate in cost order, whatever the threads and batch
 // size.
 #include <algorithm>
+#include <atomic>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <frenetix/checks/collision.hpp>
 #include <frenetix/planner/selection.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
+#include "../support/test_support.hpp"
 #include "evaluator_fixture.hpp"
 
 namespace frenetix::planner {
@@ -95,6 +98,29 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     EXPECT_EQ(count(CandidateFate::unchecked), feasible - f.checked);
     for (std::size_t k = 0; k < f.rank; ++k)
         EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;
+}
+
+TEST(Selection, RunsInTheEvaluatorsArenaSoItsThreadCountBoundsIt) {
+    // The goal test runs inside the selection's parallel loops: it sees the arena they run in.
+    const auto world = prediction::Occupancy::build(frenetix::test::straight_road_scenario(false),
+                                                    0, 31, prediction::PredictionConfig{});
+    for (const int threads : {1, 2}) {
+        auto e = evaluator(threads);
+        e->evaluate(request(8, 10, 10));
+        std::atomic<int> widest{0};
+        SelectionChecks checks;
+        checks.ego = {4.508, 1.610};
+        checks.reaches_goal = [&](int, double, double, double, double) {
+            int seen = tbb::this_task_arena::max_concurrency();
+            int old = widest.load();
+            while (seen > old && !widest.compare_exchange_weak(old, seen)) {
+            }
+            return false;
+        };
+        const Selection sel = select_collision_free(*e, world, 0, checks);
+        EXPECT_TRUE(sel.candidate.has_value());
+        EXPECT_EQ(widest.load(), threads);
+    }
 }
 
 }  // namespace

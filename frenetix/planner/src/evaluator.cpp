@@ -53,6 +53,10 @@ Evaluator::Evaluator(const curvilinear::CurvilinearFrame& frame, VehicleParamete
 
 Evaluator::~Evaluator() = default;
 
+void Evaluator::execute(const std::function<void()>& f) const {
+    arena_->arena.execute(f);
+}
+
 const EvaluationResult& Evaluator::evaluate(const EvaluationRequest& request) {
     generate(request);
     evaluate_candidates();

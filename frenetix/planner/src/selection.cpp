@@ -71,26 +71,29 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
     std::vector<std::uint8_t> verdict(batch);
     for (std::size_t begin = 0; begin < order.size(); begin += batch) {
         const std::size_t end = std::min(order.size(), begin + batch);
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(begin, end, 4),
-            [&](const tbb::blocked_range<std::size_t>& r) {
-                for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                    const std::size_t c = ranking[order[k]];
-                    Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-                    path_of(e, c, checks, path);
-                    const auto g = first_goal_state(path, first_step, checks);
-                    const std::size_t n = g ? *g + 1 : path.x.size();
-                    const auto x = path.x.first(n), y = path.y.first(n), th = path.theta.first(n);
-                    std::uint8_t v = pass;
-                    if (checks::first_collision(world, first_step, x, y, th, checks.ego)) {
-                        v = collides;
-                    } else if (checks.road != nullptr &&
-                               !stays_on_road(*checks.road, x, y, th, checks.road_box)) {
-                        v = leaves_road;
+        e.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<std::size_t>(begin, end, 4),
+                [&](const tbb::blocked_range<std::size_t>& r) {
+                    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        const std::size_t c = ranking[order[k]];
+                        Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+                        path_of(e, c, checks, path);
+                        const auto g = first_goal_state(path, first_step, checks);
+                        const std::size_t n = g ? *g + 1 : path.x.size();
+                        const auto x = path.x.first(n), y = path.y.first(n),
+                                   th = path.theta.first(n);
+                        std::uint8_t v = pass;
+                        if (checks::first_collision(world, first_step, x, y, th, checks.ego)) {
+                            v = collides;
+                        } else if (checks.road != nullptr &&
+                                   !stays_on_road(*checks.road, x, y, th, checks.road_box)) {
+                            v = leaves_road;
+                        }
+                        verdict[k - begin] = v;
                     }
-                    verdict[k - begin] = v;
-                }
-            });
+                });
+        });
         for (std::size_t k = begin; k < end; ++k) {
             ++sel.checked;
             const auto fate = verdict[k - begin] == collides      ? CandidateFate::colliding
@@ -130,15 +133,17 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
     // the point of the run, the costs only choose among ways of getting there.
     if (checks.reaches_goal) {
         std::vector<std::uint8_t> reaches(feasible, 0);
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, feasible, 64),
-            [&](const tbb::blocked_range<std::size_t>& r) {
-                for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                    Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-                    path_of(e, ranking[k], checks, path);
-                    reaches[k] = first_goal_state(path, first_step, checks).has_value();
-                }
-            });
+        e.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<std::size_t>(0, feasible, 64),
+                [&](const tbb::blocked_range<std::size_t>& r) {
+                    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                        Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+                        path_of(e, ranking[k], checks, path);
+                        reaches[k] = first_goal_state(path, first_step, checks).has_value();
+                    }
+                });
+        });
         std::vector<std::size_t> first;
         for (std::size_t k = 0; k < feasible; ++k) {
             if (reaches[k])

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -91,6 +92,9 @@ class Evaluator {
     void evaluate_candidates();                       ///< conversion, feasibility, costs
     void rank();
     [[nodiscard]] const EvaluationResult& result() const { return result_; }
+    /// Runs f inside the evaluator's task arena, so that parallel work on its candidates (the
+    /// selection's checks) uses at most `threads` threads too.
+    void execute(const std::function<void()>& f) const;
 
     [[nodiscard]] std::size_t steps() const { return steps_; }
     [[nodiscard]] std::size_t candidate_count() const { return pairs_.size(); }

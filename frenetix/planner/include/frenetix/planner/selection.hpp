@@ -54,10 +54,11 @@ struct SelectionChecks {
     std::vector<CandidateFate>* fates = nullptr;
 };
 
-/// Walks the feasible candidates in cost order, checking them in parallel batches (TBB's default
-/// arena) for collisions and (when a drivable area is given) road compliance, and returns the
-/// cheapest candidate passing both. Within a batch the lowest rank wins, so the choice is the same
-/// for any thread count. The trajectory's first point is at absolute time step `first_step`.
+/// Walks the feasible candidates in cost order, checking them in parallel batches (in the
+/// evaluator's task arena, so with at most its threads) for collisions and (when a drivable area is
+/// given) road compliance, and returns the cheapest candidate passing both. Within a batch the
+/// lowest rank wins, so the choice is the same for any thread count. The trajectory's first point
+/// is at absolute time step `first_step`.
 [[nodiscard]] Selection select_collision_free(const Evaluator& evaluator,
                                               const prediction::Occupancy& world, int first_step,
                                               const SelectionChecks& checks);
