@@ -1,4 +1,6 @@
 // Hand-built trajectories that violate exactly one limit each, for every vehicle type.
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -100,6 +102,62 @@ TEST_P(KinematicPerVehicle, EachLimitAlone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Types, KinematicPerVehicle, ::testing::Values(1, 2, 3));
+
+/// check_step written from the vehicle's own limit functions, as it read before the limits were
+/// computed once (KinematicLimits): the reference the fast form must equal.
+Infeasibility reference_step(const VehicleParameters& p, double dt, const KinematicView& t,
+                             std::size_t i) {
+    const double tol = 1.0 + 1e-9;
+    const double v = t.v[i], a = t.a[i], kappa = t.kappa[i];
+    if (v < p.v_min || v > p.v_max)
+        return Infeasibility::velocity;
+    if (a < -p.a_max * tol || a > p.max_acceleration(v) * tol)
+        return Infeasibility::acceleration;
+    if (std::abs(kappa) > p.kappa_max() * tol)
+        return Infeasibility::curvature;
+    if (i > 0) {
+        const double rate = (kappa - t.kappa[i - 1]) * (1.0 / dt);
+        const double mid = 0.5 * (kappa + t.kappa[i - 1]);
+        if (rate > p.kappa_rate_max(mid) * tol || rate < p.kappa_rate_min(mid) * tol)
+            return Infeasibility::curvature_rate;
+        const double yaw_rate = (t.theta[i] - t.theta[i - 1]) * (1.0 / dt);
+        if (std::abs(yaw_rate) >
+            p.kappa_max() * tol * 0.5 * (std::abs(v) + std::abs(t.v[i - 1])) + 1e-9)
+            return Infeasibility::yaw_rate;
+    }
+    const double lateral = v * v * kappa;
+    if (a * a + lateral * lateral > p.a_max * tol * (p.a_max * tol))
+        return Infeasibility::friction;
+    return Infeasibility::none;
+}
+
+TEST_P(KinematicPerVehicle, PrecomputedLimitsDecideAsTheVehicleFunctions) {
+    // Random points near every limit (and past it), each reason and none reached.
+    std::mt19937 rng(11 + GetParam());
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const KinematicLimits limits(p, dt);
+    std::array<int, kInfeasibilityCount> seen{};
+    for (int n = 0; n < 20000; ++n) {
+        Traj t;
+        const double k0 = 1.1 * p.kappa_max() * u(rng);
+        const double v0 = 0.5 * p.v_max * (1.0 + u(rng)) * 1.05;
+        t.v = {v0, v0 + 0.5 * u(rng)};
+        t.kappa = {k0, k0 + 1.2 * p.kappa_rate_max(k0) * dt * u(rng)};
+        t.theta = {0.0, (t.kappa[1] * t.v[1]) * dt * (1.0 + 0.3 * u(rng))};
+        t.a = {0.0, 1.1 * p.a_max * u(rng)};
+        for (std::size_t i = 0; i < 2; ++i) {
+            const Infeasibility want = reference_step(p, dt, t.view(), i);
+            ASSERT_EQ(check_step(limits, t.view(), i), want) << n;
+            ASSERT_EQ(check_step(p, dt, t.view(), i), want) << n;
+            ++seen[static_cast<std::size_t>(want)];
+        }
+    }
+    for (const auto r :
+         {Infeasibility::none, Infeasibility::velocity, Infeasibility::acceleration,
+          Infeasibility::curvature, Infeasibility::curvature_rate, Infeasibility::friction}) {
+        EXPECT_GT(seen[static_cast<std::size_t>(r)], 10) << to_string(r);
+    }
+}
 
 }  // namespace
 }  // namespace frenetix::checks

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -32,10 +33,61 @@ struct KinematicView {
     std::span<const double> theta, v, a, kappa;
 };
 
+/// The vehicle's limits in the form check_step compares them, computed once (the tangent of the
+/// steering limit, the tolerances): the evaluator checks millions of points per cycle, and the
+/// tangent alone was a sixth of its time when every check recomputed it.
+struct KinematicLimits {
+    KinematicLimits(const VehicleParameters& vehicle, double dt);
+    double v_min, v_max;
+    double a_max;  ///< with the 1e-9 relative tolerance
+    double a_cap;  ///< a_max without it (the v_switch rule's numerator)
+    double v_switch;
+    double kappa_max;  ///< tan(delta_max) / l, with the tolerance
+    double wheelbase;  ///< l
+    double v_delta_min, v_delta_max;
+    double inv_dt;
+};
+
 /// Checks point i of a candidate against the KS limits of the vehicle (rates use point i - 1)
 /// and returns the first violated limit in the order of the enum. Curvature rate and yaw rate
 /// are backward differences over dt; the curvature-rate bound is taken at the mean curvature of
 /// the interval. Small tolerances (1e-9 relative) keep values exactly on a limit feasible.
+/// Inline: it is the evaluator's innermost check.
+[[nodiscard]] inline Infeasibility check_step(const KinematicLimits& p, const KinematicView& t,
+                                              std::size_t i) {
+    constexpr double tol = 1.0 + 1e-9;
+    const double v = t.v[i];
+    if (v < p.v_min || v > p.v_max)
+        return Infeasibility::velocity;
+    const double a = t.a[i];
+    // The KS v_switch rule, VehicleParameters::max_acceleration's expression.
+    const double a_up = v > p.v_switch ? p.a_cap * p.v_switch / v : p.a_cap;
+    if (a < -p.a_max || a > a_up * tol)
+        return Infeasibility::acceleration;
+    const double kappa = t.kappa[i];
+    if (std::abs(kappa) > p.kappa_max)
+        return Infeasibility::curvature;
+    if (i > 0) {
+        const double rate = (kappa - t.kappa[i - 1]) * p.inv_dt;
+        const double mid = 0.5 * (kappa + t.kappa[i - 1]);
+        // VehicleParameters::kappa_rate_max / _min's expression.
+        const double l = p.wheelbase;
+        const double spread = 1.0 + mid * l * mid * l;
+        if (rate > p.v_delta_max * spread / l * tol || rate < p.v_delta_min * spread / l * tol) {
+            return Infeasibility::curvature_rate;
+        }
+        const double yaw_rate = (t.theta[i] - t.theta[i - 1]) * p.inv_dt;
+        const double v_mid = 0.5 * (std::abs(v) + std::abs(t.v[i - 1]));
+        if (std::abs(yaw_rate) > p.kappa_max * v_mid + 1e-9)
+            return Infeasibility::yaw_rate;
+    }
+    const double lateral = v * v * kappa;  // v * yaw rate with yaw rate = v kappa
+    if (a * a + lateral * lateral > p.a_max * p.a_max)
+        return Infeasibility::friction;
+    return Infeasibility::none;
+}
+
+/// check_step with the limits computed for this call (tests and one-off checks).
 [[nodiscard]] Infeasibility check_step(const VehicleParameters& vehicle, double dt,
                                        const KinematicView& t, std::size_t i);
 
