@@ -308,37 +308,62 @@ ReferenceSample CurvilinearFrame::at(double s) const {
     return r;
 }
 
-FrameStatus CurvilinearFrame::evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const {
-    if (!std::isfinite(s) || !std::isfinite(d)) {
-        return FrameStatus::not_finite;
+Station CurvilinearFrame::station(double s) const {
+    Station st;
+    st.s = s;
+    if (!std::isfinite(s)) {
+        st.status = FrameStatus::not_finite;
+        return st;
     }
     if (s < 0.0) {
-        return FrameStatus::before_start;
+        st.status = FrameStatus::before_start;
+        return st;
     }
     if (s > s_.back()) {
-        return FrameStatus::beyond_end;
-    }
-    if (std::abs(d) > config_.lateral_limit) {
-        return FrameStatus::too_far_lateral;
+        st.status = FrameStatus::beyond_end;
+        return st;
     }
     const std::size_t i = segment_of(s);
     const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
-    ref.kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
-    if (1.0 - ref.kappa * d < config_.min_q) {
+    st.segment = i;
+    st.ref.kappa = kappa_[i] + t * (kappa_[i + 1] - kappa_[i]);
+    st.ref.position = {x_[i] + t * (x_[i + 1] - x_[i]), y_[i] + t * (y_[i + 1] - y_[i])};
+    st.ref.theta = theta_[i] + t * (theta_[i + 1] - theta_[i]);
+    st.ref.dkappa = dkappa_[i] + t * (dkappa_[i + 1] - dkappa_[i]);
+    st.nx = nx_[i] + t * (nx_[i + 1] - nx_[i]);
+    st.ny = ny_[i] + t * (ny_[i + 1] - ny_[i]);
+    st.n_norm = std::sqrt(st.nx * st.nx + st.ny * st.ny);
+    st.extent_left = std::min(extent_left_[i], extent_left_[i + 1]);
+    st.extent_right = std::min(extent_right_[i], extent_right_[i + 1]);
+    return st;
+}
+
+FrameStatus CurvilinearFrame::place(const Station& st, double d, Vec2& out) const {
+    if (std::abs(d) > config_.lateral_limit) {
+        return FrameStatus::too_far_lateral;
+    }
+    if (1.0 - st.ref.kappa * d < config_.min_q) {
         return FrameStatus::inside_curvature;
     }
-    if (std::abs(d) > std::min((d > 0.0 ? extent_left_ : extent_right_)[i],
-                               (d > 0.0 ? extent_left_ : extent_right_)[i + 1])) {
-        return classify(s, d);
+    if (std::abs(d) > (d > 0.0 ? st.extent_left : st.extent_right)) {
+        return classify(st.s, d);
     }
-    ref.position = {x_[i] + t * (x_[i + 1] - x_[i]), y_[i] + t * (y_[i + 1] - y_[i])};
-    ref.theta = theta_[i] + t * (theta_[i + 1] - theta_[i]);
-    ref.dkappa = dkappa_[i] + t * (dkappa_[i + 1] - dkappa_[i]);
-    const double nx = nx_[i] + t * (nx_[i + 1] - nx_[i]);
-    const double ny = ny_[i] + t * (ny_[i + 1] - ny_[i]);
-    const double scale = d / std::sqrt(nx * nx + ny * ny);
-    out = {ref.position.x + scale * nx, ref.position.y + scale * ny};
+    const double scale = d / st.n_norm;
+    out = {st.ref.position.x + scale * st.nx, st.ref.position.y + scale * st.ny};
     return FrameStatus::ok;
+}
+
+FrameStatus CurvilinearFrame::evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const {
+    if (!std::isfinite(d)) {
+        return FrameStatus::not_finite;
+    }
+    const Station st = station(s);
+    if (st.status != FrameStatus::ok) {
+        return st.status;
+    }
+    const FrameStatus status = place(st, d, out);
+    ref = st.ref;
+    return status;
 }
 
 FrameStatus CurvilinearFrame::to_cartesian(double s, double d, Vec2& out) const {

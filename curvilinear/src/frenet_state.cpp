@@ -48,11 +48,23 @@ FrenetState to_time_form(const FrenetStateArc& in) {
 
 StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetStateArc& in,
                                 CartesianState& out) {
-    Vec2 p{};
-    ReferenceSample r;
-    if (frame.evaluate(in.s, in.d, p, r) != FrameStatus::ok) {
+    if (!std::isfinite(in.d)) {
         return StateStatus::out_of_domain;
     }
+    const Station st = frame.station(in.s);
+    if (st.status != FrameStatus::ok) {
+        return StateStatus::out_of_domain;
+    }
+    return frenet_to_cartesian(frame, st, in, out);
+}
+
+StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const Station& station,
+                                const FrenetStateArc& in, CartesianState& out) {
+    Vec2 p{};
+    if (frame.place(station, in.d, p) != FrameStatus::ok) {
+        return StateStatus::out_of_domain;
+    }
+    const ReferenceSample& r = station.ref;
     // With delta = atan2(d', q): cos delta = q / hypot, tan delta = d' / q (q > 0 in the domain),
     // so only the heading itself needs a trigonometric call.
     const double q = 1.0 - r.kappa * in.d;

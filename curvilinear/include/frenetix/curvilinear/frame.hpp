@@ -44,6 +44,20 @@ struct ReferenceSample {
     double dkappa = 0.0;  ///< d kappa / d s
 };
 
+/// What the frame knows at one arc length whatever the offset: the segment, the reference values
+/// and the normal there, the domain's extent on both sides. A station computed once places any
+/// number of offsets (CurvilinearFrame::place): the evaluator converts many lateral profiles
+/// along each longitudinal one.
+struct Station {
+    FrameStatus status = FrameStatus::ok;  ///< not_finite, before_start or beyond_end, else ok
+    double s = 0.0;
+    std::size_t segment = 0;
+    ReferenceSample ref;
+    double nx = 0.0, ny = 0.0;  ///< the blended (unnormalised) normal
+    double n_norm = 1.0;        ///< its length
+    double extent_left = 0.0, extent_right = 0.0;
+};
+
 /// A curvilinear (Frenet) frame along a polyline. Between vertices the reference is the chord and
 /// the normal is the linear blend of the vertex normals (as in CommonRoad's CLCS), so the map
 /// (s, d) -> (x, y) is continuous and its inverse on a segment is the root of a quadratic: the
@@ -78,6 +92,13 @@ class CurvilinearFrame {
 
     /// to_cartesian and at() in one segment lookup (the state conversion's hot path).
     [[nodiscard]] FrameStatus evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const;
+
+    /// The station at arc length s (status not ok outside [0, length()] or for a non-finite s).
+    [[nodiscard]] Station station(double s) const;
+
+    /// evaluate() for an offset at a station computed before (its status ok): the same values,
+    /// bit for bit; `out` is written only when ok.
+    [[nodiscard]] FrameStatus place(const Station& station, double d, Vec2& out) const;
 
     /// (s, d) -> (x, y). Status before_start / beyond_end outside [0, length()], too_far_lateral
     /// beyond the lateral limit, inside_curvature for q < min_q; `out` is written only when ok.

@@ -50,6 +50,11 @@ enum class StateStatus : std::uint8_t {
 [[nodiscard]] StateStatus frenet_to_cartesian(const CurvilinearFrame& frame,
                                               const FrenetStateArc& in, CartesianState& out);
 
+/// The same at the frame's station for in.s, computed before (status ok): the same values bit for
+/// bit, without the segment lookup (the evaluator places many offsets at one station).
+[[nodiscard]] StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const Station& station,
+                                              const FrenetStateArc& in, CartesianState& out);
+
 /// Time-domain form: to_arc_form, then the exact relations. low_speed (s_dot ~ 0) converts with
 /// d' = d'' = 0, i.e. the heading of the reference; use the arc form for standstill manoeuvres.
 [[nodiscard]] StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetState& in,
