@@ -90,13 +90,27 @@ TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
             Vec2 p{};
             ASSERT_EQ(arc().to_cartesian(fs.s, fs.d, p), curvilinear::FrameStatus::ok);
             ASSERT_NEAR(e->x(c)[i], p.x, 1e-9);
-            if (i > 0) {
-                ASSERT_NEAR(e->kappa_dot(c)[i], (e->kappa(c)[i] - e->kappa(c)[i - 1]) / dt, 1e-9);
-            }
         }
         ++checked;
     }
     EXPECT_GT(checked, 10);
+}
+
+// One pass of kinematic checks (each step as it is converted) is all a candidate gets: every
+// feasible one must pass the whole-trajectory check, and the cheapest infeasible ones were
+// rejected for a kinematic reason or the domain, never silently.
+TEST(Evaluator, FeasibleCandidatesPassTheWholeTrajectoryCheck) {
+    auto e = evaluator(1);
+    const EvaluationResult& r = e->evaluate(request(11, 34, 34));
+    const auto p = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2);
+    ASSERT_GT(r.feasible, 1000u);
+    for (std::size_t k = 0; k < r.feasible; ++k) {
+        const std::size_t c = r.ranking[k];
+        ASSERT_EQ(checks::check_kinematics(p, 0.1, {e->theta(c), e->v(c), e->a(c), e->kappa(c)}),
+                  checks::Infeasibility::none)
+            << c;
+    }
+    EXPECT_LT(r.feasible, r.evaluated);  // some were rejected: the check is not vacuous
 }
 
 TEST(Evaluator, OneAndTwoThreadsGiveBitIdenticalResults) {

@@ -76,6 +76,7 @@ BENCHMARK(BM_Evaluate)
 void BM_Stage_Generate(benchmark::State& state) {
     const auto request = request_for(90000);
     auto evaluator = make_evaluator(1);
+    evaluator->generate(request);  // warm-up: the arena is allocated once
     for (auto _ : state) {
         evaluator->generate(request);
         benchmark::ClobberMemory();

@@ -44,6 +44,7 @@ Evaluator::Evaluator(const curvilinear::CurvilinearFrame& frame, VehicleParamete
       sampling_(sampling),
       weights_(weights),
       config_(config),
+      limits_(vehicle_, sampling_.dt),
       arena_(std::make_unique<Arena>(config.threads)) {
     steps_ = static_cast<std::size_t>(sampling_.horizon_steps()) + 1;
     if (steps_ > kMaxSteps) {
@@ -83,12 +84,59 @@ void Evaluator::generate(const EvaluationRequest& req) {
     build_lateral_set(times);
     pair_profiles(times.size(), n_lon_per_T);
     const std::size_t need = pairs_.size() * steps_;
-    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_, &kappa_dot_}) {
+    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_}) {
         if (ch->size() < need)
             ch->resize(need);
     }
     cost_.resize(pairs_.size());
     reason_.resize(pairs_.size());
+    tabulate();
+}
+
+void Evaluator::tabulate() {
+    // Every longitudinal profile is paired with every lateral one of its end time: its states and
+    // the frame's stations along it are computed here once, not once per pair.
+    const std::size_t n = steps_;
+    const double dt = sampling_.dt;
+    lon_steps_.resize(lon_poly_.size() * n);
+    stations_.resize(lon_poly_.size() * n);
+    lat_steps_.resize(low_velocity_ ? 0 : lat_poly_.size() * n);
+    arena_->arena.execute([&] {
+        tbb::parallel_for(std::size_t{0}, lon_poly_.size(), [&](std::size_t l) {
+            if (lon_reject_[l] != Infeasibility::none)
+                return;
+            const auto& p = lon_poly_[l];
+            const double T = lon_T_[l];
+            LonStep* row = lon_steps_.data() + l * n;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double t = static_cast<double>(i) * dt;
+                LonStep& o = row[i];
+                if (low_velocity_) {
+                    // eval's fused form, as low-velocity mode has always converted.
+                    const auto e = p.eval(std::min(t, T));
+                    o = t <= T ? LonStep{e.x, e.dx, e.ddx}
+                               : LonStep{e.x + e.dx * (t - T), e.dx, 0.0};
+                } else if (t <= T) {
+                    p.eval2(t, o.s, o.s_dot, o.s_ddot);
+                } else {
+                    double sT = 0.0, vT = 0.0, aT = 0.0;
+                    p.eval2(T, sT, vT, aT);
+                    o = {sT + vT * (t - T), vT, 0.0};
+                }
+                stations_[l * n + i] = frame_.station(o.s);
+            }
+        });
+        tbb::parallel_for(std::size_t{0}, lat_steps_.size() / std::max<std::size_t>(n, 1),
+                          [&](std::size_t l) {
+                              for (std::size_t i = 0; i < n; ++i) {
+                                  const double t = static_cast<double>(i) * dt;
+                                  LatStep& o = lat_steps_[l * n + i];
+                                  o = {lat_d1_[l], 0.0, 0.0};
+                                  if (t <= lat_T_[l])
+                                      lateral_at(l, t, o.d, o.d_dot, o.d_ddot);
+                              }
+                          });
+    });
 }
 
 void Evaluator::build_longitudinal_set(std::span<const double> times, std::size_t per_time) {
@@ -195,55 +243,60 @@ void Evaluator::lateral_at(std::size_t l, double t, double& d, double& d_dot,
         lat_second_[l].eval2(t - lat_split_[l], d, d_dot, d_ddot);
 }
 
-FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
-    const auto& st = request_.start;
-    const double dt = sampling_.dt;
-    const double T = lon_T_[pairs_[c].lon];
-    const double d1 = lat_d1_[pairs_[c].lat];
-    const auto& lon = lon_poly_[pairs_[c].lon];
-    const double t = static_cast<double>(i) * dt;
+FrenetStateArc Evaluator::time_state(const LonStep& lon, const LatStep& lat) {
     FrenetStateArc f{};
-    // Longitudinal: the profile up to T, then constant speed to the horizon.
-    if (t <= T) {
-        const auto e = lon.eval(t);
-        f.s = e.x;
-        f.s_dot = e.dx;
-        f.s_ddot = e.ddx;
-    } else {
-        const auto e = lon.eval(T);
-        f.s = e.x + e.dx * (t - T);
-        f.s_dot = e.dx;
-        f.s_ddot = 0.0;
+    f.s = lon.s;
+    f.s_dot = lon.s_dot;
+    f.s_ddot = lon.s_ddot;
+    f.d = lat.d;
+    if (f.s_dot > kMinSpeed) {
+        f.d_prime = lat.d_dot / f.s_dot;
+        f.d_pprime = (lat.d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
     }
-    if (!low_velocity_) {
-        double d = d1, d_dot = 0.0, d_ddot = 0.0;
-        if (t <= T)
-            lateral_at(pairs_[c].lat, t, d, d_dot, d_ddot);
-        f.d = d;
-        if (f.s_dot > kMinSpeed) {
-            f.d_prime = d_dot / f.s_dot;
-            f.d_pprime = (d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
-        }
+    return f;
+}
+
+Evaluator::ArcLateral Evaluator::arc_lateral(std::size_t c) const {
+    // Low-velocity mode: d as a quintic in sigma = s - s0 over the distance the longitudinal
+    // profile covers (solved once per candidate).
+    const auto& st = request_.start;
+    ArcLateral a;
+    a.s0 = st.frenet.s;
+    a.d0 = st.frenet.d;
+    a.d1 = lat_d1_[pairs_[c].lat];
+    a.length = lon_poly_[pairs_[c].lon].eval(lon_T_[pairs_[c].lon]).x - a.s0;
+    if (a.length > 1e-3) {
+        a.q = sampling::quintic_boundary(a.d0, st.d_prime, st.d_pprime, a.d1, 0.0, 0.0, a.length);
+    }
+    return a;
+}
+
+FrenetStateArc Evaluator::arc_state(const LonStep& lon, const ArcLateral& lat) {
+    FrenetStateArc f{};
+    f.s = lon.s;
+    f.s_dot = lon.s_dot;
+    f.s_ddot = lon.s_ddot;
+    if (lat.length <= 1e-3) {
+        f.d = lat.d0;
         return f;
     }
-    // Low-velocity mode: d as a quintic in sigma = s - s0 over the distance the profile covers.
-    const double length = lon.eval(T).x - st.frenet.s;
-    if (length <= 1e-3) {
-        f.d = st.frenet.d;
-        return f;
-    }
-    const auto lat =
-        sampling::quintic_boundary(st.frenet.d, st.d_prime, st.d_pprime, d1, 0.0, 0.0, length);
-    const double sigma = f.s - st.frenet.s;
-    if (sigma >= length) {
-        f.d = d1;
+    const double sigma = f.s - lat.s0;
+    if (sigma >= lat.length) {
+        f.d = lat.d1;
     } else {
-        const auto e = lat.eval(std::max(0.0, sigma));
+        const auto e = lat.q.eval(std::max(0.0, sigma));
         f.d = e.x;
         f.d_prime = e.dx;
         f.d_pprime = e.ddx;
     }
     return f;
+}
+
+FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
+    const LonStep& lon = lon_steps_[pairs_[c].lon * steps_ + i];
+    if (low_velocity_)
+        return arc_state(lon, arc_lateral(c));
+    return time_state(lon, lat_steps_[pairs_[c].lat * steps_ + i]);
 }
 
 Evaluator::Profiles Evaluator::profiles(std::size_t c) const {
@@ -270,9 +323,7 @@ struct Evaluator::Scratch {
 
 void Evaluator::evaluate_one(std::size_t c) {
     Scratch scratch;  // 24 KB on the stack: nothing allocated per candidate
-    Infeasibility reason = convert(c, scratch);
-    if (reason == Infeasibility::none)
-        reason = check_whole(c);
+    const Infeasibility reason = convert(c, scratch);
     reason_[c] = reason;
     cost_[c] = reason == Infeasibility::none ? cost_of(c, scratch) : 0.0;
 }
@@ -280,42 +331,26 @@ void Evaluator::evaluate_one(std::size_t c) {
 Infeasibility Evaluator::convert(std::size_t c, Scratch& scratch) {
     const std::size_t n = steps_;
     const std::size_t base = c * n;
-    // High-velocity mode inline (the common case): both polynomials up to T, the state at T
-    // evaluated once for the constant-speed tail. frenet_at() is the same computation for one
-    // point and is what the tests compare this loop against.
-    const double dt = sampling_.dt;
-    const Profiles pr = profiles(c);
-    const double T = pr.T, split = pr.split, sT = pr.sT, vT = pr.vT;
-    const auto &lon = pr.lon, &lat = pr.lat, &second = pr.second;
+    // The longitudinal states and stations come from the tables; the lateral state from the
+    // table (time domain) or the candidate's arc-length quintic (low-velocity mode). frenet_at()
+    // reads the same, and is what the tests compare this loop against.
+    const LonStep* lon = lon_steps_.data() + pairs_[c].lon * n;
+    const curvilinear::Station* station = stations_.data() + pairs_[c].lon * n;
+    const LatStep* lat = low_velocity_ ? nullptr : lat_steps_.data() + pairs_[c].lat * n;
+    const ArcLateral arc = low_velocity_ ? arc_lateral(c) : ArcLateral{};
+    const checks::KinematicView view{{theta_.data() + base, n},
+                                     {v_.data() + base, n},
+                                     {a_.data() + base, n},
+                                     {kappa_.data() + base, n}};
     for (std::size_t i = 0; i < n; ++i) {
-        FrenetStateArc f{};
-        if (low_velocity_) {
-            f = frenet_at(c, i);
-        } else {
-            const double t = static_cast<double>(i) * dt;
-            double d = pr.d1, d_dot = 0.0, d_ddot = 0.0;
-            if (t <= T) {
-                lon.eval2(t, f.s, f.s_dot, f.s_ddot);
-                if (t <= split)
-                    lat.eval2(t, d, d_dot, d_ddot);
-                else
-                    second.eval2(t - split, d, d_dot, d_ddot);
-            } else {
-                f.s = sT + vT * (t - T);
-                f.s_dot = vT;
-                f.s_ddot = 0.0;
-            }
-            f.d = d;
-            if (f.s_dot > kMinSpeed) {
-                f.d_prime = d_dot / f.s_dot;
-                f.d_pprime = (d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
-            }
-        }
+        const FrenetStateArc f =
+            low_velocity_ ? arc_state(lon[i], arc) : time_state(lon[i], lat[i]);
         if (f.s_dot < -1e-5)
             return Infeasibility::negative_speed;
         curvilinear::CartesianState out{};
-        if (curvilinear::frenet_to_cartesian(frame_, f, out) ==
-            curvilinear::StateStatus::out_of_domain) {
+        if (station[i].status != curvilinear::FrameStatus::ok ||
+            curvilinear::frenet_to_cartesian(frame_, station[i], f, out) ==
+                curvilinear::StateStatus::out_of_domain) {
             return Infeasibility::out_of_domain;
         }
         x_[base + i] = out.x;
@@ -326,34 +361,16 @@ Infeasibility Evaluator::convert(std::size_t c, Scratch& scratch) {
         kappa_[base + i] = out.kappa;
         scratch.d[i] = f.d;
         scratch.s[i] = f.s + request_.centre_offset;
-        // Check as we go: an infeasible candidate stops at its first violating point.
-        const Infeasibility reason = checks::check_step(vehicle_, dt,
-                                                        {{theta_.data() + base, i + 1},
-                                                         {v_.data() + base, i + 1},
-                                                         {a_.data() + base, i + 1},
-                                                         {kappa_.data() + base, i + 1}},
-                                                        i);
+        // The only kinematic check: a step is checked as it is converted (rates against the step
+        // before), so an infeasible candidate stops at its first violating point and a feasible
+        // one has passed check_kinematics over all its steps.
+        const Infeasibility reason = checks::check_step(limits_, view, i);
         if (reason != Infeasibility::none)
             return reason;
         scratch.heading[i] =
-            weights_.orientation_offset > 0.0 ? out.theta - frame_.at(f.s).theta : 0.0;
+            weights_.orientation_offset > 0.0 ? out.theta - station[i].ref.theta : 0.0;
     }
     return Infeasibility::none;
-}
-
-Infeasibility Evaluator::check_whole(std::size_t c) {
-    const std::size_t n = steps_;
-    const std::size_t base = c * n;
-    const double inv_dt = 1.0 / sampling_.dt;
-    kappa_dot_[base] = 0.0;
-    for (std::size_t i = 1; i < n; ++i) {
-        kappa_dot_[base + i] = (kappa_[base + i] - kappa_[base + i - 1]) * inv_dt;
-    }
-    return checks::check_kinematics(vehicle_, sampling_.dt,
-                                    {{theta_.data() + base, n},
-                                     {v_.data() + base, n},
-                                     {a_.data() + base, n},
-                                     {kappa_.data() + base, n}});
 }
 
 double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {

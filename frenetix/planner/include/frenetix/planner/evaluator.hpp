@@ -106,9 +106,6 @@ class Evaluator {
     [[nodiscard]] std::span<const double> v(std::size_t c) const { return channel(v_, c); }
     [[nodiscard]] std::span<const double> a(std::size_t c) const { return channel(a_, c); }
     [[nodiscard]] std::span<const double> kappa(std::size_t c) const { return channel(kappa_, c); }
-    [[nodiscard]] std::span<const double> kappa_dot(std::size_t c) const {
-        return channel(kappa_dot_, c);
-    }
     [[nodiscard]] double cost(std::size_t c) const { return cost_[c]; }
     [[nodiscard]] checks::Infeasibility reason(std::size_t c) const { return reason_[c]; }
     [[nodiscard]] double end_time(std::size_t c) const { return lon_T_[pairs_[c].lon]; }
@@ -152,13 +149,30 @@ class Evaluator {
     /// Frenet -> Cartesian into the channels, each step checked as it is converted; stops at the
     /// first failing step.
     [[nodiscard]] checks::Infeasibility convert(std::size_t c, Scratch& scratch);
-    /// The checks that need the whole trajectory (and the kappa_dot channel).
-    [[nodiscard]] checks::Infeasibility check_whole(std::size_t c);
+    /// A 1-D profile's state at one step (the tables generate() fills).
+    struct LonStep {
+        double s, s_dot, s_ddot;
+    };
+    struct LatStep {
+        double d, d_dot, d_ddot;
+    };
+    /// Low-velocity mode's lateral motion of one candidate: a quintic over arc length.
+    struct ArcLateral {
+        sampling::Quintic q;
+        double s0 = 0.0, d0 = 0.0, d1 = 0.0, length = 0.0;
+    };
+    [[nodiscard]] static curvilinear::FrenetStateArc time_state(const LonStep& lon,
+                                                                const LatStep& lat);
+    [[nodiscard]] ArcLateral arc_lateral(std::size_t c) const;
+    [[nodiscard]] static curvilinear::FrenetStateArc arc_state(const LonStep& lon,
+                                                               const ArcLateral& lat);
     [[nodiscard]] double cost_of(std::size_t c, const Scratch& scratch) const;
     // generate()'s steps.
     void build_longitudinal_set(std::span<const double> times, std::size_t per_time);
     void build_lateral_set(std::span<const double> times);
     void pair_profiles(std::size_t n_times, std::size_t per_time);
+    /// The 1-D profiles' states per step and the frame's stations along the longitudinal ones.
+    void tabulate();
     /// Lateral profile l at time t (t <= its T).
     void lateral_at(std::size_t l, double t, double& d, double& d_dot, double& d_ddot) const;
 
@@ -167,6 +181,7 @@ class Evaluator {
     sampling::SamplingConfig sampling_;
     costs::CostWeights weights_;
     EvaluatorConfig config_;
+    checks::KinematicLimits limits_;
     struct Arena;  // the TBB task_arena, kept out of this header (TBB headers are heavy)
     std::unique_ptr<Arena> arena_;
     std::size_t steps_ = 0;
@@ -184,8 +199,13 @@ class Evaluator {
     std::vector<double> lat_T_, lat_d1_, lat_split_;
     std::vector<std::size_t> lat_begin_;
     std::vector<Pair> pairs_;
+    // Longitudinal profile x step: states and stations; lateral profile x step: states (time
+    // domain only). Filled by tabulate().
+    std::vector<LonStep> lon_steps_;
+    std::vector<curvilinear::Station> stations_;
+    std::vector<LatStep> lat_steps_;
     // Arena: channel x candidate x step, grown on demand, never shrunk.
-    std::vector<double> x_, y_, theta_, v_, a_, kappa_, kappa_dot_;
+    std::vector<double> x_, y_, theta_, v_, a_, kappa_;
     std::vector<double> cost_;
     std::vector<checks::Infeasibility> reason_;
     EvaluationResult result_;
