@@ -339,6 +339,9 @@ Station CurvilinearFrame::station(double s) const {
 }
 
 FrameStatus CurvilinearFrame::place(const Station& st, double d, Vec2& out) const {
+    if (!std::isfinite(d)) {
+        return FrameStatus::not_finite;  // every comparison below would pass a NaN
+    }
     if (std::abs(d) > config_.lateral_limit) {
         return FrameStatus::too_far_lateral;
     }
@@ -355,7 +358,7 @@ FrameStatus CurvilinearFrame::place(const Station& st, double d, Vec2& out) cons
 
 FrameStatus CurvilinearFrame::evaluate(double s, double d, Vec2& out, ReferenceSample& ref) const {
     if (!std::isfinite(d)) {
-        return FrameStatus::not_finite;
+        return FrameStatus::not_finite;  // before the station's verdict on s, as it always was
     }
     const Station st = station(s);
     if (st.status != FrameStatus::ok) {

@@ -48,9 +48,6 @@ FrenetState to_time_form(const FrenetStateArc& in) {
 
 StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const FrenetStateArc& in,
                                 CartesianState& out) {
-    if (!std::isfinite(in.d)) {
-        return StateStatus::out_of_domain;
-    }
     const Station st = frame.station(in.s);
     if (st.status != FrameStatus::ok) {
         return StateStatus::out_of_domain;

@@ -96,6 +96,29 @@ TEST(Frame, OutOfDomainIsReported) {
     EXPECT_EQ(f.to_frenet({50.0, 5.0}).status, FrameStatus::ok);
 }
 
+TEST(Frame, StationPlacesOffsetsAsEvaluateAndRejectsNonFiniteOnes) {
+    const CurvilinearFrame f(test::straight_line(100.0, 0.5, 0.0));
+    for (double s : {-1.0, 0.0, 12.3, 50.0, 99.99, 100.0, 100.5}) {
+        const Station st = f.station(s);
+        for (double d : {-25.0, -3.0, 0.0, 1.5, 19.0, 21.0}) {
+            Vec2 a{}, b{};
+            ReferenceSample r;
+            const FrameStatus want = f.evaluate(s, d, a, r);
+            const FrameStatus got = st.status == FrameStatus::ok ? f.place(st, d, b) : st.status;
+            ASSERT_EQ(got, want) << s << " " << d;
+            if (want == FrameStatus::ok) {
+                EXPECT_EQ(a.x, b.x);  // bit for bit
+                EXPECT_EQ(a.y, b.y);
+                EXPECT_EQ(r.theta, st.ref.theta);
+            }
+        }
+    }
+    EXPECT_EQ(f.station(NAN).status, FrameStatus::not_finite);
+    Vec2 p{};
+    EXPECT_EQ(f.place(f.station(50.0), NAN, p), FrameStatus::not_finite);
+    EXPECT_EQ(f.place(f.station(50.0), INFINITY, p), FrameStatus::not_finite);
+}
+
 TEST(Frame, InnerSideBeyondRadiusIsNeverOk) {
     const double r = 15.0;
     const CurvilinearFrame f(test::circle_arc(r, 2.5, 0.25));
