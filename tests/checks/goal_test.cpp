@@ -1,4 +1,6 @@
 #include <cmath>
+#include <filesystem>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +112,83 @@ TEST(Goal, AnyGoalStateOfTheProblemSuffices) {
     EXPECT_FALSE(is_goal_reached({{60.0, 0.0}, 0.0, 20.0, 65}, p, fixture()));
     scenario::PlanningProblem none;
     EXPECT_FALSE(is_goal_reached({{}, 0, 0, 0}, none, fixture()));
+}
+
+TEST(PreparedGoal, AnswersAsIsGoalReachedAndItsBoundNeverMissesAGoalState) {
+    // The fixture's problem 40 (lanelet, shape and time-only goals) and a sample of the corpus:
+    // random queries around every goal state's region, times and speeds.
+    std::vector<scenario::Scenario> scenarios{fixture()};
+    if (const auto dir = test::corpus_dir()) {
+        std::size_t k = 0;
+        std::vector<std::filesystem::path> files;
+        for (const auto& f : std::filesystem::directory_iterator(*dir / "noninteractive"))
+            files.push_back(f.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            if (k++ % 6 == 0)
+                scenarios.push_back(scenario::read_scenario(f));
+        }
+    }
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::size_t queries = 0, reached = 0;
+    for (const auto& s : scenarios) {
+        for (const auto& p : s.planning_problems()) {
+            const PreparedGoal prepared(p, s);
+            for (const auto& g : p.goal_states) {
+                // Points near the region: its lanelets' vertices, its shapes' centres.
+                std::vector<Vec2> near{p.initial_state.position};
+                if (g.position) {
+                    for (int id : g.position->lanelets) {
+                        if (const auto* l = s.find_lanelet(id)) {
+                            near.insert(near.end(), l->left.points.begin(), l->left.points.end());
+                            near.insert(near.end(), l->right.points.begin(), l->right.points.end());
+                        }
+                    }
+                    for (const auto& shape : g.position->shapes)
+                        near.push_back(scenario::region_center({shape}));
+                }
+                for (int n = 0; n < 300; ++n) {
+                    const Vec2 c = near[rng() % near.size()];
+                    GoalQuery q{{c.x + 4.0 * u(rng), c.y + 4.0 * u(rng)},
+                                kPi * u(rng),
+                                20.0 * (1.0 + u(rng)),
+                                g.time.start +
+                                    static_cast<int>((g.time.end - g.time.start + 4) * 0.5 *
+                                                     (1.0 + u(rng))) -
+                                    2};
+                    const bool expected = is_goal_reached(q, p, s);
+                    ASSERT_EQ(prepared.reached(q), expected) << s.meta().benchmark_id;
+                    ++queries;
+                    if (!expected)
+                        continue;
+                    ++reached;
+                    // Any centre within the radius of a reaching state, any window holding it.
+                    const double r = 30.0 * 0.5 * (1.0 + u(rng));
+                    const double a = kPi * u(rng);
+                    const Vec2 from{q.position.x + r * std::cos(a), q.position.y + r * std::sin(a)};
+                    ASSERT_TRUE(prepared.may_reach(q.time_step, q.time_step, q.position, 0.0));
+                    ASSERT_TRUE(prepared.may_reach(q.time_step - 3, q.time_step + 5, from, r));
+                }
+            }
+        }
+    }
+    EXPECT_GT(queries, 1000u);
+    EXPECT_GT(reached, 50u);
+}
+
+TEST(PreparedGoal, BoundRulesOutFarPlacesAndOtherTimes) {
+    const auto& p = *fixture().find_planning_problem(40);
+    const PreparedGoal g(p, fixture());
+    // The time-only goal (steps 70..80) is anywhere: only the time window rules it out.
+    EXPECT_TRUE(g.may_reach(75, 75, {1e5, 1e5}, 1.0));
+    EXPECT_FALSE(g.may_reach(60, 69, {1e5, 1e5}, 1.0));
+    // The lanelet goal (steps 20..50) holds (60, 0): near it, yes; 1 km away, no.
+    EXPECT_TRUE(g.may_reach(30, 30, {60.0, 0.0}, 0.0));
+    EXPECT_FALSE(g.may_reach(30, 30, {60.0, 1000.0}, 10.0));
+    EXPECT_TRUE(g.may_reach(30, 30, {60.0, 1000.0}, 1000.0));
+    scenario::PlanningProblem none;
+    EXPECT_FALSE(PreparedGoal(none, fixture()).may_reach(0, 100, {}, 1e9));
 }
 
 }  // namespace

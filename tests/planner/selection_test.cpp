@@ -2,6 +2,8 @@
 // size.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 
 #include <frenetix/checks/collision.hpp>
 #include <frenetix/planner/selection.hpp>
+#include <frenetix/planner/tracking.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
@@ -121,6 +124,38 @@ TEST(Selection, RunsInTheEvaluatorsArenaSoItsThreadCountBoundsIt) {
         EXPECT_TRUE(sel.candidate.has_value());
         EXPECT_EQ(widest.load(), threads);
     }
+}
+
+// The goal pass skips a candidate when the goal is farther than the tracked ego can drive: the
+// bound it relies on is that a tracked ego never outruns the faster of its start and the plan's
+// speeds, so it is within i dt v_top of where it started after i steps. Random plans, random
+// starts (some faster than the plan, some steered hard).
+TEST(Selection, TrackedEgoStaysWithinTheSpeedBoundTheGoalPassUses) {
+    const VehicleParameters p = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 1);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double dt = 0.1;
+    const std::size_t n = 31;
+    std::vector<double> v(n), kappa(n), x(n), y(n), th(n), vt(n);
+    double tightest = 0.0;  // largest distance / bound seen
+    for (int trial = 0; trial < 2000; ++trial) {
+        KsState start{0.0, 0.0, 0.6 * (u(rng) - 0.5), 30.0 * u(rng), 6.3 * u(rng)};
+        for (std::size_t i = 0; i < n; ++i) {
+            v[i] = 35.0 * u(rng);
+            kappa[i] = 0.4 * (u(rng) - 0.5);
+        }
+        simulate_tracking(p, start, v, kappa, dt, x, y, th, vt);
+        double v_top = start.v;
+        for (std::size_t i = 0; i < n; ++i) {
+            v_top = std::max(v_top, v[i]);
+            const double bound = static_cast<double>(i) * dt * v_top;
+            const double dist = std::hypot(x[i] - start.x, y[i] - start.y);
+            ASSERT_LE(dist, bound * (1.0 + 1e-9) + 1e-9) << trial << " step " << i;
+            if (bound > 0.0)
+                tightest = std::max(tightest, dist / bound);
+        }
+    }
+    EXPECT_GT(tightest, 0.5);  // the bound is not vacuous
 }
 
 }  // namespace

@@ -226,10 +226,19 @@ bool collides(const prediction::Occupancy& world, int step, const KsState& ego,
 }
 
 /// The selection's goal test on a planned point (rear axle): its box centre against the goal.
-std::function<bool(int, double, double, double, double)> goal_test(
-    const scenario::Scenario& s, const scenario::PlanningProblem& p, const VehicleParameters& veh) {
-    return [&s, &p, &veh](int step, double x, double y, double theta, double v) {
-        return checks::is_goal_reached({ahead_of({x, y}, theta, veh.b_r), theta, v, step}, p, s);
+std::function<bool(int, double, double, double, double)> goal_test(const checks::PreparedGoal& goal,
+                                                                   const VehicleParameters& veh) {
+    return [&goal, &veh](int step, double x, double y, double theta, double v) {
+        return goal.reached({ahead_of({x, y}, theta, veh.b_r), theta, v, step});
+    };
+}
+
+/// The selection's quick bound: a planned point within `reach` of `from` has its box centre
+/// within reach + b_r of it.
+std::function<bool(int, int, Vec2, double)> goal_near(const checks::PreparedGoal& goal,
+                                                      const VehicleParameters& veh) {
+    return [&goal, &veh](int first, int last, Vec2 from, double reach) {
+        return goal.may_reach(first, last, from, reach + veh.b_r);
     };
 }
 
@@ -270,10 +279,11 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     const GoalAim aim = make_goal_aim(s, p, frame);
     const int last_step = last_time_step(p, loop);
     SpeedLimits limits(s, report.route, std::max(loop.default_speed_mps, ego.v));
+    const checks::PreparedGoal goal(p, s);  // before the cycle: its goal test refers to it
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
                         &road);
     const checks::EgoFootprint bare{veh.length, veh.width, veh.b_r};
-    cycle.set_goal_test(goal_test(s, p, veh));
+    cycle.set_goal_test(goal_test(goal, veh), goal_near(goal, veh));
     spdlog::logger& log = setup.logger ? *setup.logger : *spdlog::default_logger_raw();
     cycle.set_logger(&log);
 
@@ -302,6 +312,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
                 (last_step - step) * dt <= sampling.horizon};  // goal due within the horizon
             log.debug("step {}: s {:.2f} d {:.2f} v {:.2f} desired {:.2f} (cap {:.2f})", step, f.s,
                       f.d, ego.v, req.desired_speed, v_cap);
+            if (setup.probe)
+                setup.probe(cycle, req, occupancy);
             CycleResult result = cycle.plan(req, occupancy);
             adopt(result, plan, plan_index, run);
             since_replan = 0;

@@ -24,7 +24,8 @@ bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
 
 namespace {
 
-enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2 };
+/// A candidate's verdict; misses_goal only in the goal pass.
+enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2, misses_goal = 3 };
 
 /// The states a candidate is judged by: its own, or the simulated tracking of it.
 struct Path {
@@ -62,43 +63,90 @@ std::optional<std::size_t> first_goal_state(const Path& p, int first_step,
     return std::nullopt;
 }
 
-/// Checks `order` (ranking positions) in batches and records the first candidate passing.
+/// Whether candidate c can get near the goal at all (checks.goal_near, conservative): the
+/// planned point stays within `reach` of where it starts. Tracked, the ego is never faster than
+/// the fastest of its start and the candidate's speeds (tracking only steers the speed towards
+/// the plan's, clamped), and an RK4 step moves it at most dt times its larger end speed.
+bool may_reach_goal(const Evaluator& e, std::size_t c, int first_step,
+                    const SelectionChecks& checks) {
+    if (!checks.goal_near)
+        return true;
+    const auto v = e.v(c);
+    const int last = first_step + static_cast<int>(v.size()) - 1;
+    if (checks.tracking == nullptr || e.steps() > kMaxSteps) {
+        const auto x = e.x(c), y = e.y(c);
+        double reach = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            reach = std::max(reach, std::hypot(x[i] - x[0], y[i] - y[0]));
+        return checks.goal_near(first_step, last, {x[0], y[0]}, reach * (1.0 + 1e-9) + 1e-6);
+    }
+    double v_top = checks.start.v;
+    for (const double vi : v)
+        v_top = std::max(v_top, vi);
+    const double reach = static_cast<double>(v.size() - 1) * checks.dt * v_top;
+    return checks.goal_near(first_step, last, {checks.start.x, checks.start.y},
+                            reach * (1.0 + 1e-6) + 1e-3);
+}
+
+/// One candidate judged: with `goal_pass`, misses_goal unless its path reaches the goal (and
+/// then checked up to its first goal state); otherwise checked over its whole path (or up to a
+/// goal state, when one is reached).
+std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction::Occupancy& world,
+                             int first_step, const SelectionChecks& checks, bool goal_pass) {
+    if (goal_pass && !may_reach_goal(e, c, first_step, checks))
+        return misses_goal;
+    Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+    path_of(e, c, checks, path);
+    const auto g = first_goal_state(path, first_step, checks);
+    if (goal_pass && !g)
+        return misses_goal;
+    const std::size_t n = g ? *g + 1 : path.x.size();
+    const auto x = path.x.first(n), y = path.y.first(n), th = path.theta.first(n);
+    if (checks::first_collision(world, first_step, x, y, th, checks.ego))
+        return collides;
+    if (checks.road != nullptr && !stays_on_road(*checks.road, x, y, th, checks.road_box))
+        return leaves_road;
+    return pass;
+}
+
+/// Walks `order` (ranking positions) in cost order, judging candidates in parallel batches, and
+/// records the first that passes. Batches start at checks.batch and double up to 64 times that:
+/// the first few are small, so a cycle whose cheapest candidates pass does little work, and a
+/// long search does not pay a parallel launch per small batch. The decision runs in order over
+/// each batch, so the result (and every count) is the same for any batch size or thread count.
+/// With `goal_pass`, candidates that miss the goal are skipped (not counted as checked) and those
+/// checked are marked in `checked_mask`.
 void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int first_step,
                     const SelectionChecks& checks, const std::vector<std::size_t>& order,
-                    Selection& sel) {
+                    bool goal_pass, Selection& sel, std::vector<std::uint8_t>* checked_mask) {
     const auto& ranking = e.result().ranking;
-    const std::size_t batch = std::max<std::size_t>(checks.batch, 1);
-    std::vector<std::uint8_t> verdict(batch);
-    for (std::size_t begin = 0; begin < order.size(); begin += batch) {
+    const std::size_t first_batch = std::max<std::size_t>(checks.batch, 1);
+    std::vector<std::uint8_t> verdict;
+    std::size_t batch = first_batch;
+    for (std::size_t begin = 0; begin < order.size();
+         begin += batch, batch = std::min(2 * batch, 64 * first_batch)) {
         const std::size_t end = std::min(order.size(), begin + batch);
+        verdict.assign(end - begin, pass);
         e.execute([&] {
-            tbb::parallel_for(
-                tbb::blocked_range<std::size_t>(begin, end, 4),
-                [&](const tbb::blocked_range<std::size_t>& r) {
-                    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                        const std::size_t c = ranking[order[k]];
-                        Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-                        path_of(e, c, checks, path);
-                        const auto g = first_goal_state(path, first_step, checks);
-                        const std::size_t n = g ? *g + 1 : path.x.size();
-                        const auto x = path.x.first(n), y = path.y.first(n),
-                                   th = path.theta.first(n);
-                        std::uint8_t v = pass;
-                        if (checks::first_collision(world, first_step, x, y, th, checks.ego)) {
-                            v = collides;
-                        } else if (checks.road != nullptr &&
-                                   !stays_on_road(*checks.road, x, y, th, checks.road_box)) {
-                            v = leaves_road;
-                        }
-                        verdict[k - begin] = v;
-                    }
-                });
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4),
+                              [&](const tbb::blocked_range<std::size_t>& r) {
+                                  for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                                      verdict[k - begin] =
+                                          judge_candidate(e, ranking[order[k]], world, first_step,
+                                                          checks, goal_pass);
+                                  }
+                              });
         });
         for (std::size_t k = begin; k < end; ++k) {
+            const std::uint8_t v = verdict[k - begin];
+            if (v == misses_goal)
+                continue;
             ++sel.checked;
-            const auto fate = verdict[k - begin] == collides      ? CandidateFate::colliding
-                              : verdict[k - begin] == leaves_road ? CandidateFate::off_road
-                                                                  : CandidateFate::valid;
+            if (checked_mask != nullptr)
+                (*checked_mask)[order[k]] = 1;
+            const auto fate = v == collides      ? CandidateFate::colliding
+                              : v == leaves_road ? CandidateFate::off_road
+                                                 : CandidateFate::valid;
             if (checks.fates != nullptr)
                 (*checks.fates)[ranking[order[k]]] = fate;
             if (fate == CandidateFate::colliding) {
@@ -116,21 +164,34 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
     }
 }
 
-}  // namespace
+void init_fates(const Evaluator& e, const SelectionChecks& checks) {
+    if (checks.fates == nullptr)
+        return;
+    const auto& ranking = e.result().ranking;
+    checks.fates->assign(e.candidate_count(), CandidateFate::infeasible);
+    for (std::size_t k = 0; k < e.result().feasible; ++k)
+        (*checks.fates)[ranking[k]] = CandidateFate::unchecked;
+}
 
-Selection select_collision_free(const Evaluator& e, const prediction::Occupancy& world,
-                                int first_step, const SelectionChecks& checks) {
+/// The ranking positions 0..feasible-1 except those marked.
+std::vector<std::size_t> unmarked(std::size_t feasible, const std::vector<std::uint8_t>& mask) {
+    std::vector<std::size_t> rest;
+    rest.reserve(feasible);
+    for (std::size_t k = 0; k < feasible; ++k) {
+        if (mask.empty() || mask[k] == 0)
+            rest.push_back(k);
+    }
+    return rest;
+}
+
+/// The reference search (SelectionChecks::exhaustive): the goal test on every feasible
+/// candidate, then the checks in cost order over those reaching the goal, then over the rest.
+Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& world, int first_step,
+                            const SelectionChecks& checks) {
     Selection sel;
     const auto& ranking = e.result().ranking;
     const std::size_t feasible = e.result().feasible;
-    if (checks.fates != nullptr) {
-        checks.fates->assign(e.candidate_count(), CandidateFate::infeasible);
-        for (std::size_t k = 0; k < feasible; ++k)
-            (*checks.fates)[ranking[k]] = CandidateFate::unchecked;
-    }
-    std::vector<std::size_t> first_checked;  // ranking positions checked in the first pass
-    // Candidates that reach the goal within the horizon come first (in cost order): the goal is
-    // the point of the run, the costs only choose among ways of getting there.
+    std::vector<std::uint8_t> first_mask;  // ranking positions checked in the first pass
     if (checks.reaches_goal) {
         std::vector<std::uint8_t> reaches(feasible, 0);
         e.execute([&] {
@@ -149,29 +210,48 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
             if (reaches[k])
                 first.push_back(k);
         }
-        if (!first.empty()) {
-            check_in_order(e, world, first_step, checks, first, sel);
-            if (sel.candidate) {
-                sel.reaches_goal = true;
-                return sel;
-            }
-            first_checked = std::move(first);
+        first_mask.assign(feasible, 0);
+        check_in_order(e, world, first_step, checks, first, false, sel, &first_mask);
+        if (sel.candidate) {
+            sel.reaches_goal = true;
+            return sel;
         }
         if (checks.goal_only)
             return sel;
     }
-    // The rest in cost order (those of the first pass were already checked).
-    std::vector<std::size_t> rest;
-    rest.reserve(feasible);
-    std::size_t next_first = 0;
-    for (std::size_t k = 0; k < feasible; ++k) {
-        if (next_first < first_checked.size() && first_checked[next_first] == k) {
-            ++next_first;
-            continue;
+    check_in_order(e, world, first_step, checks, unmarked(feasible, first_mask), false, sel,
+                   nullptr);
+    return sel;
+}
+
+}  // namespace
+
+Selection select_collision_free(const Evaluator& e, const prediction::Occupancy& world,
+                                int first_step, const SelectionChecks& checks) {
+    init_fates(e, checks);
+    if (checks.exhaustive)
+        return select_exhaustive(e, world, first_step, checks);
+    Selection sel;
+    const std::size_t feasible = e.result().feasible;
+    std::vector<std::uint8_t> goal_checked;  // ranking positions checked in the goal pass
+    // Candidates that reach the goal within the horizon come first (in cost order): the goal is
+    // the point of the run, the costs only choose among ways of getting there. The goal test
+    // (and the tracking simulation it needs) runs batch by batch, only until one passes, and not
+    // at all on candidates that cannot get near the goal.
+    if (checks.reaches_goal) {
+        goal_checked.assign(feasible, 0);
+        check_in_order(e, world, first_step, checks, unmarked(feasible, {}), true, sel,
+                       &goal_checked);
+        if (sel.candidate) {
+            sel.reaches_goal = true;
+            return sel;
         }
-        rest.push_back(k);
+        if (checks.goal_only)
+            return sel;
     }
-    check_in_order(e, world, first_step, checks, rest, sel);
+    // The rest in cost order (those of the goal pass were already checked).
+    check_in_order(e, world, first_step, checks, unmarked(feasible, goal_checked), false, sel,
+                   nullptr);
     return sel;
 }
 

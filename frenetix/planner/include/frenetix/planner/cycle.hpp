@@ -83,10 +83,14 @@ class PlanningCycle {
     /// Where the rungs are logged (debug); null: spdlog's default logger. Not owned.
     void set_logger(spdlog::logger* logger) { logger_ = logger; }
 
-    /// See SelectionChecks::reaches_goal (the loop sets it once per problem).
-    void set_goal_test(std::function<bool(int, double, double, double, double)> test) {
+    /// See SelectionChecks::reaches_goal and goal_near (the loop sets them once per problem).
+    void set_goal_test(std::function<bool(int, double, double, double, double)> test,
+                       std::function<bool(int, int, Vec2, double)> near = {}) {
         checks_.reaches_goal = std::move(test);
+        checks_.goal_near = std::move(near);
     }
+    /// SelectionChecks::exhaustive: the reference search instead of the lazy one (tests).
+    void set_exhaustive_selection(bool on) { checks_.exhaustive = on; }
 
     /// The evaluator of the last rung tried (for drawing the candidate bundle).
     [[nodiscard]] const Evaluator& evaluator() const { return *last_; }

@@ -21,6 +21,11 @@ class logger;
 
 namespace frenetix::planner {
 
+/// Called before every planning cycle with the cycle, its request and its world: tests compare
+/// and benchmarks replay real cycles here (it may call cycle.plan itself; the loop plans after).
+using CycleProbe = std::function<void(PlanningCycle& cycle, const CycleRequest& request,
+                                      const prediction::Occupancy& world)>;
+
 /// Everything the loop needs besides the scenario.
 struct PlannerSetup {
     PlannerSettings planner;
@@ -29,6 +34,7 @@ struct PlannerSetup {
     /// Where the loop reports fallback cycles (info) and every rung it tried (debug); null:
     /// spdlog's default logger. Give each run its own to keep parallel runs apart.
     std::shared_ptr<spdlog::logger> logger;
+    CycleProbe probe;  ///< none: no call
 };
 
 /// How a planning problem's run ended.

@@ -42,6 +42,10 @@ struct SelectionChecks {
     /// goal. When set, a candidate is checked only up to its first such state: the solution ends
     /// there, so what would follow (e.g. the end of the road just past the goal) does not count.
     std::function<bool(int step, double x, double y, double theta, double v)> reaches_goal;
+    /// Optional, with reaches_goal: false only when no state at an absolute step in [first, last]
+    /// whose planned point lies within `reach` of `from` reaches the goal (a quick bound, true
+    /// when unsure). The goal pass then skips candidates that cannot get near the goal.
+    std::function<bool(int first, int last, Vec2 from, double reach)> goal_near;
     /// When set, a candidate is judged by the path the KS-driven ego drives when it tracks the
     /// candidate from `start` (simulate_tracking), not by the candidate itself: the two differ
     /// where the candidate asks for more steering rate than the vehicle has.
@@ -52,6 +56,9 @@ struct SelectionChecks {
     bool goal_only = false;
     /// When set, receives every evaluated candidate's fate (indexed by candidate).
     std::vector<CandidateFate>* fates = nullptr;
+    /// The reference search, for tests: the goal test on every feasible candidate first, then the
+    /// checks in cost order. The lazy search (false) gives the same result with less work.
+    bool exhaustive = false;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (in the
