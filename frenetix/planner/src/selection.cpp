@@ -109,19 +109,101 @@ std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction
     return pass;
 }
 
+/// judge_candidate in the goal pass with a tracked path: simulated step by step, only until its
+/// first goal state (what follows is not checked anyway), and given up as soon as the goal is
+/// out of reach from where the ego is (goal_near with the remaining steps' bound).
+std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
+                                 const prediction::Occupancy& world, int first_step,
+                                 const SelectionChecks& checks) {
+    const std::size_t n = e.steps();
+    if (checks.tracking == nullptr || n > kMaxSteps)
+        return judge_candidate(e, c, world, first_step, checks, true);
+    if (!may_reach_goal(e, c, first_step, checks))
+        return misses_goal;
+    const auto v = e.v(c), kappa = e.kappa(c);
+    double v_top = checks.start.v;
+    for (const double vi : v)
+        v_top = std::max(v_top, vi);
+    const int last = first_step + static_cast<int>(n) - 1;
+    Path p;  // 32 KB on the task's stack: nothing allocated per candidate
+    KsState s = checks.start;
+    std::size_t g = n;  // the first goal state
+    for (std::size_t i = 0; i < n && g == n; ++i) {
+        if (i > 0)
+            s = tracking_step(*checks.tracking, s, v[i], kappa[i], checks.dt);
+        p.sx[i] = s.x;
+        p.sy[i] = s.y;
+        p.st[i] = s.psi;
+        const int step = first_step + static_cast<int>(i);
+        if (checks.reaches_goal(step, s.x, s.y, s.psi, s.v)) {
+            g = i;
+        } else if (checks.goal_near && i + 1 < n) {
+            const double reach = static_cast<double>(n - 1 - i) * checks.dt * v_top;
+            if (!checks.goal_near(step + 1, last, {s.x, s.y}, reach * (1.0 + 1e-6) + 1e-3))
+                return misses_goal;
+        }
+    }
+    if (g == n)
+        return misses_goal;
+    const std::span<const double> x{p.sx.data(), g + 1}, y{p.sy.data(), g + 1},
+        th{p.st.data(), g + 1};
+    if (checks::first_collision(world, first_step, x, y, th, checks.ego))
+        return collides;
+    if (checks.road != nullptr && !stays_on_road(*checks.road, x, y, th, checks.road_box))
+        return leaves_road;
+    return pass;
+}
+
+/// judge_candidate outside the goal pass, for a search whose goal pass has run (or that has no
+/// goal test): no candidate left reaches the goal, so none is cut at a goal state, and the
+/// tracked path is simulated step by step and checked as it goes. A colliding candidate costs
+/// only the steps up to its collision (the simulation is most of the selection's time).
+std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
+                                    const prediction::Occupancy& world, int first_step,
+                                    const SelectionChecks& checks) {
+    const std::size_t n = e.steps();
+    if (checks.tracking == nullptr || n > kMaxSteps)
+        return judge_candidate(e, c, world, first_step, checks, false);
+    Path p;  // 32 KB on the task's stack: nothing allocated per candidate
+    const auto v = e.v(c), kappa = e.kappa(c);
+    KsState s = checks.start;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0)
+            s = tracking_step(*checks.tracking, s, v[i], kappa[i], checks.dt);
+        p.sx[i] = s.x;
+        p.sy[i] = s.y;
+        p.st[i] = s.psi;
+        if (checks::first_collision(world, first_step + static_cast<int>(i), {&p.sx[i], 1},
+                                    {&p.sy[i], 1}, {&p.st[i], 1}, checks.ego))
+            return collides;
+    }
+    if (checks.road != nullptr && !stays_on_road(*checks.road, {p.sx.data(), n}, {p.sy.data(), n},
+                                                 {p.st.data(), n}, checks.road_box))
+        return leaves_road;
+    return pass;
+}
+
 /// Walks `order` (ranking positions) in cost order, judging candidates in parallel batches, and
 /// records the first that passes. Batches start at checks.batch and double up to 64 times that:
 /// the first few are small, so a cycle whose cheapest candidates pass does little work, and a
 /// long search does not pay a parallel launch per small batch. The decision runs in order over
 /// each batch, so the result (and every count) is the same for any batch size or thread count.
-/// With `goal_pass`, candidates that miss the goal are skipped (not counted as checked) and those
-/// checked are marked in `checked_mask`.
+/// In the goal pass, candidates that miss the goal are skipped (not counted as checked) and
+/// those checked are marked in `checked_mask`.
+enum class Pass { goal, rest, reference };
 void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int first_step,
                     const SelectionChecks& checks, const std::vector<std::size_t>& order,
-                    bool goal_pass, Selection& sel, std::vector<std::uint8_t>* checked_mask) {
+                    Pass pass_kind, Selection& sel, std::vector<std::uint8_t>* checked_mask) {
     const auto& ranking = e.result().ranking;
     const std::size_t first_batch = std::max<std::size_t>(checks.batch, 1);
     std::vector<std::uint8_t> verdict;
+    auto judge = [&](std::size_t c) {
+        if (pass_kind == Pass::rest)
+            return judge_tracked_stepwise(e, c, world, first_step, checks);
+        if (pass_kind == Pass::goal)
+            return judge_goal_stepwise(e, c, world, first_step, checks);
+        return judge_candidate(e, c, world, first_step, checks, false);
+    };
     std::size_t batch = first_batch;
     for (std::size_t begin = 0; begin < order.size();
          begin += batch, batch = std::min(2 * batch, 64 * first_batch)) {
@@ -131,9 +213,7 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
             tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4),
                               [&](const tbb::blocked_range<std::size_t>& r) {
                                   for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                                      verdict[k - begin] =
-                                          judge_candidate(e, ranking[order[k]], world, first_step,
-                                                          checks, goal_pass);
+                                      verdict[k - begin] = judge(ranking[order[k]]);
                                   }
                               });
         });
@@ -211,7 +291,7 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
                 first.push_back(k);
         }
         first_mask.assign(feasible, 0);
-        check_in_order(e, world, first_step, checks, first, false, sel, &first_mask);
+        check_in_order(e, world, first_step, checks, first, Pass::reference, sel, &first_mask);
         if (sel.candidate) {
             sel.reaches_goal = true;
             return sel;
@@ -219,8 +299,8 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
         if (checks.goal_only)
             return sel;
     }
-    check_in_order(e, world, first_step, checks, unmarked(feasible, first_mask), false, sel,
-                   nullptr);
+    check_in_order(e, world, first_step, checks, unmarked(feasible, first_mask), Pass::reference,
+                   sel, nullptr);
     return sel;
 }
 
@@ -240,7 +320,7 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
     // at all on candidates that cannot get near the goal.
     if (checks.reaches_goal) {
         goal_checked.assign(feasible, 0);
-        check_in_order(e, world, first_step, checks, unmarked(feasible, {}), true, sel,
+        check_in_order(e, world, first_step, checks, unmarked(feasible, {}), Pass::goal, sel,
                        &goal_checked);
         if (sel.candidate) {
             sel.reaches_goal = true;
@@ -250,7 +330,7 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
             return sel;
     }
     // The rest in cost order (those of the goal pass were already checked).
-    check_in_order(e, world, first_step, checks, unmarked(feasible, goal_checked), false, sel,
+    check_in_order(e, world, first_step, checks, unmarked(feasible, goal_checked), Pass::rest, sel,
                    nullptr);
     return sel;
 }

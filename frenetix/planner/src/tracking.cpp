@@ -56,16 +56,20 @@ KsInput tracking_input(const VehicleParameters& p, const KsState& s, const Track
     return clamp_input(p, s, raw, dt, margin);
 }
 
+KsState tracking_step(const VehicleParameters& p, const KsState& s, double v, double kappa,
+                      double dt) {
+    const TrackingTarget t{0.0, 0.0, 0.0, v, kappa};
+    return ks_integrate(p, s, tracking_input(p, s, t, dt), dt, 2);
+}
+
 void simulate_tracking(const VehicleParameters& p, const KsState& start, std::span<const double> v,
                        std::span<const double> kappa, double dt, std::span<double> x_out,
                        std::span<double> y_out, std::span<double> theta_out,
                        std::span<double> v_out) {
     KsState s = start;
     for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i > 0) {
-            const TrackingTarget t{0.0, 0.0, 0.0, v[i], kappa[i]};
-            s = ks_integrate(p, s, tracking_input(p, s, t, dt), dt, 2);
-        }
+        if (i > 0)
+            s = tracking_step(p, s, v[i], kappa[i], dt);
         x_out[i] = s.x;
         y_out[i] = s.y;
         theta_out[i] = s.psi;

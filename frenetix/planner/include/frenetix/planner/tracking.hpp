@@ -25,6 +25,10 @@ struct TrackingTarget {
 [[nodiscard]] KsInput tracking_input(const VehicleParameters& p, const KsState& s,
                                      const TrackingTarget& target, double dt, double margin = 0.01);
 
+/// One step of simulate_tracking: the state after tracking the plan point (v, kappa) from s.
+[[nodiscard]] KsState tracking_step(const VehicleParameters& p, const KsState& s, double v,
+                                    double kappa, double dt);
+
 /// The path the KS-driven ego actually drives when it tracks a plan from `start`: at every step
 /// the tracking input towards the plan's next point (clamped), integrated with the model. Writes
 /// n = plan size states (index 0 = start) into the outputs (rear axle); they must hold n values.
