@@ -22,6 +22,7 @@ PlannerSetup setup() {
     s.planner = load_planner_settings(kConfigs + "/planner.yaml");
     s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
     s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
+    s.planner.loop.cycle_budget_ms = 0.0;  // both searches must see the same ladder
     return s;
 }
 

@@ -19,6 +19,7 @@
 #include <frenetix/planner/tracking.hpp>
 #include <frenetix/scenario/default_scenario.hpp>
 #include <frenetix/scenario/ks_solution_state.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
@@ -218,6 +219,44 @@ TEST(Planner, SolvesTheDefaultScenario) {
     EXPECT_TRUE(v.valid()) << reasons(v);
     EXPECT_EQ(run.problems[0].cycles, run.problems[0].states.size() - 1);  // replans every step
     EXPECT_EQ(run.problems[0].cycle_ms.size(), run.problems[0].cycles);
+}
+
+// A spent cycle budget stops the ladder climbing: the first level is always tried, then only the
+// cheap rungs (emergency stop, manoeuvres); without a budget no cycle is cut. A budget far below
+// a cycle's time makes every fallback cycle a cut one. Both lanes blocked by standing cars: the
+// ego has to stop, which the ladder decides.
+TEST(Planner, SpentCycleBudgetStopsTheLadderClimbing) {
+    auto d = test::straight_road_scenario(true).data();
+    d.obstacles.push_back(scenario::rectangle_obstacle(
+        61, scenario::ObstacleRole::static_obstacle, scenario::ObstacleType::parked_vehicle, 4.5,
+        1.8, {scenario::exact_state({60.0, 3.5}, 0.0, 0.0, 0)}));
+    const auto s = scenario::Scenario::create(std::move(d));
+    for (const double budget : {0.0, 1e-6}) {
+        PlannerSetup limited = setup();
+        limited.planner.loop.cycle_budget_ms = budget;
+        std::size_t cut = 0, climbed = 0;
+        const std::string first = "level " + std::to_string(limited.planner.sampling.level_min);
+        auto observe = [&](int, const PlanningCycle&, const CycleResult& r) {
+            bool cheap_only = true;
+            for (const RungLog& g : r.rungs) {
+                cheap_only = cheap_only && (g.name == first || g.name.rfind("emergency", 0) == 0 ||
+                                            g.name.rfind("manoeuvre", 0) == 0);
+            }
+            climbed += cheap_only ? 0 : 1;
+            cut += r.over_budget ? 1 : 0;
+            EXPECT_TRUE(!r.over_budget || cheap_only);
+            return true;
+        };
+        const ScenarioRun run = plan_scenario(s, limited, observe);
+        EXPECT_EQ(run.problems[0].over_budget, cut);
+        if (budget == 0.0) {
+            EXPECT_EQ(cut, 0u);
+            EXPECT_GT(climbed, 0u);  // without a budget the ladder does climb here
+        } else {
+            EXPECT_GT(cut, 0u);
+            EXPECT_EQ(climbed, 0u);
+        }
+    }
 }
 
 TEST(Planner, LogsIntoTheLoggerItIsGivenNotTheDefaultOne) {

@@ -21,7 +21,7 @@ std::string run_json(const RunLine& r, const Judgement& j) {
        << ", \"cycle_ms_median\": " << json_number(median)
        << ", \"cycle_ms_max\": " << json_number(n == 0 ? 0.0 : ms.back())
        << ", \"cycles\": " << r.cycles << ", \"fallbacks\": " << r.fallbacks
-       << (r.extra.empty() ? "" : ", " + r.extra) << "}";
+       << ", \"over_budget\": " << r.over_budget << (r.extra.empty() ? "" : ", " + r.extra) << "}";
     return os.str();
 }
 

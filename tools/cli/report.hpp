@@ -16,7 +16,7 @@ using planner::Judgement;
 /// What `plan` and `simulate` print: one JSON object on one line.
 struct RunLine {
     std::string benchmark_id, status, message;
-    std::size_t steps = 0, cycles = 0, fallbacks = 0;
+    std::size_t steps = 0, cycles = 0, fallbacks = 0, over_budget = 0;
     std::vector<double> cycle_ms;
     std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
 };

@@ -79,6 +79,7 @@ RunLine run_line(const sim::CosimResult& r, const Judgement& j, const std::strin
     line.steps = r.run.states.size() - 1;
     line.cycles = r.run.cycles;
     line.fallbacks = r.run.fallbacks;
+    line.over_budget = r.run.over_budget;
     line.cycle_ms = r.step_ms;  // planning and the SUMO step
     line.extra = "\"simulated\": " + json_string(simulated_file.string());
     return line;

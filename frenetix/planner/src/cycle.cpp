@@ -77,6 +77,8 @@ bool PlanningCycle::try_levels(EvaluationRequest& req, const curvilinear::Frenet
                                int level_max, const prediction::Occupancy& world, int step,
                                const std::string& suffix, CycleResult& out, bool goal_only) {
     for (int l = level_min; l <= level_max; ++l) {
+        if (budget_spent(out))
+            return false;
         req.grid = sampling::level_grid(grid_config, l, arc.s_dot, arc.d, vehicle_);
         if (try_rung(evaluator_, req, world, step, "level " + std::to_string(l) + suffix, out,
                      goal_only))
@@ -157,7 +159,18 @@ spdlog::logger& PlanningCycle::logger() const {
     return logger_ != nullptr ? *logger_ : *spdlog::default_logger_raw();
 }
 
+bool PlanningCycle::budget_spent(CycleResult& out) const {
+    if (loop_.cycle_budget_ms <= 0.0)
+        return false;
+    const double used =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_)
+            .count();
+    out.over_budget = out.over_budget || used >= loop_.cycle_budget_ms;
+    return out.over_budget;
+}
+
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
+    started_ = std::chrono::steady_clock::now();
     CycleResult out;
     curvilinear::FrenetStateArc arc{};
     if (!start_from(q, arc)) {
@@ -178,6 +191,8 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     set_margin(loop_.safety_margin_m);
     // The ladder, each rung tried only when the ones before found nothing valid.
     for (int level = sampling_.level_min; level <= sampling_.level_max; ++level) {
+        if (level > sampling_.level_min && budget_spent(out))
+            break;
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
         if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
@@ -186,7 +201,7 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
             return out;
         }
     }
-    if (relaxed_) {
+    if (relaxed_ && !budget_spent(out)) {
         req.grid =
             sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d, vehicle_);
         if (try_rung(*relaxed_, req, world, q.step, "relaxed", out)) {
@@ -252,6 +267,7 @@ void PlanningCycle::search_goal(EvaluationRequest& req, const curvilinear::Frene
     }
     set_margin(loop_.safety_margin_m);
     out.rungs.insert(out.rungs.end(), denser.rungs.begin(), denser.rungs.end());
+    out.over_budget = out.over_budget || denser.over_budget;  // the valid plan so far stays
 }
 
 bool PlanningCycle::try_reduced_margins(EvaluationRequest& req,

@@ -41,6 +41,7 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);
+    c.cycle_budget_ms = n.real_in("cycle_budget_ms", 0.0, 1e7);
     c.selection_batch = n.integer("selection_batch");
     if (c.selection_batch < 1)
         n.fail("selection_batch", "must be at least 1");

@@ -151,6 +151,8 @@ void adopt(CycleResult& result, Plan& plan, std::size_t& plan_index, ProblemRun&
     ++run.cycles;
     if (result.rung != Rung::sampling)
         ++run.fallbacks;
+    if (result.over_budget)
+        ++run.over_budget;
     if (!result.plan.empty()) {
         plan = result.plan;  // a copy: the cycle observer is shown the chosen plan too
         plan_index = 0;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -51,6 +52,7 @@ struct CycleResult {
     bool start_in_frame = true;  ///< false: the ego's state has no Frenet form (out of domain)
     bool reaches_goal = false;   ///< the plan reaches the goal within the horizon
     double margin_m = 0.0;       ///< the collision margin the plan was checked with
+    bool over_budget = false;    ///< the cycle budget stopped the ladder climbing
 };
 
 /// The one-step inputs of a planning cycle besides the world.
@@ -102,6 +104,8 @@ class PlanningCycle {
     [[nodiscard]] const StartState& start() const { return start_; }
 
   private:
+    /// The cycle budget is spent (noted in the result, so the loop can count such cycles).
+    [[nodiscard]] bool budget_spent(CycleResult& out) const;
     /// Projects the ego into the frame (false: it lies outside) and sets the Frenet start.
     bool start_from(const CycleRequest& q, curvilinear::FrenetStateArc& arc);
     /// A choice at `level` misses a goal due within the horizon: denser levels (and then smaller
@@ -137,6 +141,7 @@ class PlanningCycle {
     Evaluator evaluator_;
     std::unique_ptr<Evaluator> relaxed_;  ///< checks with relaxed steering-rate bounds
     const Evaluator* last_ = &evaluator_;
+    std::chrono::steady_clock::time_point started_;  ///< of the cycle being planned
     spdlog::logger* logger_ = nullptr;
     [[nodiscard]] spdlog::logger& logger() const;
     std::vector<CandidateFate> fates_;  ///< last_'s candidates, as the last selection judged them

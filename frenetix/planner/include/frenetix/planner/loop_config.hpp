@@ -54,6 +54,11 @@ struct LoopConfig {
     int max_extra_steps = 0;
     /// Wall-clock limit per planning problem, seconds (status time_limit beyond it).
     double wall_time_limit_s = 300.0;
+    /// Wall-clock budget of one planning cycle, milliseconds (0: none). Once spent, the ladder
+    /// climbs no further (no denser level, goal search, relaxed or reduced-margin rung): a
+    /// valid plan found so far is kept, else the cheap rungs decide (emergency stop,
+    /// manoeuvres, previous plan, brake). Cycles that hit it depend on the machine's speed.
+    double cycle_budget_ms = 100.0;
     /// Candidates checked for collision and road per parallel batch in selection (a batch's
     /// lowest-ranked pass wins, so the choice does not depend on it; the speed does).
     int selection_batch = 64;

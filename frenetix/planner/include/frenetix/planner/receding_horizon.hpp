@@ -50,6 +50,7 @@ struct ProblemRun {
     std::size_t cycles = 0;
     std::size_t fallbacks = 0;  ///< cycles that needed a rung beyond the first sampling level
     std::size_t emergencies = 0, previous_plans = 0, brakes = 0;
+    std::size_t over_budget = 0;  ///< cycles the cycle budget stopped climbing the ladder
 };
 
 /// The world of a cycle: the obstacles' occupancy for the absolute steps [step, step + steps).
