@@ -34,10 +34,11 @@ if(FRENETIX_BUILD_BENCHMARKS)
     bench/bench_frame.cpp
     bench/bench_evaluate.cpp
     bench/bench_collision.cpp
-    bench/bench_plan.cpp)
+    bench/bench_plan.cpp
+    bench/bench_cycle.cpp)
   target_link_libraries(frenetix-bench PRIVATE frenetix::scenario frenetix::curvilinear frenetix::planner frenetix::checks
                                              frenetix::prediction frenetix::corpus TBB::tbb
-                                             benchmark::benchmark)
+                                             benchmark::benchmark spdlog::spdlog)
   target_compile_definitions(frenetix-bench PRIVATE
     FRENETIX_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios"
     FRENETIX_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
