@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <frenetix/checks/goal.hpp>
 #include <frenetix/common/angle.hpp>
@@ -19,21 +20,21 @@ bool angle_in_interval(double angle, double start, double end) {
     return offset <= end - start + kTol || offset >= kTwoPi - kTol;
 }
 
-bool is_goal_reached(const GoalQuery& q, const scenario::GoalState& g,
-                     const scenario::Scenario& s) {
-    if (!g.time.contains(q.time_step)) {
+namespace {
+
+/// A goal state's tests but its lanelets, in is_goal_reached's order: the verdict, or nullopt
+/// when only the lanelets are left to decide.
+std::optional<bool> reached_but_lanelets(const GoalQuery& q, const scenario::GoalState& g) {
+    if (!g.time.contains(q.time_step))
         return false;
-    }
-    if (g.velocity && !(g.velocity->start <= q.velocity && q.velocity <= g.velocity->end)) {
+    if (g.velocity && !(g.velocity->start <= q.velocity && q.velocity <= g.velocity->end))
         return false;
-    }
     if (g.orientation &&
         !angle_in_interval(q.orientation, g.orientation->start, g.orientation->end)) {
         return false;
     }
-    if (!g.position) {
+    if (!g.position)
         return true;
-    }
     for (const auto& shape : g.position->shapes) {
         if (curvilinear::shape_contains(shape, q.position))
             return true;
@@ -42,6 +43,15 @@ bool is_goal_reached(const GoalQuery& q, const scenario::GoalState& g,
         if (distance(p, q.position) <= 1e-9)
             return true;
     }
+    return std::nullopt;
+}
+
+}  // namespace
+
+bool is_goal_reached(const GoalQuery& q, const scenario::GoalState& g,
+                     const scenario::Scenario& s) {
+    if (const auto r = reached_but_lanelets(q, g))
+        return *r;
     for (int id : g.position->lanelets) {
         const auto* l = s.find_lanelet(id);
         if (l && point_in_polygon(q.position, curvilinear::lanelet_polygon(*l)))
@@ -93,26 +103,9 @@ PreparedGoal::PreparedGoal(const scenario::PlanningProblem& problem,
 }
 
 bool PreparedGoal::reached(const GoalQuery& q, const Part& part) {
-    // is_goal_reached's tests in its order, with the lanelet polygons built once.
-    const scenario::GoalState& g = *part.goal;
-    if (!g.time.contains(q.time_step))
-        return false;
-    if (g.velocity && !(g.velocity->start <= q.velocity && q.velocity <= g.velocity->end))
-        return false;
-    if (g.orientation &&
-        !angle_in_interval(q.orientation, g.orientation->start, g.orientation->end)) {
-        return false;
-    }
-    if (part.anywhere)
-        return true;
-    for (const auto& shape : g.position->shapes) {
-        if (curvilinear::shape_contains(shape, q.position))
-            return true;
-    }
-    for (const Vec2 p : g.position->points) {
-        if (distance(p, q.position) <= 1e-9)
-            return true;
-    }
+    // is_goal_reached, with the lanelet polygons built once.
+    if (const auto r = reached_but_lanelets(q, *part.goal))
+        return *r;
     for (const auto& ring : part.lanelet_rings) {
         if (!ring.empty() && point_in_polygon(q.position, ring))
             return true;
