@@ -113,6 +113,36 @@ TEST(Evaluator, FeasibleCandidatesPassTheWholeTrajectoryCheck) {
     EXPECT_LT(r.feasible, r.evaluated);  // some were rejected: the check is not vacuous
 }
 
+// Low-velocity mode plans d over arc length, d(t) = q(s(t) - s0); its lateral jerk cost is the
+// integral of d'''(t)^2. At constant speed v that is v^5 times q's own squared-jerk integral
+// over [0, L] (d''' = q''' v^3, dt = dsigma / v): the hand-derived value it must equal.
+TEST(Evaluator, LowVelocityLateralJerkCostIsTheTimeIntegralOfTheComposedJerk) {
+    const double v = 1.5, T = 3.0;  // below the 2 m/s threshold
+    EvaluationRequest req = request(1, 1, 1, v);
+    req.grid.end_times = {T};
+    req.grid.end_speeds = {v};  // the quartic to the same speed at zero acceleration: s linear
+    req.grid.end_offsets = {0.4, 0.5, 0.6};  // gentle: 0.1 m over 4.5 m
+    costs::CostWeights with;
+    with.lateral_jerk = 1.0;
+    costs::CostWeights without = with;
+    without.lateral_jerk = 0.0;
+    auto a = evaluator(1, with);
+    auto b = evaluator(1, without);
+    const EvaluationResult& ra = a->evaluate(req);
+    b->evaluate(req);
+    ASSERT_TRUE(ra.low_velocity_mode);
+    ASSERT_EQ(ra.feasible, 3u);
+    for (std::size_t c = 0; c < 3; ++c) {
+        const double d1 = a->end_offset(c);
+        const auto q = sampling::quintic_boundary(0.5, 0.0, 0.0, d1, 0.0, 0.0, v * T);
+        const double expected = std::pow(v, 5) * q.squared_jerk_integral(v * T);
+        if (d1 != 0.5) {
+            ASSERT_GT(expected, 1e-3);
+        }
+        EXPECT_NEAR(a->cost(c) - b->cost(c), expected, 1e-6 * (1.0 + expected)) << d1;
+    }
+}
+
 TEST(Evaluator, OneAndTwoThreadsGiveBitIdenticalResults) {
     costs::CostWeights w;
     w.orientation_offset = 0.5;  // exercise every term

@@ -292,6 +292,26 @@ FrenetStateArc Evaluator::arc_state(const LonStep& lon, const ArcLateral& lat) {
     return f;
 }
 
+double Evaluator::arc_lateral_jerk(std::size_t c, const ArcLateral& lat) const {
+    // d(t) = q(sigma(t)) with sigma = s(t) - s0, so d''' = q''' s_dot^3 + 3 q'' s_dot s_ddot +
+    // q' s_dddot: not a polynomial in t. Simpson's rule on 8 intervals per time step over [0, T]
+    // (sigma reaches the quintic's length at T, d stays constant after).
+    if (lat.length <= 1e-3)
+        return 0.0;
+    const auto& lon = lon_poly_[pairs_[c].lon];
+    const double T = lon_T_[pairs_[c].lon];
+    const int m = 2 * std::max(1, static_cast<int>(std::ceil(4.0 * T / sampling_.dt)));
+    const double h = T / m;
+    double sum = 0.0;
+    for (int k = 0; k <= m; ++k) {
+        const auto e = lon.eval(k * h);
+        const auto q = lat.q.eval(std::clamp(e.x - lat.s0, 0.0, lat.length));
+        const double j = q.dddx * e.dx * e.dx * e.dx + 3.0 * q.ddx * e.dx * e.ddx + q.dx * e.dddx;
+        sum += (k == 0 || k == m ? 1.0 : k % 2 == 1 ? 4.0 : 2.0) * j * j;
+    }
+    return sum * h / 3.0;
+}
+
 FrenetStateArc Evaluator::frenet_at(std::size_t c, std::size_t i) const {
     const LonStep& lon = lon_steps_[pairs_[c].lon * steps_ + i];
     if (low_velocity_)
@@ -381,7 +401,7 @@ double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {
     costs::CostInputs in;
     in.longitudinal_jerk_integral = pr.lon.squared_jerk_integral(T);
     in.lateral_jerk_integral =
-        low_velocity_ ? 0.0
+        low_velocity_ ? arc_lateral_jerk(c, arc_lateral(c))
                       : pr.lat.squared_jerk_integral(std::min(split, T)) +
                             (split < T ? pr.second.squared_jerk_integral(T - split) : 0.0);
     in.v = {v_.data() + c * n, n};

@@ -166,6 +166,8 @@ class Evaluator {
     [[nodiscard]] ArcLateral arc_lateral(std::size_t c) const;
     [[nodiscard]] static curvilinear::FrenetStateArc arc_state(const LonStep& lon,
                                                                const ArcLateral& lat);
+    /// Integral of d'''(t)^2 of a low-velocity candidate (its lateral jerk cost).
+    [[nodiscard]] double arc_lateral_jerk(std::size_t c, const ArcLateral& lat) const;
     [[nodiscard]] double cost_of(std::size_t c, const Scratch& scratch) const;
     // generate()'s steps.
     void build_longitudinal_set(std::span<const double> times, std::size_t per_time);
