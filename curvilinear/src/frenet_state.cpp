@@ -62,24 +62,25 @@ StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const Station& st
         return StateStatus::out_of_domain;
     }
     const ReferenceSample& r = station.ref;
-    // With delta = atan2(d', q): cos delta = q / hypot, tan delta = d' / q (q > 0 in the domain),
-    // so only the heading itself needs a trigonometric call.
+    // With delta = atan2(d', q) and root = hypot(q, d'): cos delta = q / root and
+    // tan delta = d' / q (q > 0 in the domain), which turn the relations into
+    //   kappa = ((d'' q + A d') / root^2 + kappa_r) / root,  A = kappa_r d' + kappa_r' d
+    //   a     = s_ddot root + s_dot^2 root / q (d' (kappa root - kappa_r) - A)
+    // so only the heading needs a trigonometric call, and two divisions do (this is the
+    // evaluator's innermost arithmetic).
     const double q = 1.0 - r.kappa * in.d;
     const double root = std::sqrt(q * q + in.d_prime * in.d_prime);
-    const double cos_d = q / root;
-    const double tan_d = in.d_prime / q;
+    const double inv_root = 1.0 / root;
+    const double A = r.kappa * in.d_prime + r.dkappa * in.d;
     const double kappa =
-        ((in.d_pprime + (r.kappa * in.d_prime + r.dkappa * in.d) * tan_d) * cos_d * cos_d / q +
-         r.kappa) *
-        cos_d / q;
+        ((in.d_pprime * q + A * in.d_prime) * inv_root * inv_root + r.kappa) * inv_root;
     out.x = p.x;
     out.y = p.y;
     out.theta = r.theta + std::atan2(in.d_prime, q);
     out.kappa = kappa;
     out.v = in.s_dot * root;  // s_dot q / cos delta
     out.a = in.s_ddot * root +
-            in.s_dot * in.s_dot / cos_d *
-                (q * tan_d * (kappa * root - r.kappa) - (r.dkappa * in.d + r.kappa * in.d_prime));
+            in.s_dot * in.s_dot * root / q * (in.d_prime * (kappa * root - r.kappa) - A);
     return in.s_dot < 0.0 ? StateStatus::reverse : StateStatus::ok;
 }
 

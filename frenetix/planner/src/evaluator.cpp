@@ -114,15 +114,16 @@ void Evaluator::tabulate() {
                 if (low_velocity_) {
                     // eval's fused form, as low-velocity mode has always converted.
                     const auto e = p.eval(std::min(t, T));
-                    o = t <= T ? LonStep{e.x, e.dx, e.ddx}
-                               : LonStep{e.x + e.dx * (t - T), e.dx, 0.0};
+                    o = t <= T ? LonStep{e.x, e.dx, e.ddx, 0.0}
+                               : LonStep{e.x + e.dx * (t - T), e.dx, 0.0, 0.0};
                 } else if (t <= T) {
                     p.eval2(t, o.s, o.s_dot, o.s_ddot);
                 } else {
                     double sT = 0.0, vT = 0.0, aT = 0.0;
                     p.eval2(T, sT, vT, aT);
-                    o = {sT + vT * (t - T), vT, 0.0};
+                    o = {sT + vT * (t - T), vT, 0.0, 0.0};
                 }
+                o.inv_s_dot = o.s_dot > kMinSpeed ? 1.0 / o.s_dot : 0.0;
                 stations_[l * n + i] = frame_.station(o.s);
             }
         });
@@ -250,8 +251,8 @@ FrenetStateArc Evaluator::time_state(const LonStep& lon, const LatStep& lat) {
     f.s_ddot = lon.s_ddot;
     f.d = lat.d;
     if (f.s_dot > kMinSpeed) {
-        f.d_prime = lat.d_dot / f.s_dot;
-        f.d_pprime = (lat.d_ddot - f.d_prime * f.s_ddot) / (f.s_dot * f.s_dot);
+        f.d_prime = lat.d_dot * lon.inv_s_dot;
+        f.d_pprime = (lat.d_ddot - f.d_prime * f.s_ddot) * (lon.inv_s_dot * lon.inv_s_dot);
     }
     return f;
 }
@@ -294,13 +295,13 @@ FrenetStateArc Evaluator::arc_state(const LonStep& lon, const ArcLateral& lat) {
 
 double Evaluator::arc_lateral_jerk(std::size_t c, const ArcLateral& lat) const {
     // d(t) = q(sigma(t)) with sigma = s(t) - s0, so d''' = q''' s_dot^3 + 3 q'' s_dot s_ddot +
-    // q' s_dddot: not a polynomial in t. Simpson's rule on 8 intervals per time step over [0, T]
+    // q' s_dddot: not a polynomial in t. Simpson's rule on 2 intervals per time step over [0, T]
     // (sigma reaches the quintic's length at T, d stays constant after).
     if (lat.length <= 1e-3)
         return 0.0;
     const auto& lon = lon_poly_[pairs_[c].lon];
     const double T = lon_T_[pairs_[c].lon];
-    const int m = 2 * std::max(1, static_cast<int>(std::ceil(4.0 * T / sampling_.dt)));
+    const int m = 2 * std::max(1, static_cast<int>(std::ceil(T / sampling_.dt)));
     const double h = T / m;
     double sum = 0.0;
     for (int k = 0; k <= m; ++k) {

@@ -152,6 +152,7 @@ class Evaluator {
     /// A 1-D profile's state at one step (the tables generate() fills).
     struct LonStep {
         double s, s_dot, s_ddot;
+        double inv_s_dot;  ///< 1 / s_dot (0 at or below kMinSpeed): d' and d'' without a division
     };
     struct LatStep {
         double d, d_dot, d_ddot;
