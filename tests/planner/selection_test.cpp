@@ -98,6 +98,35 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     EXPECT_EQ(count(CandidateFate::off_road), 0u);  // no road given
     EXPECT_EQ(count(CandidateFate::valid), 1u);
     EXPECT_EQ(fates[*f.candidate], CandidateFate::valid);
+    // Judged on the tracked path with a cache, at a large and then a small margin (the ladder's
+    // order): the same choices and counts as without one, and the second search starts from the
+    // first one's simulations.
+    const VehicleParameters veh = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2);
+    SelectionChecks tracked = small_batches;
+    tracked.fates = nullptr;
+    tracked.tracking = &veh;
+    const std::size_t c0 = one->result().ranking[0];
+    tracked.start = {one->x(c0)[0], one->y(c0)[0], std::atan(veh.wheelbase() * one->kappa(c0)[0]),
+                     one->v(c0)[0], one->theta(c0)[0]};
+    TrackingCache cache;
+    cache.reset(one->candidate_count(), one->steps());
+    std::size_t simulated_before_small = 0;
+    for (const double margin : {0.8, 0.0}) {
+        tracked.ego = {4.508 + margin, 1.610 + margin};
+        tracked.cache = nullptr;
+        const Selection fresh = select_collision_free(*one, world, 0, tracked);
+        tracked.cache = &cache;
+        const Selection cached = select_collision_free(*one, world, 0, tracked);
+        ASSERT_TRUE(fresh.candidate.has_value());
+        EXPECT_EQ(cached.candidate, fresh.candidate) << margin;
+        EXPECT_EQ(cached.checked, fresh.checked) << margin;
+        EXPECT_EQ(cached.colliding, fresh.colliding) << margin;
+        if (margin > 0.0) {
+            for (std::size_t k = 0; k < one->candidate_count(); ++k)
+                simulated_before_small += cache.done(k) > 0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(simulated_before_small, 0u);
     EXPECT_EQ(count(CandidateFate::unchecked), feasible - f.checked);
     for (std::size_t k = 0; k < f.rank; ++k)
         EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;

@@ -49,13 +49,12 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
       vehicle_(vehicle),
       sampling_(sampling),
       loop_(loop),
-      evaluator_(frame, scaled_steering_rate(vehicle, loop.steering_rate_factor), sampling, weights,
-                 evaluator) {
-    if (loop.relaxed_steering_rate_factor > 0.0) {
-        relaxed_ = std::make_unique<Evaluator>(
-            frame, scaled_steering_rate(vehicle, loop.relaxed_steering_rate_factor), sampling,
-            weights, evaluator);
-    }
+      weights_(weights),
+      evaluator_config_(evaluator),
+      checked_(scaled_steering_rate(vehicle, loop.steering_rate_factor)),
+      relaxed_(scaled_steering_rate(vehicle, loop.relaxed_steering_rate_factor)),
+      has_relaxed_(loop.relaxed_steering_rate_factor > 0.0) {
+    last_ = slot("level " + std::to_string(sampling.level_min), false).evaluator.get();
     // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
     // collision box carries a safety margin for the tracking error between plan and execution;
     // the road box does not (lanes are narrow and the checker uses the bare box).
@@ -72,16 +71,26 @@ void PlanningCycle::set_margin(double margin) {
     checks_.ego = {vehicle_.length + margin, vehicle_.width + margin, vehicle_.b_r};
 }
 
+PlanningCycle::Slot& PlanningCycle::slot(const std::string& key, bool relaxed) {
+    Slot& s = slots_[key];
+    if (!s.evaluator) {
+        s.evaluator = std::make_unique<Evaluator>(frame_, relaxed ? relaxed_ : checked_, sampling_,
+                                                  weights_, evaluator_config_);
+    }
+    return s;
+}
+
 bool PlanningCycle::try_levels(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
-                               const sampling::SamplingConfig& grid_config, int level_min,
-                               int level_max, const prediction::Occupancy& world, int step,
-                               const std::string& suffix, CycleResult& out, bool goal_only) {
+                               const sampling::SamplingConfig& grid_config, const std::string& kind,
+                               int level_min, int level_max, const prediction::Occupancy& world,
+                               int step, const std::string& suffix, CycleResult& out,
+                               bool goal_only) {
     for (int l = level_min; l <= level_max; ++l) {
         if (budget_spent(out))
             return false;
         req.grid = sampling::level_grid(grid_config, l, arc.s_dot, arc.d, vehicle_);
-        if (try_rung(evaluator_, req, world, step, "level " + std::to_string(l) + suffix, out,
-                     goal_only))
+        if (try_rung(slot(kind + " " + std::to_string(l), false), req, world, step,
+                     "level " + std::to_string(l) + suffix, out, goal_only))
             return true;
     }
     return false;
@@ -115,13 +124,21 @@ void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int ste
     }
 }
 
-bool PlanningCycle::try_rung(Evaluator& ev, const EvaluationRequest& req,
+bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
                              const prediction::Occupancy& world, int step, std::string name,
                              CycleResult& out, bool goal_only) {
+    Evaluator& ev = *slot.evaluator;
     last_ = &ev;
-    const EvaluationResult& r = ev.evaluate(req);
+    if (slot.cycle != cycle_) {  // a slot's request is the same within a cycle
+        ev.evaluate(req);
+        slot.tracked.reset(ev.candidate_count(), ev.steps());
+        slot.cycle = cycle_;
+    }
+    const EvaluationResult& r = ev.result();
     checks_.goal_only = goal_only;
+    checks_.cache = &slot.tracked;
     const Selection sel = select_collision_free(ev, world, step, checks_);
+    checks_.cache = nullptr;
     checks_.goal_only = false;
     out.reaches_goal = sel.reaches_goal;
     RungLog log{
@@ -171,6 +188,7 @@ bool PlanningCycle::budget_spent(CycleResult& out) const {
 
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
     started_ = std::chrono::steady_clock::now();
+    ++cycle_;  // every evaluation of the last cycle is stale
     CycleResult out;
     curvilinear::FrenetStateArc arc{};
     if (!start_from(q, arc)) {
@@ -194,17 +212,18 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
         if (level > sampling_.level_min && budget_spent(out))
             break;
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
-        if (try_rung(evaluator_, req, world, q.step, "level " + std::to_string(level), out)) {
+        if (try_rung(slot("level " + std::to_string(level), false), req, world, q.step,
+                     "level " + std::to_string(level), out)) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
             if (q.goal_due && !out.reaches_goal && checks_.reaches_goal)
                 search_goal(req, arc, level, q, world, out);
             return out;
         }
     }
-    if (relaxed_ && !budget_spent(out)) {
+    if (has_relaxed_ && !budget_spent(out)) {
         req.grid =
             sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d, vehicle_);
-        if (try_rung(*relaxed_, req, world, q.step, "relaxed", out)) {
+        if (try_rung(slot("relaxed", true), req, world, q.step, "relaxed", out)) {
             out.rung = Rung::relaxed;
             return out;
         }
@@ -254,8 +273,8 @@ void PlanningCycle::search_goal(EvaluationRequest& req, const curvilinear::Frene
         const int first = m == 0 ? level + 1 : sampling_.level_min;
         const std::string suffix =
             m == 0 ? " (goal)" : " (goal, margin " + std::to_string(margins[m]) + ")";
-        if (try_levels(req, arc, reach, first, loop_.goal_search_level_max, world, q.step, suffix,
-                       denser, true)) {
+        if (try_levels(req, arc, reach, "reach", first, loop_.goal_search_level_max, world, q.step,
+                       suffix, denser, true)) {
             denser.rung = m == 0 ? Rung::densified : Rung::reduced_margin;
             denser.reaches_goal = true;
             denser.margin_m = margins[m];
@@ -278,8 +297,8 @@ bool PlanningCycle::try_reduced_margins(EvaluationRequest& req,
     // sampling levels again with the smaller margins, before stopping.
     for (double margin : loop_.last_resort_margins_m) {
         set_margin(margin);
-        if (try_levels(req, arc, sampling_, sampling_.level_min, sampling_.level_max, world, q.step,
-                       " (margin " + std::to_string(margin) + ")", out, false)) {
+        if (try_levels(req, arc, sampling_, "level", sampling_.level_min, sampling_.level_max,
+                       world, q.step, " (margin " + std::to_string(margin) + ")", out, false)) {
             out.rung = Rung::reduced_margin;
             out.margin_m = margin;
             set_margin(loop_.safety_margin_m);
@@ -300,7 +319,7 @@ bool PlanningCycle::try_emergency(EvaluationRequest& req, const curvilinear::Fre
     req.goal = costs::GoalWindow{};
     for (double f : loop_.emergency_decelerations) {
         req.stop_deceleration = f * vehicle_.a_max;
-        if (try_rung(relaxed_ ? *relaxed_ : evaluator_, req, world, q.step,
+        if (try_rung(slot("emergency " + std::to_string(f), has_relaxed_), req, world, q.step,
                      "emergency " + std::to_string(f), out)) {
             out.rung = Rung::emergency;
             return true;

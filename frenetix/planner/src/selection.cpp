@@ -11,6 +11,16 @@
 
 namespace frenetix::planner {
 
+void TrackingCache::reset(std::size_t candidates, std::size_t steps) {
+    steps_ = steps;
+    done_.assign(candidates, 0);
+    state_.resize(candidates);
+    for (auto* ch : {&x_, &y_, &psi_, &v_}) {
+        if (ch->size() < candidates * steps)
+            ch->resize(candidates * steps);
+    }
+}
+
 bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
                    std::span<const double> y, std::span<const double> theta,
                    const checks::EgoFootprint& box) {
@@ -109,6 +119,54 @@ std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction
     return pass;
 }
 
+/// One candidate's tracked path, simulated on demand up to the step asked for: into the cache
+/// (kept for later searches over the same evaluation) or into the task's scratch.
+class TrackedPath {
+  public:
+    TrackedPath(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& scratch)
+        : v_(e.v(c)), kappa_(e.kappa(c)), checks_(checks) {
+        // A cache reset for another evaluation's shape is not used (it would mix candidates).
+        if (checks.cache != nullptr && checks.cache->steps() == e.steps() &&
+            c < checks.cache->candidates()) {
+            TrackingCache& k = *checks.cache;
+            x_ = k.x(c), y_ = k.y(c), psi_ = k.psi(c), sv_ = k.v(c);
+            done_ = &k.done(c);
+            state_ = &k.state(c);
+        } else {
+            x_ = scratch.sx.data(), y_ = scratch.sy.data(), psi_ = scratch.st.data();
+            sv_ = scratch.sv.data();
+            done_ = &local_done_;
+            state_ = &local_state_;
+        }
+    }
+    /// Simulates up to step i (inclusive) if not done yet.
+    void ensure(std::size_t i) {
+        for (std::size_t k = *done_; k <= i; ++k) {
+            *state_ = k == 0
+                          ? checks_.start
+                          : tracking_step(*checks_.tracking, *state_, v_[k], kappa_[k], checks_.dt);
+            x_[k] = state_->x;
+            y_[k] = state_->y;
+            psi_[k] = state_->psi;
+            sv_[k] = state_->v;
+        }
+        *done_ = std::max(*done_, i + 1);
+    }
+    [[nodiscard]] const double* x() const { return x_; }
+    [[nodiscard]] const double* y() const { return y_; }
+    [[nodiscard]] const double* psi() const { return psi_; }
+    [[nodiscard]] const double* v() const { return sv_; }
+
+  private:
+    std::span<const double> v_, kappa_;
+    const SelectionChecks& checks_;
+    double *x_, *y_, *psi_, *sv_;
+    std::size_t* done_;
+    KsState* state_;
+    std::size_t local_done_ = 0;
+    KsState local_state_{};
+};
+
 /// judge_candidate in the goal pass with a tracked path: simulated step by step, only until its
 /// first goal state (what follows is not checked anyway), and given up as soon as the goal is
 /// out of reach from where the ego is (goal_near with the remaining steps' bound).
@@ -120,33 +178,29 @@ std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
         return judge_candidate(e, c, world, first_step, checks, true);
     if (!may_reach_goal(e, c, first_step, checks))
         return misses_goal;
-    const auto v = e.v(c), kappa = e.kappa(c);
+    const auto v = e.v(c);
     double v_top = checks.start.v;
     for (const double vi : v)
         v_top = std::max(v_top, vi);
     const int last = first_step + static_cast<int>(n) - 1;
-    Path p;  // 32 KB on the task's stack: nothing allocated per candidate
-    KsState s = checks.start;
+    Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
+    TrackedPath p(e, c, checks, scratch);
     std::size_t g = n;  // the first goal state
     for (std::size_t i = 0; i < n && g == n; ++i) {
-        if (i > 0)
-            s = tracking_step(*checks.tracking, s, v[i], kappa[i], checks.dt);
-        p.sx[i] = s.x;
-        p.sy[i] = s.y;
-        p.st[i] = s.psi;
+        p.ensure(i);
         const int step = first_step + static_cast<int>(i);
-        if (checks.reaches_goal(step, s.x, s.y, s.psi, s.v)) {
+        if (checks.reaches_goal(step, p.x()[i], p.y()[i], p.psi()[i], p.v()[i])) {
             g = i;
         } else if (checks.goal_near && i + 1 < n) {
             const double reach = static_cast<double>(n - 1 - i) * checks.dt * v_top;
-            if (!checks.goal_near(step + 1, last, {s.x, s.y}, reach * (1.0 + 1e-6) + 1e-3))
+            if (!checks.goal_near(step + 1, last, {p.x()[i], p.y()[i]},
+                                  reach * (1.0 + 1e-6) + 1e-3))
                 return misses_goal;
         }
     }
     if (g == n)
         return misses_goal;
-    const std::span<const double> x{p.sx.data(), g + 1}, y{p.sy.data(), g + 1},
-        th{p.st.data(), g + 1};
+    const std::span<const double> x{p.x(), g + 1}, y{p.y(), g + 1}, th{p.psi(), g + 1};
     if (checks::first_collision(world, first_step, x, y, th, checks.ego))
         return collides;
     if (checks.road != nullptr && !stays_on_road(*checks.road, x, y, th, checks.road_box))
@@ -164,21 +218,16 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
     const std::size_t n = e.steps();
     if (checks.tracking == nullptr || n > kMaxSteps)
         return judge_candidate(e, c, world, first_step, checks, false);
-    Path p;  // 32 KB on the task's stack: nothing allocated per candidate
-    const auto v = e.v(c), kappa = e.kappa(c);
-    KsState s = checks.start;
+    Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
+    TrackedPath p(e, c, checks, scratch);
     for (std::size_t i = 0; i < n; ++i) {
-        if (i > 0)
-            s = tracking_step(*checks.tracking, s, v[i], kappa[i], checks.dt);
-        p.sx[i] = s.x;
-        p.sy[i] = s.y;
-        p.st[i] = s.psi;
-        if (checks::first_collision(world, first_step + static_cast<int>(i), {&p.sx[i], 1},
-                                    {&p.sy[i], 1}, {&p.st[i], 1}, checks.ego))
+        p.ensure(i);
+        if (checks::first_collision(world, first_step + static_cast<int>(i), {p.x() + i, 1},
+                                    {p.y() + i, 1}, {p.psi() + i, 1}, checks.ego))
             return collides;
     }
-    if (checks.road != nullptr && !stays_on_road(*checks.road, {p.sx.data(), n}, {p.sy.data(), n},
-                                                 {p.st.data(), n}, checks.road_box))
+    if (checks.road != nullptr &&
+        !stays_on_road(*checks.road, {p.x(), n}, {p.y(), n}, {p.psi(), n}, checks.road_box))
         return leaves_road;
     return pass;
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -76,7 +77,7 @@ class PlanningCycle {
                   const sampling::SamplingConfig& sampling, const costs::CostWeights& weights,
                   const EvaluatorConfig& evaluator, const LoopConfig& loop,
                   const checks::DrivableArea* road);
-    // Not copyable or movable: the selection checks point into the cycle (fates_, evaluator_).
+    // Not copyable or movable: the selection checks point into the cycle (fates_, slots_).
     PlanningCycle(const PlanningCycle&) = delete;
     PlanningCycle& operator=(const PlanningCycle&) = delete;
 
@@ -121,26 +122,40 @@ class PlanningCycle {
     void locate_obstacles(const prediction::Occupancy& world, int step);
     /// The collision box: the vehicle grown by `margin` in length and width.
     void set_margin(double margin);
-    /// Sampling levels level_min..level_max (goal_only: only goal-reaching candidates).
+    /// Sampling levels level_min..level_max (goal_only: only goal-reaching candidates); `kind`
+    /// names the grid configuration (its evaluations are kept under kind + level).
     bool try_levels(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
-                    const sampling::SamplingConfig& grid_config, int level_min, int level_max,
-                    const prediction::Occupancy& world, int step, const std::string& suffix,
-                    CycleResult& out, bool goal_only);
+                    const sampling::SamplingConfig& grid_config, const std::string& kind,
+                    int level_min, int level_max, const prediction::Occupancy& world, int step,
+                    const std::string& suffix, CycleResult& out, bool goal_only);
     /// Input-space rung: the manoeuvre grid driven with the KS model from the ego's state, judged
     /// like any candidate (tracked path, collision with each margin in turn, road, goal).
     bool try_manoeuvres(const CycleRequest& q, const prediction::Occupancy& world,
                         CycleResult& out);
-    bool try_rung(Evaluator& evaluator, const EvaluationRequest& req,
-                  const prediction::Occupancy& world, int step, std::string name, CycleResult& out,
-                  bool goal_only = false);
+    /// One evaluation of the cycle, kept for the rungs that repeat it (the smaller margins judge
+    /// the same candidates again): its evaluator and the candidates' tracked paths.
+    struct Slot {
+        std::unique_ptr<Evaluator> evaluator;
+        TrackingCache tracked;
+        std::uint64_t cycle = 0;  ///< the cycle it was last evaluated in (0: never)
+    };
+    /// The slot for `key` (a grid's kind and level, the same request within a cycle), made on
+    /// first use with the regular or the relaxed steering-rate bounds.
+    Slot& slot(const std::string& key, bool relaxed);
+    bool try_rung(Slot& slot, const EvaluationRequest& req, const prediction::Occupancy& world,
+                  int step, std::string name, CycleResult& out, bool goal_only = false);
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;
     sampling::SamplingConfig sampling_;
     LoopConfig loop_;
-    Evaluator evaluator_;
-    std::unique_ptr<Evaluator> relaxed_;  ///< checks with relaxed steering-rate bounds
-    const Evaluator* last_ = &evaluator_;
+    costs::CostWeights weights_;
+    EvaluatorConfig evaluator_config_;
+    VehicleParameters checked_, relaxed_;  ///< the regular and relaxed steering-rate bounds
+    bool has_relaxed_ = false;
+    std::map<std::string, Slot> slots_;
+    std::uint64_t cycle_ = 0;  ///< plan() calls so far
+    const Evaluator* last_ = nullptr;
     std::chrono::steady_clock::time_point started_;  ///< of the cycle being planned
     spdlog::logger* logger_ = nullptr;
     [[nodiscard]] spdlog::logger& logger() const;

@@ -32,6 +32,30 @@ struct Selection {
     bool reaches_goal = false;             ///< the candidate reaches the goal within the horizon
 };
 
+/// The tracked paths of one evaluation's candidates, as far as a search simulated them: the
+/// fallback ladder re-checks the same candidates with smaller margins, and the simulation is most
+/// of a search's time. Valid for one evaluation and one start state; reset() when either changes.
+/// Each candidate is touched by one task at a time (a batch's candidates are distinct).
+class TrackingCache {
+  public:
+    void reset(std::size_t candidates, std::size_t steps);
+    [[nodiscard]] std::size_t steps() const { return steps_; }
+    [[nodiscard]] std::size_t candidates() const { return done_.size(); }
+    /// Steps of candidate c simulated so far, and its arrays (steps() values each).
+    [[nodiscard]] std::size_t& done(std::size_t c) { return done_[c]; }
+    [[nodiscard]] KsState& state(std::size_t c) { return state_[c]; }
+    [[nodiscard]] double* x(std::size_t c) { return x_.data() + c * steps_; }
+    [[nodiscard]] double* y(std::size_t c) { return y_.data() + c * steps_; }
+    [[nodiscard]] double* psi(std::size_t c) { return psi_.data() + c * steps_; }
+    [[nodiscard]] double* v(std::size_t c) { return v_.data() + c * steps_; }
+
+  private:
+    std::size_t steps_ = 0;
+    std::vector<std::size_t> done_;
+    std::vector<KsState> state_;
+    std::vector<double> x_, y_, psi_, v_;  // candidate x step, grown on demand, never shrunk
+};
+
 /// What a candidate must also pass after the kinematic checks.
 struct SelectionChecks {
     checks::EgoFootprint ego;                    ///< box for the collision check
@@ -54,6 +78,9 @@ struct SelectionChecks {
     double dt = 0.1;
     /// Only candidates that reach the goal count (reaches_goal must be set).
     bool goal_only = false;
+    /// When set (with tracking), tracked paths are kept here and reused by the next search over
+    /// the same evaluation; it must have been reset for it.
+    TrackingCache* cache = nullptr;
     /// When set, receives every evaluated candidate's fate (indexed by candidate).
     std::vector<CandidateFate>* fates = nullptr;
     /// The reference search, for tests: the goal test on every feasible candidate first, then the
