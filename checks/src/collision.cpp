@@ -18,8 +18,9 @@ std::optional<CollisionHit> first_collision(const prediction::Occupancy& world, 
         const auto shapes = world.at(step);
         if (shapes.empty())
             continue;
-        const Vec2 c = ahead_of({x[i], y[i]}, theta[i], ego.center_offset);
-        const OrientedBox box(c, theta[i], ego.length, ego.width);
+        const Vec2 u{std::cos(theta[i]), std::sin(theta[i])};
+        const Vec2 c{x[i] + ego.center_offset * u.x, y[i] + ego.center_offset * u.y};
+        const OrientedBox box = OrientedBox::along(c, u, ego.length, ego.width);
         std::optional<CollisionHit> hit;
         for (const OccupancyShape& s : shapes) {
             if (hit && s.obstacle_id >= hit->obstacle_id)

@@ -71,5 +71,62 @@ TEST(Polygon, PointInPolygonMatchesWindingNumberOnRandomStarPolygons) {
     }
 }
 
+/// The test without the bounding-box skip: every edge's distance and crossing.
+bool point_in_polygon_reference(Vec2 p, const std::vector<Vec2>& ring, double tolerance) {
+    bool inside = false;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        const Vec2 a = ring[i], b = ring[j];
+        if (distance_to_segment(p, a, b) <= tolerance)
+            return true;
+        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+            inside = !inside;
+    }
+    return inside;
+}
+
+TEST(Polygon, PointInPolygonEqualsTheUnskippedTestOnAndNearTheBoundary) {
+    // Far from the origin (as map coordinates are), with query points on vertices, on edges,
+    // a hair beside them and at random; tolerance 0 is the road check's.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> radius(1.0, 40.0), unit(0.0, 1.0), coord(-50.0, 50.0);
+    const Vec2 origin{43210.5, -8765.25};
+    int on_boundary = 0;
+    for (int poly = 0; poly < 300; ++poly) {
+        std::vector<Vec2> ring;
+        const int n = 3 + poly % 20;
+        for (int k = 0; k < n; ++k) {
+            const double phi = kTwoPi * k / n;
+            const double r = radius(rng);
+            ring.push_back(origin + Vec2{r * std::cos(phi), r * std::sin(phi)});
+        }
+        for (int q = 0; q < 300; ++q) {
+            const std::size_t e = static_cast<std::size_t>(q) % ring.size();
+            const Vec2 a = ring[e], b = ring[(e + 1) % ring.size()];
+            Vec2 p{};
+            switch (q % 4) {
+                case 0:
+                    p = a;
+                    break;
+                case 1:
+                    p = a + unit(rng) * (b - a);
+                    break;
+                case 2:
+                    p = a + unit(rng) * (b - a) + 1e-9 * Vec2{unit(rng) - 0.5, unit(rng) - 0.5};
+                    break;
+                default:
+                    p = origin + Vec2{coord(rng), coord(rng)};
+                    break;
+            }
+            for (const double tol : {0.0, 1e-9, 0.25}) {
+                const bool expected = point_in_polygon_reference(p, ring, tol);
+                on_boundary += expected && distance_to_segment(p, a, b) <= tol;
+                ASSERT_EQ(point_in_polygon(p, ring, tol), expected)
+                    << poly << " " << q << " tol " << tol;
+            }
+        }
+    }
+    EXPECT_GT(on_boundary, 10000);  // the boundary cases were exercised
+}
+
 }  // namespace
 }  // namespace frenetix

@@ -8,18 +8,23 @@
 namespace frenetix {
 
 OrientedBox::OrientedBox(Vec2 center, double orientation, double length, double width)
-    : center_(center),
-      u_{std::cos(orientation), std::sin(orientation)},
-      v_{-std::sin(orientation), std::cos(orientation)},
-      hl_(0.5 * length),
-      hw_(0.5 * width) {
-    const Vec2 a = hl_ * u_;
-    const Vec2 b = hw_ * v_;
-    corners_ = {center_ - a - b, center_ + a - b, center_ + a + b, center_ - a + b};
-    // Extents along x and y: |a.x| + |b.x|, |a.y| + |b.y|.
-    const double ex = std::abs(a.x) + std::abs(b.x);
-    const double ey = std::abs(a.y) + std::abs(b.y);
-    aabb_ = {center_.x - ex, center_.y - ey, center_.x + ex, center_.y + ey};
+    : OrientedBox(along(center, {std::cos(orientation), std::sin(orientation)}, length, width)) {}
+
+OrientedBox OrientedBox::along(Vec2 center, Vec2 heading, double length, double width) {
+    OrientedBox b;
+    b.center_ = center;
+    b.u_ = heading;
+    b.v_ = {-heading.y, heading.x};
+    b.hl_ = 0.5 * length;
+    b.hw_ = 0.5 * width;
+    const Vec2 a = b.hl_ * b.u_;
+    const Vec2 w = b.hw_ * b.v_;
+    b.corners_ = {center - a - w, center + a - w, center + a + w, center - a + w};
+    // Extents along x and y: |a.x| + |w.x|, |a.y| + |w.y|.
+    const double ex = std::abs(a.x) + std::abs(w.x);
+    const double ey = std::abs(a.y) + std::abs(w.y);
+    b.aabb_ = {center.x - ex, center.y - ey, center.x + ex, center.y + ey};
+    return b;
 }
 
 bool OrientedBox::overlaps(const OrientedBox& o) const {

@@ -17,11 +17,20 @@ bool point_in_polygon(Vec2 p, std::span<const Vec2> ring, double tolerance) {
     if (n < 3) {
         return false;
     }
+    // An edge whose bounding box, grown by the tolerance and a margin far above the rounding of
+    // the distance (about 1e-10 m at 1e5 m coordinates), misses p is neither within the
+    // tolerance of p nor crossed by its ray unless it lies wholly to p's right: most edges of a
+    // lanelet outline are skipped without the distance (the road check's hot path).
+    const double grow = tolerance + 1e-6;
     bool inside = false;
     for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
         const Vec2 a = ring[i];
         const Vec2 b = ring[j];
-        if (distance_to_segment(p, a, b) <= tolerance) {
+        if (p.y < std::min(a.y, b.y) - grow || p.y > std::max(a.y, b.y) + grow ||
+            p.x > std::max(a.x, b.x) + grow) {
+            continue;  // neither near nor straddling the ray's height left of p
+        }
+        if (p.x >= std::min(a.x, b.x) - grow && distance_to_segment(p, a, b) <= tolerance) {
             return true;  // on the boundary
         }
         // Crossing number: count edges that straddle the horizontal ray to +x.

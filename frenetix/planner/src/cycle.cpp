@@ -53,7 +53,8 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
       evaluator_config_(evaluator),
       checked_(scaled_steering_rate(vehicle, loop.steering_rate_factor)),
       relaxed_(scaled_steering_rate(vehicle, loop.relaxed_steering_rate_factor)),
-      has_relaxed_(loop.relaxed_steering_rate_factor > 0.0) {
+      has_relaxed_(loop.relaxed_steering_rate_factor > 0.0),
+      projections_(frame) {
     last_ = slot("level " + std::to_string(sampling.level_min), false).evaluator.get();
     // Planning uses the rear axle (the KS reference point); the boxes sit b_r ahead of it. The
     // collision box carries a safety margin for the tracking error between plan and execution;
@@ -104,6 +105,7 @@ void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int ste
     const double d_reach =
         std::max(std::abs(sampling_.d_min), std::abs(sampling_.d_max)) + loop_.obstacle_band_m;
     const int n = sampling_.horizon_steps() + 1;
+    projections_.drop_before(step);
     for (int i = 0; i < n; ++i) {
         row_.clear();
         for (const prediction::OccupancyShape& shape : world.at(step + i)) {
@@ -116,7 +118,7 @@ void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int ste
             } else {
                 continue;
             }
-            const curvilinear::FrenetPoint f = frame_.to_frenet(c);
+            const curvilinear::FrenetPoint f = projections_.at(step + i, c);
             if (f.status == curvilinear::FrameStatus::ok && f.s > s_min && std::abs(f.d) < d_reach)
                 row_.push_back({f.s, f.d});
         }

@@ -25,8 +25,11 @@ bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
                    std::span<const double> y, std::span<const double> theta,
                    const checks::EgoFootprint& box) {
     for (std::size_t i = 0; i < x.size(); ++i) {
-        const Vec2 c = ahead_of({x[i], y[i]}, theta[i], box.center_offset);
-        if (!road.contains(OrientedBox(c, theta[i], box.length, box.width)))
+        // One cos/sin for the centre and the box (ahead_of and the box constructor would each
+        // compute them).
+        const Vec2 u{std::cos(theta[i]), std::sin(theta[i])};
+        const Vec2 c{x[i] + box.center_offset * u.x, y[i] + box.center_offset * u.y};
+        if (!road.contains(OrientedBox::along(c, u, box.length, box.width)))
             return false;
     }
     return true;

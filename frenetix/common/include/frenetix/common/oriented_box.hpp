@@ -22,6 +22,10 @@ class OrientedBox {
     OrientedBox() = default;
     /// Centre, heading of the length axis, full length and width.
     OrientedBox(Vec2 center, double orientation, double length, double width);
+    /// The same box from its heading's unit vector {cos, sin} (callers that have the
+    /// trigonometry already, e.g. for the centre ahead of the rear axle, skip computing it twice;
+    /// the result is bit-identical given the same cos and sin).
+    [[nodiscard]] static OrientedBox along(Vec2 center, Vec2 heading, double length, double width);
 
     [[nodiscard]] Vec2 center() const { return center_; }
     [[nodiscard]] Vec2 axis_u() const { return u_; }  ///< unit vector along the length

@@ -15,6 +15,7 @@
 #include <frenetix/planner/evaluator.hpp>
 #include <frenetix/planner/loop_config.hpp>
 #include <frenetix/planner/plan.hpp>
+#include <frenetix/planner/projection_memo.hpp>
 #include <frenetix/planner/rollout.hpp>
 #include <frenetix/planner/selection.hpp>
 #include <frenetix/prediction/occupancy.hpp>
@@ -165,6 +166,7 @@ class PlanningCycle {
     bool obstacle_cost_ = false;              ///< the distance-to-obstacles weight is set
     costs::ObstaclesAlongPlan obstacles_;     ///< this cycle's obstacle centres in the frame
     std::vector<costs::FrenetObstacle> row_;  ///< one step's, while building obstacles_
+    ProjectionMemo projections_;              ///< obstacle centres' frame coordinates
     std::vector<Manoeuvre> manoeuvres_;       ///< the input-space rung's grid
     Plan manoeuvre_plan_;                     ///< scratch for the manoeuvre being judged
 };
