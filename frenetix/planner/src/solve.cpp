@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/planner/solve.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
@@ -17,6 +18,21 @@ bool better(const Judgement& candidate, const Judgement& best) {
         return candidate.verdict.valid();
     return candidate.verdict.valid() && candidate.cost_computed &&
            (!best.cost_computed || candidate.cost.total < best.cost.total);
+}
+
+/// Whether no run can give a valid solution: some problem's first state (the initial state,
+/// which every solution starts from) already collides or leaves the road. Then further runs only
+/// cost time (the first run's solution is reported in any case).
+bool doomed_from_start(const scenario::Scenario& s, const scenario::Solution& sol,
+                       const PlanConfig& cfg) {
+    scenario::Solution first = sol;
+    for (auto& pp : first.problems) {
+        if (pp.states.size() > 1)
+            pp.states.resize(1);
+    }
+    const checks::SolutionVerdict v =
+        checks::check_solution(s, first, cfg.vehicles, cfg.checker_road);
+    return !v.collision_free || !v.on_road;
 }
 
 }  // namespace
@@ -38,22 +54,27 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         return std::min(configured, std::max(0.0, *time_limit_s - used));
     };
     std::optional<Solved> best;
+    bool doomed = false;
     for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
-        if (best && time_limit_s && left() <= 0.0)
+        if (best && ((time_limit_s && left() <= 0.0) || doomed))
             break;
         PlannerSetup setup = cfg.setup;
         setup.planner.loop.approach_speed_factor = f;
         setup.planner.loop.wall_time_limit_s = left();
         ScenarioRun r = plan_scenario(s, setup);
         Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
-        if (!best || better(j, best->judgement))
+        if (!best) {
+            doomed = !j.verdict.valid() && doomed_from_start(s, r.solution, cfg);
             best = Solved{std::move(r), std::move(j), f, "none", {}};
+        } else if (better(j, best->judgement)) {
+            best = Solved{std::move(r), std::move(j), f, "none", {}};
+        }
     }
     if (!best)
         throw std::invalid_argument("loop.approach_speed_factors is empty");
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
     for (const auto& variant : cfg.setup.planner.retry.variants(cfg.setup.planner.sampling)) {
-        if (best->judgement.verdict.valid() || (time_limit_s && left() <= 0.0))
+        if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
             break;
         PlannerSetup setup = cfg.setup;
         setup.planner.loop.wall_time_limit_s = left();

@@ -26,10 +26,12 @@ struct Solved {
 /// Plans every planning problem of a scenario as `frenetix plan` does: one receding-horizon run
 /// per loop.approach_speed_factors entry, the valid one with the lowest TR1 kept (the first
 /// factor's when none is valid); only when none is valid, the retry variants in turn until one
-/// is. With a time limit (seconds of wall time for the whole call) every run gets at most what is
-/// left of it (loop.wall_time_limit_s lowered; a run that hits it ends with status time_limit and
-/// keeps the trajectory driven so far), and no further run starts once it is used up: the best
-/// so far is returned. Throws std::invalid_argument when the scenario has no planning problem.
+/// is. When the first run shows that the initial state itself collides or leaves the road, no
+/// further run is made (none could be valid). With a time limit (seconds of wall time for the whole
+/// call) every run gets at most what is left of it (loop.wall_time_limit_s lowered; a run that hits
+/// it ends with status time_limit and keeps the trajectory driven so far), and no further run
+/// starts once it is used up: the best so far is returned. Throws std::invalid_argument when the
+/// scenario has no planning problem.
 [[nodiscard]] Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
                            std::optional<double> time_limit_s = std::nullopt);
 

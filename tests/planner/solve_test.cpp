@@ -1,0 +1,68 @@
+// solve(): the runs `frenetix plan` makes per scenario (approach factors, then retry variants).
+#include <gtest/gtest.h>
+
+#include <frenetix/planner/plan_config.hpp>
+#include <frenetix/planner/solve.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::planner {
+namespace {
+
+/// Runs solve() and counts its receding-horizon runs (cycles planned at the initial step).
+std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
+    PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    const int first = s.planning_problems().front().initial_state.time.start;
+    std::size_t runs = 0;
+    cfg.setup.probe = [&](PlanningCycle&, const CycleRequest& q, const prediction::Occupancy&) {
+        runs += q.step == first ? 1 : 0;
+    };
+    out = solve(s, cfg);
+    return runs;
+}
+
+std::size_t all_runs() {
+    const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    return cfg.setup.planner.loop.approach_speed_factors.size() +
+           cfg.setup.planner.retry.variants(cfg.setup.planner.sampling).size();
+}
+
+TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
+    auto d = test::straight_road_scenario(false).data();
+    // A parked car where the ego starts (its box centre is b_r ahead of the rear axle: overlap
+    // either way).
+    d.obstacles.push_back(scenario::rectangle_obstacle(
+        61, scenario::ObstacleRole::static_obstacle, scenario::ObstacleType::parked_vehicle, 4.5,
+        1.8, {scenario::exact_state({11.0, 0.0}, 0.0, 0.0, 0)}));
+    const auto s = scenario::Scenario::create(std::move(d));
+    Solved got;
+    EXPECT_EQ(runs_of(s, got), 1u);
+    EXPECT_FALSE(got.judgement.verdict.valid());
+    EXPECT_FALSE(got.judgement.verdict.collision_free);
+    EXPECT_EQ(got.retry, "none");
+}
+
+TEST(Solve, AnUnsolvableButNotDoomedScenarioTriesEveryVariant) {
+    // The goal's time window closes before the ego can get there: every run fails, none from
+    // its first state, so every factor and every retry variant is tried.
+    auto d = test::straight_road_scenario(false).data();
+    d.planning_problems[0].goal_states[0].time = scenario::StepRange::between(0, 5);
+    const auto s = scenario::Scenario::create(std::move(d));
+    Solved got;
+    EXPECT_EQ(runs_of(s, got), all_runs());
+    EXPECT_GT(all_runs(), 2u);
+    EXPECT_FALSE(got.judgement.verdict.valid());
+    EXPECT_TRUE(got.judgement.verdict.collision_free);
+}
+
+TEST(Solve, ASolvableScenarioRunsEachApproachFactorOnly) {
+    Solved got;
+    const std::size_t runs = runs_of(test::straight_road_scenario(true), got);
+    EXPECT_TRUE(got.judgement.verdict.valid()) << got.judgement.reasons.size();
+    const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    EXPECT_EQ(runs, cfg.setup.planner.loop.approach_speed_factors.size());
+}
+
+}  // namespace
+}  // namespace frenetix::planner
