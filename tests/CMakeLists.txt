@@ -51,7 +51,7 @@ frenetix_add_test(checks_tests checks/goal_test.cpp checks/kinematic_test.cpp ch
   checks/collision_test.cpp
   checks/solution_checker_test.cpp
   checks/checker_verdicts_test.cpp
-  checks/unsolvable_test.cpp)
+  checks/unsolvable_test.cpp checks/non_finite_test.cpp)
 target_link_libraries(checks_tests PRIVATE frenetix::checks frenetix::costs nlohmann_json::nlohmann_json)
 target_compile_definitions(checks_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -15,6 +15,8 @@ std::optional<CollisionHit> first_collision(const prediction::Occupancy& world, 
                                             const EgoFootprint& ego) {
     for (std::size_t i = 0; i < x.size(); ++i) {
         const int step = first_step + static_cast<int>(i);
+        if (!std::isfinite(0.0 * x[i] + 0.0 * y[i] + 0.0 * theta[i]))
+            return CollisionHit{step, -1, true};
         const auto shapes = world.at(step);
         if (shapes.empty())
             continue;
@@ -46,6 +48,14 @@ std::optional<CollisionHit> first_collision(const prediction::Occupancy& world, 
             return hit;
     }
     return std::nullopt;
+}
+
+std::string CollisionHit::describe() const {
+    if (not_finite)
+        return "the state at time step " + std::to_string(step) +
+               " has a NaN or infinite position or orientation";
+    return "collision with obstacle " + std::to_string(obstacle_id) + " at time step " +
+           std::to_string(step);
 }
 
 namespace {
@@ -80,8 +90,8 @@ std::optional<double> min_clearance(const prediction::Occupancy& world, int firs
     std::optional<double> best;
     for (std::size_t i = 0; i < x.size(); ++i) {
         const auto shapes = world.at(first_step + static_cast<int>(i));
-        if (shapes.empty())
-            continue;
+        if (shapes.empty() || !std::isfinite(0.0 * x[i] + 0.0 * y[i] + 0.0 * theta[i]))
+            continue;  // reported, not judged: first_collision fails such a state
         const Vec2 c = ahead_of({x[i], y[i]}, theta[i], ego.center_offset);
         const OrientedBox box(c, theta[i], ego.length, ego.width);
         for (const OccupancyShape& s : shapes) {

@@ -25,6 +25,10 @@ namespace {
 /// A goal state's tests but its lanelets, in is_goal_reached's order: the verdict, or nullopt
 /// when only the lanelets are left to decide.
 std::optional<bool> reached_but_lanelets(const GoalQuery& q, const scenario::GoalState& g) {
+    // A NaN or infinite query is in no goal (a goal without an orientation or velocity interval
+    // would otherwise ignore a NaN there).
+    if (!is_finite(q.position) || !std::isfinite(q.orientation) || !std::isfinite(q.velocity))
+        return false;
     if (!g.time.contains(q.time_step))
         return false;
     if (g.velocity && !(g.velocity->start <= q.velocity && q.velocity <= g.velocity->end))

@@ -24,6 +24,8 @@ std::string_view to_string(Infeasibility r) {
             return "yaw_rate";
         case Infeasibility::friction:
             return "friction";
+        case Infeasibility::not_finite:
+            return "not_finite";
     }
     return "?";
 }

@@ -38,6 +38,15 @@ std::array<double, 5> residual(const KsState& a, const KsState& b) {
 
 PairVerdict check_ks_pair(const VehicleParameters& p, const scenario::SolutionState& from,
                           const scenario::SolutionState& to, double dt) {
+    // NaN passes every comparison below as "not beyond the limit": fail such a pair by name.
+    for (const auto* st : {&from, &to}) {
+        if (const char* field = scenario::non_finite_field(*st)) {
+            PairVerdict bad;
+            bad.reason = "the state at time step " + std::to_string(st->time) + " has a NaN or " +
+                         "infinite " + field;
+            return bad;
+        }
+    }
     const KsState s0 = nudge(p, scenario::ks_state_of(p, from));
     const KsState s1 = scenario::ks_state_of(p, to);
     // Bounded Gauss-Newton on the two inputs, from the finite-difference guess. The bounds are

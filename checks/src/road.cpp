@@ -66,13 +66,16 @@ class Grid {
     void for_cells(const Aabb& b, F&& f) const {
         if (nx_ == 0)
             return;
-        const auto cell = [](double v, double o) {
-            return static_cast<std::int64_t>(std::floor((v - o) / kCell));
+        // Clamped as doubles before the cast: a far-off coordinate (1e300) must not overflow
+        // the integer (undefined behaviour). Callers pass finite boxes.
+        const auto cell = [](double v, double o, std::int64_t n) {
+            const double c = std::floor((v - o) / kCell);
+            return static_cast<std::int64_t>(std::clamp(c, -1.0, static_cast<double>(n)));
         };
-        const auto cx0 = std::max<std::int64_t>(0, cell(b.min_x, x0_));
-        const auto cy0 = std::max<std::int64_t>(0, cell(b.min_y, y0_));
-        const auto cx1 = std::min<std::int64_t>(nx_ - 1, cell(b.max_x, x0_));
-        const auto cy1 = std::min<std::int64_t>(ny_ - 1, cell(b.max_y, y0_));
+        const auto cx0 = std::max<std::int64_t>(0, cell(b.min_x, x0_, nx_));
+        const auto cy0 = std::max<std::int64_t>(0, cell(b.min_y, y0_, ny_));
+        const auto cx1 = std::min<std::int64_t>(nx_ - 1, cell(b.max_x, x0_, nx_));
+        const auto cy1 = std::min<std::int64_t>(ny_ - 1, cell(b.max_y, y0_, ny_));
         for (auto cy = cy0; cy <= cy1; ++cy) {
             for (auto cx = cx0; cx <= cx1; ++cx)
                 f(static_cast<std::size_t>(cy * nx_ + cx));
@@ -363,10 +366,14 @@ DrivableArea DrivableArea::build(const scenario::Scenario& s, const RoadConfig& 
 }
 
 bool DrivableArea::contains(Vec2 p) const {
-    return impl_->on_road(p);
+    return is_finite(p) && impl_->on_road(p);  // a NaN point is nowhere on the road
 }
 
 bool DrivableArea::contains(const OrientedBox& box) const {
+    for (const Vec2 q : box.corners()) {
+        if (!is_finite(q))
+            return false;  // fails closed: a NaN box is not on the road
+    }
     // Inside iff the centre is on the road and no boundary piece meets the box (a hole or a
     // notch inside the box always has a boundary piece crossing or inside it).
     const auto& c = box.corners();

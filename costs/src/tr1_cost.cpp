@@ -212,6 +212,13 @@ Tr1Cost compute_tr1(const scenario::Scenario& s, std::span<const scenario::Solut
         out.reason = "a trajectory needs at least two states";
         return out;
     }
+    for (const auto& st : states) {
+        if (const char* field = scenario::non_finite_field(st)) {
+            out.reason = "the state at time step " + std::to_string(st.time) +
+                         " has a NaN or infinite " + field;
+            return out;
+        }
+    }
     // 1. Route matching, as the checker's matcher does it.
     const double r = width / 2.5;
     const std::vector<int> sequence = match_lanelet_route(s, states, r, dt);

@@ -386,11 +386,15 @@ FrenetPoint CurvilinearFrame::to_frenet(Vec2 p) const {
 }
 
 FrenetPoint CurvilinearFrame::nearest_preimage(Vec2 p) const {
-    const auto cx = static_cast<std::int64_t>(std::floor((p.x - grid_x0_) / cell_));
-    const auto cy = static_cast<std::int64_t>(std::floor((p.y - grid_y0_) / cell_));
-    if (cx < 0 || cy < 0 || cx >= grid_nx_ || cy >= grid_ny_) {
+    // Compared as doubles first: a far-off point (1e300) must not overflow the integer cast.
+    const double fx = std::floor((p.x - grid_x0_) / cell_);
+    const double fy = std::floor((p.y - grid_y0_) / cell_);
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(grid_nx_) &&
+          fy < static_cast<double>(grid_ny_))) {
         return {0.0, 0.0, FrameStatus::too_far_lateral};
     }
+    const auto cx = static_cast<std::int64_t>(fx);
+    const auto cy = static_cast<std::int64_t>(fy);
     const std::size_t cell = static_cast<std::size_t>(cy * grid_nx_ + cx);
     const std::size_t last = size() - 2;
     constexpr double kTol = 1e-9;  // accepts roots a hair outside [0, 1] at shared vertices

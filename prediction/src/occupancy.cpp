@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <variant>
 
 #include <frenetix/prediction/occupancy.hpp>
@@ -206,6 +208,26 @@ Pose ctrv(const scenario::State& s, double t, bool use_turn_rate) {
             th};
 }
 
+/// Whether every number of the shape is finite. A NaN passes the overlap tests' comparisons as
+/// "no contact" in places, so a shape that is not finite cannot be checked at all.
+bool finite_shape(const OccupancyShape& s, std::span<const Vec2> vertices) {
+    auto ok = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
+    const Aabb& b = s.aabb;
+    if (!std::isfinite(b.min_x) || !std::isfinite(b.min_y) || !std::isfinite(b.max_x) ||
+        !std::isfinite(b.max_y))
+        return false;
+    switch (s.kind) {
+        case OccupancyShape::Kind::box:
+            return std::all_of(s.box.corners().begin(), s.box.corners().end(), ok);
+        case OccupancyShape::Kind::circle:
+            return ok(s.center) && std::isfinite(s.radius);
+        case OccupancyShape::Kind::polygon:
+            return std::all_of(vertices.begin() + s.polygon_begin, vertices.begin() + s.polygon_end,
+                               ok);
+    }
+    return false;
+}
+
 bool reachable(const Aabb& b, const ReachFilter& f) {
     const double dx = std::max({b.min_x - f.center.x, 0.0, f.center.x - b.max_x});
     const double dy = std::max({b.min_y - f.center.y, 0.0, f.center.y - b.max_y});
@@ -290,6 +312,14 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
     auto per_step = std::move(b).per_step_shapes();
     out.offsets_.assign(per_step.size() + 1, 0);
     for (std::size_t k = 0; k < per_step.size(); ++k) {
+        for (const OccupancyShape& sh : per_step[k]) {
+            if (!finite_shape(sh, b.vertices())) {
+                throw std::invalid_argument(
+                    "obstacle " + std::to_string(sh.obstacle_id) + " at time step " +
+                    std::to_string(first_step + static_cast<int>(k)) +
+                    ": a NaN or infinite position, orientation or size (it cannot be checked)");
+            }
+        }
         out.offsets_[k + 1] = out.offsets_[k] + static_cast<std::uint32_t>(per_step[k].size());
         out.shapes_.insert(out.shapes_.end(), per_step[k].begin(), per_step[k].end());
     }

@@ -101,6 +101,31 @@ TEST_P(KinematicPerVehicle, EachLimitAlone) {
     }
 }
 
+TEST_P(KinematicPerVehicle, NonFiniteValuesAreNeverFeasible) {
+    // NaN and both infinities in each channel, at the first, a middle and the last point: the
+    // point is rejected as not_finite (every comparison with NaN is false, so a check written
+    // as "beyond the limit" would pass it).
+    const double bad[] = {std::nan(""), INFINITY, -INFINITY};
+    for (int channel = 0; channel < 4; ++channel) {
+        for (const double b : bad) {
+            for (const std::size_t at : {std::size_t{0}, std::size_t{15}, std::size_t{30}}) {
+                Traj t = gentle(dt);
+                std::vector<double>* ch[] = {&t.theta, &t.v, &t.a, &t.kappa};
+                (*ch[channel])[at] = b;
+                EXPECT_EQ(check_step(p, dt, t.view(), at), Infeasibility::not_finite)
+                    << channel << " " << b << " " << at;
+                EXPECT_NE(check_kinematics(p, dt, t.view()), Infeasibility::none);
+                // The point after a bad theta, v or kappa fails too (its rates use the bad
+                // value; no rate uses a).
+                if (channel != 2 && at + 1 < t.v.size()) {
+                    EXPECT_EQ(check_step(p, dt, t.view(), at + 1), Infeasibility::not_finite)
+                        << channel << " " << b << " " << at;
+                }
+            }
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Types, KinematicPerVehicle, ::testing::Values(1, 2, 3));
 
 /// check_step written from the vehicle's own limit functions, as it read before the limits were

@@ -79,6 +79,12 @@ bool OrientedBox::overlaps_convex(std::span<const Vec2> poly) const {
 }
 
 bool OrientedBox::overlaps_polygon(std::span<const Vec2> poly) const {
+    // The edge tests below answer "no contact" for NaN coordinates, and aabb_of skips NaN
+    // vertices: contact cannot be ruled out, so it is reported.
+    const auto finite = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
+    if (!std::all_of(corners_.begin(), corners_.end(), finite) ||
+        !std::all_of(poly.begin(), poly.end(), finite))
+        return true;
     if (!aabb_.overlaps(aabb_of(poly)))
         return false;
     return polygons_intersect(corners_, poly);
@@ -91,7 +97,7 @@ bool OrientedBox::overlaps_circle(Vec2 c, double r) const {
     const double pv = std::clamp(dot(d, v_), -hw_, hw_);
     const Vec2 closest = center_ + pu * u_ + pv * v_;
     const Vec2 gap = c - closest;
-    return dot(gap, gap) <= r * r;
+    return !(dot(gap, gap) > r * r);  // NaN: contact
 }
 
 bool OrientedBox::contains(Vec2 p) const {

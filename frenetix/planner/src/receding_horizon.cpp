@@ -222,8 +222,7 @@ bool collides(const prediction::Occupancy& world, int step, const KsState& ego,
     if (!hit)
         return false;
     run.status = RunStatus::collision;
-    run.message = "collision with obstacle " + std::to_string(hit->obstacle_id) + " at time step " +
-                  std::to_string(hit->step);
+    run.message = hit->describe();
     return true;
 }
 

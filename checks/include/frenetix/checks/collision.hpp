@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 
 #include <frenetix/prediction/occupancy.hpp>
 
@@ -11,6 +12,11 @@ namespace frenetix::checks {
 struct CollisionHit {
     int step = 0;  ///< absolute time step
     int obstacle_id = 0;
+    /// The ego pose at this step is NaN or infinite: contact cannot be ruled out (obstacle_id
+    /// is then -1). A check fails closed.
+    bool not_finite = false;
+    /// "collision with obstacle N at time step K", or what was not finite.
+    [[nodiscard]] std::string describe() const;
 };
 
 /// The ego's footprint: a length x width box centred on the state position and turned by the
@@ -27,7 +33,8 @@ struct EgoFootprint {
 /// Checks a trajectory (x, y, theta per step, the first at absolute step `first_step`) against
 /// the occupancy, step by step (discrete, as the checker does): AABB reject, then the exact
 /// box/box, box/circle or box/polygon test. Touching counts as a collision. Returns the first hit
-/// in time (lowest obstacle ID among simultaneous hits), nullopt when collision-free.
+/// in time (lowest obstacle ID among simultaneous hits), nullopt when collision-free. A step
+/// whose x, y or theta is NaN or infinite is a hit (not_finite), with or without obstacles.
 [[nodiscard]] std::optional<CollisionHit> first_collision(const prediction::Occupancy& world,
                                                           int first_step, std::span<const double> x,
                                                           std::span<const double> y,

@@ -56,7 +56,9 @@ class Occupancy {
 
     /// Ground truth (trajectories, occupancy sets, static obstacles) where the scenario has it;
     /// constant velocity / turn rate with inflation for obstacles with an initial state only.
-    /// Environment and phantom obstacles are left out, as in the CommonRoad checker.
+    /// Environment and phantom obstacles are left out, as in the CommonRoad checker. Throws
+    /// std::invalid_argument naming the obstacle and step when a shape has a NaN or infinite
+    /// number (it could not be checked for contact).
     [[nodiscard]] static Occupancy build(const scenario::Scenario& s, int first_step, int steps,
                                          const PredictionConfig& config,
                                          std::optional<ReachFilter> filter = std::nullopt);

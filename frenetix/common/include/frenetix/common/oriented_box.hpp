@@ -10,8 +10,10 @@ namespace frenetix {
 /// Axis-aligned bounding box.
 struct Aabb {
     double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+    /// Overlap or contact. Written as "not separated", so a NaN bound overlaps everything: a
+    /// collision test fed a NaN fails closed (reports contact) instead of passing.
     [[nodiscard]] bool overlaps(const Aabb& o) const {
-        return min_x <= o.max_x && o.min_x <= max_x && min_y <= o.max_y && o.min_y <= max_y;
+        return !(min_x > o.max_x || o.min_x > max_x || min_y > o.max_y || o.min_y > max_y);
     }
 };
 
@@ -36,7 +38,8 @@ class OrientedBox {
     [[nodiscard]] const Aabb& aabb() const { return aabb_; }
 
     /// Whether the boxes overlap or touch: AABB reject first, then the 4-axis separating-axis
-    /// test. Touching counts as a collision (as in the CommonRoad checker).
+    /// test. Touching counts as a collision (as in the CommonRoad checker). The overlap tests
+    /// report contact when a value of either shape is NaN (they fail closed).
     [[nodiscard]] bool overlaps(const OrientedBox& o) const;
     /// Against a convex polygon (open ring, any orientation): SAT over the box's 2 axes and the
     /// polygon's edge normals.

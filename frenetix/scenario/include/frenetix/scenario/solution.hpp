@@ -1,9 +1,11 @@
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace frenetix::scenario {
@@ -32,6 +34,25 @@ struct SolutionState {
     double hitch_angle = 0.0;
     friend bool operator==(const SolutionState&, const SolutionState&) = default;
 };
+
+/// The name of the first NaN or infinite value of a state ("x", "velocity", ...), nullptr when
+/// every value is finite. The checks name it when they fail such a state.
+[[nodiscard]] inline const char* non_finite_field(const SolutionState& s) {
+    const std::pair<const char*, double> fields[] = {{"x", s.x},
+                                                     {"y", s.y},
+                                                     {"orientation", s.orientation},
+                                                     {"velocity", s.velocity},
+                                                     {"steering_angle", s.steering_angle},
+                                                     {"velocity_y", s.velocity_y},
+                                                     {"yaw_rate", s.yaw_rate},
+                                                     {"slip_angle", s.slip_angle},
+                                                     {"hitch_angle", s.hitch_angle}};
+    for (const auto& [name, value] : fields) {
+        if (!std::isfinite(value))
+            return name;
+    }
+    return nullptr;
+}
 
 /// One input of an input-vector solution (constant over a step).
 struct SolutionInput {
