@@ -236,10 +236,11 @@ TEST(ReferencePath, SmoothsAKinkIntoBoundedCurvature) {
     for (std::size_t i = 1; i < f.size(); ++i) {
         ASSERT_NEAR(f.s()[i] - f.s()[i - 1], cfg.spacing_m, 0.02 * cfg.spacing_m);
     }
-    // The smoothed path stays within a few decimetres of the kinked one away from the corner.
+    // The smoothed path follows the kinked one exactly away from the corner (farther than a
+    // few control spacings, the spline's support).
     for (std::size_t i = 0; i < f.size(); ++i) {
         const Vec2 p{f.x()[i], f.y()[i]};
-        if (p.x > 0.0 && p.x < 45.0) {
+        if (p.x > 0.0 && p.x < 50.0 - 3.0 * cfg.control_spacing_m) {
             ASSERT_NEAR(p.y, 0.0, 1e-6);
         }
     }

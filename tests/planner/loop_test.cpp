@@ -134,7 +134,8 @@ GoalAim region_100_to_120_m_steps_50_to_100() {
 
 TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
     GoalAim aim = region_100_to_120_m_steps_50_to_100();
-    LoopConfig c;  // margins 1 s and 2 m
+    LoopConfig c;
+    c.goal_position_margin_m = 2.0;  // margins 1 s and 2 m: the figures below
     // Enter 102 m by 9 s (11.33 m/s); do not pass 118 m before 6 s (19.67 m/s).
     EXPECT_NEAR(desired_speed(aim, 0.0, 10.0, 0, 0.1, 30.0, 3.0, c), 102.0 / 9.0, 1e-9);
     EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 30.0, 3.0, c), 15.0, 1e-9);
@@ -154,6 +155,7 @@ TEST(GoalAim, DesiredSpeedMeetsBothDeadlinesClosestToTheCurrentSpeed) {
 TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
     GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;
+    c.goal_position_margin_m = 2.0;  // the figures below
     c.approach_speed_factor = 0.5;
     // 15 m/s wishes 7.5, but entering 102 m by 9 s needs 11.33 m/s.
     EXPECT_NEAR(desired_speed(aim, 0.0, 15.0, 0, 0.1, 30.0, 3.0, c), 102.0 / 9.0, 1e-9);
@@ -167,6 +169,7 @@ TEST(GoalAim, ApproachSpeedFactorSlowsAsFarAsTheDeadlineAllows) {
 TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
     GoalAim aim = region_100_to_120_m_steps_50_to_100();
     LoopConfig c;
+    c.goal_position_margin_m = 2.0;  // the figures below
     const costs::GoalWindow w = goal_window(aim, 20, 0.1, 1.5, c);
     EXPECT_NEAR(w.s_lo, 100.5, 1e-12);  // + 2 m margin - 1.5 m
     EXPECT_NEAR(w.s_hi, 116.5, 1e-12);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/costs/tr1_cost.hpp>
+#include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/planner/settings.hpp>
 
 #include "../support/test_support.hpp"
@@ -132,6 +134,54 @@ TEST(PlannerSettings, ManoeuvreAccelerationsAreFractionsOfAMax) {
                         "manoeuvre_accelerations");
     expect_config_error("manoeuvre_steering_angles: 9", "manoeuvre_steering_angles: -1",
                         "manoeuvre_steering_angles");
+}
+
+}  // namespace
+}  // namespace frenetix::planner
+
+namespace frenetix::planner {
+namespace {
+
+// A settings struct built in code (a library user's, a test's) plans as the shipped files do:
+// every default equals the YAML's value, section by section.
+TEST(SettingsDefaults, EqualTheShippedYaml) {
+    const std::string dir = FRENETIX_TEST_CONFIG_DIR;
+    const PlannerSettings shipped = load_planner_settings(dir + "/planner.yaml");
+    const PlannerSettings built;
+    EXPECT_EQ(shipped.vehicle_type, built.vehicle_type);
+    EXPECT_TRUE(shipped.sampling == built.sampling) << "sampling";
+    EXPECT_TRUE(shipped.evaluator == built.evaluator) << "evaluator";
+    EXPECT_TRUE(shipped.costs == built.costs) << "costs";
+    EXPECT_TRUE(shipped.loop == built.loop) << "loop";
+    EXPECT_TRUE(shipped.prediction == built.prediction) << "prediction";
+    EXPECT_TRUE(shipped.road == built.road) << "road";
+    EXPECT_TRUE(shipped.retry == built.retry) << "retry";
+    EXPECT_TRUE(shipped == built);
+
+    const curvilinear::RouteSettings route = curvilinear::load_route_settings(dir + "/route.yaml");
+    const curvilinear::RouteSettings route_built;
+    EXPECT_TRUE(route.route == route_built.route) << "route";
+    EXPECT_TRUE(route.reference_path == route_built.reference_path) << "reference_path";
+    EXPECT_TRUE(route.frame == route_built.frame) << "frame";
+
+    ConfigNode checker = ConfigNode::load_file(dir + "/checker.yaml");
+    EXPECT_TRUE(costs::Tr1Weights::from_config(checker.child("tr1")) == costs::Tr1Weights{});
+    EXPECT_TRUE(checks::RoadConfig::from_config(checker.child("road")) == checks::RoadConfig{});
+    checker.finish();
+}
+
+// The comparison sees every field: one changed value makes the structs differ.
+TEST(SettingsDefaults, ComparisonSeesAChangedField) {
+    PlannerSettings a, b;
+    EXPECT_TRUE(a == b);
+    b.loop.reach_margin_m += 1.0;
+    EXPECT_FALSE(a == b);
+    b = a;
+    b.retry.lateral_delays_s.pop_back();
+    EXPECT_FALSE(a == b);
+    b = a;
+    b.sampling.lateral_delays.push_back(0.5);
+    EXPECT_FALSE(a == b);
 }
 
 }  // namespace

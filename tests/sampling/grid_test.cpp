@@ -39,8 +39,9 @@ TEST(Grid, SpeedsBoundedByWhatTheVehicleCanReach) {
     const SamplingConfig c;
     const auto v = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 1);
     const SamplingGrid g = level_grid(c, 2, 10.0, 0.0, v);
-    EXPECT_DOUBLE_EQ(g.end_speeds.front(), c.velocity_floor);          // 10 - 11.5 * 3 < 0
-    EXPECT_NEAR(g.end_speeds.back(), 10.0 + 11.5 * 3.0 / 6.0, 1e-12);  // + a_max H / 6
+    EXPECT_DOUBLE_EQ(g.end_speeds.front(), c.velocity_floor);  // 10 - 11.5 * 3 < 0
+    EXPECT_NEAR(g.end_speeds.back(), 10.0 + 11.5 * 3.0 * c.accel_up_fraction,
+                1e-12);  // + a_max H / 6
     const SamplingGrid fast = level_grid(c, 2, 35.0, 0.0, v);
     EXPECT_DOUBLE_EQ(fast.end_speeds.back(), 36.0);  // the cap
 }

@@ -14,6 +14,7 @@ struct RoadConfig {
     /// every lanelet (sidewalks and bicycle lanes included); the competition rule excludes
     /// sidewalk and bicycleLane.
     std::vector<scenario::LaneletType> excluded_types;
+    friend bool operator==(const RoadConfig&, const RoadConfig&) = default;
     [[nodiscard]] static RoadConfig from_config(ConfigNode node);
     [[nodiscard]] static RoadConfig competition();
 };

@@ -15,12 +15,13 @@ struct CostWeights {
     double lateral_jerk = 0.2;
     double longitudinal_jerk = 0.2;
     double velocity_offset = 1.0;
-    double distance_to_reference_path = 5.0;
+    double distance_to_reference_path = 10.0;
     double orientation_offset = 0.0;
     double acceleration = 0.0;
-    double distance_to_obstacles = 0.0;  ///< distance_to_obstacles(), per unit of the term
-    double goal_miss = 5.0;              ///< goal_short_by() and goal_past_by(), per m^2
+    double distance_to_obstacles = 60.0;  ///< distance_to_obstacles(), per unit of the term
+    double goal_miss = 5.0;               ///< goal_short_by() and goal_past_by(), per m^2
 
+    friend bool operator==(const CostWeights&, const CostWeights&) = default;
     /// Reads the `costs` mapping; every key required, each weight >= 0.
     [[nodiscard]] static CostWeights from_config(ConfigNode node);
 };

@@ -18,6 +18,7 @@ struct Tr1Weights {
     double distance_obstacles = 8.0;
     double lane_center = 5.0;
     double w_dist = 0.2;
+    friend bool operator==(const Tr1Weights&, const Tr1Weights&) = default;
     [[nodiscard]] static Tr1Weights from_config(ConfigNode node);
 };
 

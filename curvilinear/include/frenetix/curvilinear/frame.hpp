@@ -16,6 +16,7 @@ struct FrameConfig {
     /// Smallest q = 1 - kappa_ref * d inside the domain: q -> 0 is the centre of curvature, where
     /// the Frenet frame degenerates. 0.1 keeps points at least a tenth of the radius away from it.
     double min_q = 0.1;
+    friend bool operator==(const FrameConfig&, const FrameConfig&) = default;
 };
 
 /// Why a point has (or has not) a Frenet coordinate.

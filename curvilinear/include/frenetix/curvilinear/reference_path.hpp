@@ -15,13 +15,14 @@ struct ReferencePathConfig {
     double spacing_m = 0.5;
     /// Control-point spacing of the smoothing cubic B-spline, metres: the spline cuts corners by
     /// about h^2 / (6 R) (0.07 m at R = 10 m for 2 m) while ironing out lanelet-joint kinks.
-    double control_spacing_m = 2.0;
+    double control_spacing_m = 4.0;
     /// Length over which a lane change moves from one centre line to the next.
     double lane_change_length_m = 40.0;
     /// Straight extension beyond both ends of the route.
     double extension_m = 50.0;
 
     /// Reads the `reference_path` mapping (the four keys above, each required).
+    friend bool operator==(const ReferencePathConfig&, const ReferencePathConfig&) = default;
     [[nodiscard]] static ReferencePathConfig from_config(ConfigNode node);
 };
 

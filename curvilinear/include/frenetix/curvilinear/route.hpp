@@ -25,6 +25,7 @@ struct RouteConfig {
     /// goal lanelet (lowest-ID drivable predecessor / successor), before the straight extension.
     double lead_in_out_m = 60.0;
 
+    friend bool operator==(const RouteConfig&, const RouteConfig&) = default;
     /// Reads the `route` mapping (keys lane_change_cost_m, excluded_types,
     /// max_continuation_m, reach_accel_mps2, lead_in_out_m).
     [[nodiscard]] static RouteConfig from_config(ConfigNode node);

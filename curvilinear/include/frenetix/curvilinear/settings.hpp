@@ -13,6 +13,7 @@ struct RouteSettings {
     RouteConfig route;
     ReferencePathConfig reference_path;
     FrameConfig frame;
+    friend bool operator==(const RouteSettings&, const RouteSettings&) = default;
 };
 
 [[nodiscard]] FrameConfig frame_config_from(ConfigNode node);

@@ -29,6 +29,7 @@ struct PredictionConfig {
     double inflation_per_s = 0.5;
     /// Use the obstacle's yaw rate (constant turn rate) when the state has one.
     bool use_turn_rate = true;
+    friend bool operator==(const PredictionConfig&, const PredictionConfig&) = default;
     [[nodiscard]] static PredictionConfig from_config(ConfigNode node);
 };
 

@@ -15,19 +15,20 @@ struct SamplingConfig {
     double d_min = -3.0;   ///< lateral end offsets, m
     double d_max = 3.0;
     int level_min = 2;                    ///< first density level tried
-    int level_max = 5;                    ///< densest level of the fallback ladder
+    int level_max = 4;                    ///< densest level of the fallback ladder
     int base_count = 3;                   ///< speeds/offsets at level 0; n_{i+1} = 2 n_i - 1
     double low_velocity_threshold = 2.0;  ///< m/s; below it the lateral motion is planned over s
     double velocity_floor = 0.001;        ///< lowest end speed, m/s
     double velocity_cap = 36.0;           ///< highest end speed, m/s (also <= vehicle v_max)
     /// End speeds reach v0 + up_fraction * a_max * horizon upwards and v0 - a_max * horizon down.
-    double accel_up_fraction = 1.0 / 6.0;
+    double accel_up_fraction = 0.1666667;  // planner.yaml's figure for 1/6
     /// Lateral moves that begin late: besides the move that starts at once, each end offset is
     /// also reached by one that holds the current offset for each of these delays (s) and then
     /// moves, where at least t_min is left for the move. Empty: none (the regular grid).
     std::vector<double> lateral_delays;
 
     [[nodiscard]] int horizon_steps() const;
+    friend bool operator==(const SamplingConfig&, const SamplingConfig&) = default;
     /// Reads the `sampling` mapping; every key required.
     [[nodiscard]] static SamplingConfig from_config(ConfigNode node);
 };

@@ -25,6 +25,7 @@ inline constexpr std::size_t kMaxSteps = 1024;
 struct EvaluatorConfig {
     int threads = 2;      ///< size of the evaluator's TBB task arena
     int block_size = 64;  ///< candidates per parallel task
+    friend bool operator==(const EvaluatorConfig&, const EvaluatorConfig&) = default;
     [[nodiscard]] static EvaluatorConfig from_config(ConfigNode node);
 };
 

@@ -17,11 +17,11 @@ struct LoopConfig {
     std::vector<double> last_resort_margins_m = {0.1, 0.05, 0.0};
     /// The steering-rate bounds the sampling levels check candidates against, as a multiple of the
     /// vehicle's (1: the real bounds).
-    double steering_rate_factor = 1.0;
+    double steering_rate_factor = 4.0;
     /// Relaxed rung (after the densest level): the steering-rate bounds the candidates are
     /// checked against are multiplied by this; execution still clamps to the real bounds, and
     /// replanning from the executed state absorbs the difference (0 disables the rung).
-    double relaxed_steering_rate_factor = 4.0;
+    double relaxed_steering_rate_factor = 16.0;
     /// Densest sampling level searched for a goal-reaching candidate when the goal's deadline
     /// lies within the horizon and the regular choice misses the goal.
     int goal_search_level_max = 4;
@@ -31,7 +31,7 @@ struct LoopConfig {
     /// acceleration (fraction of a_max) with manoeuvre_steering_angles steering targets across
     /// the steering range (0 disables the rung). For starts the Frenet bundle cannot leave, e.g.
     /// heading far off a tightly curved reference.
-    std::vector<double> manoeuvre_accelerations = {-1.0, -0.5, 0.0};
+    std::vector<double> manoeuvre_accelerations = {-1.0, -0.6, -0.3, 0.0, 0.3};
     int manoeuvre_steering_angles = 9;
     /// Start with the steering angle the reference's curvature under the ego asks (within the
     /// friction circle) where the problem gives none, instead of 0 (a retry variant).
@@ -48,7 +48,7 @@ struct LoopConfig {
     std::vector<double> approach_speed_factors = {1.0, 0.5};
     /// Goal position: aim this far inside the region along the reference (metres, capped at a
     /// quarter of the region's length).
-    double goal_position_margin_m = 2.0;
+    double goal_position_margin_m = 5.0;
     /// Steps beyond the goal's last time step the loop may run before giving up (the solution is
     /// then invalid; 0 stops exactly at the deadline).
     int max_extra_steps = 0;
@@ -71,6 +71,7 @@ struct LoopConfig {
     /// length) when obstacles are filtered by whether they can be reached at all.
     double reach_margin_m = 2.0;
 
+    friend bool operator==(const LoopConfig&, const LoopConfig&) = default;
     [[nodiscard]] static LoopConfig from_config(ConfigNode node);
 };
 

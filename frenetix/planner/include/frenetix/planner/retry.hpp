@@ -22,18 +22,19 @@ struct RetryVariant {
 struct RetryConfig {
     /// End speeds sampled up to v0 + this x a_max x horizon (0: no such retry): goals whose
     /// deadline needs a quicker start than the regular grid's gentle acceleration.
-    double accel_up_fraction = 0.0;
+    double accel_up_fraction = 0.5;
     /// End offsets sampled over [-span, span] (0: no such retry): a lane change across two lanes,
     /// or one begun from an offset.
-    double lateral_span_m = 0.0;
+    double lateral_span_m = 5.0;
     /// Lateral moves that may also begin after these delays (s; empty: no such retry): a lane
     /// change into a gap that opens only after a car has passed.
-    std::vector<double> lateral_delays_s;
+    std::vector<double> lateral_delays_s = {0.5, 1.0, 1.5};
     /// A last variant with the regular sampling that starts with the wheels turned as the
     /// reference curves (LoopConfig::initial_steering_from_reference): the problem gives no
     /// steering angle and the checker compares none.
-    bool initial_steering = false;
+    bool initial_steering = true;
 
+    friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
     /// the delays (with the span when set), then the initial steering.

@@ -23,8 +23,9 @@ struct PlannerSettings {
     costs::CostWeights costs;
     LoopConfig loop;
     prediction::PredictionConfig prediction;
-    checks::RoadConfig road;
+    checks::RoadConfig road = checks::RoadConfig::competition();  ///< planner.yaml's rule
     RetryConfig retry;
+    friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
 
 /// Throws ConfigError naming the file and key on a missing or unknown key.
