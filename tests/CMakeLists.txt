@@ -32,7 +32,7 @@ frenetix_add_test(scenario_tests
 target_link_libraries(scenario_tests PRIVATE frenetix::scenario)
 
 frenetix_add_test(cli_tests cli/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE frenetix::scenario)
+target_link_libraries(cli_tests PRIVATE frenetix::scenario nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(cli_tests frenetix)

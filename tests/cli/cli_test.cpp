@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
@@ -282,6 +283,16 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     ASSERT_NE(fa, std::string::npos) << r.out;
     const double factor = std::stod(r.out.substr(fa + 25));
     EXPECT_TRUE(factor == 1.0 || factor == 0.5) << r.out;
+    // Every cycle is decided by one rung of the ladder, each rung reported by name.
+    const auto json = nlohmann::json::parse(r.out);
+    std::size_t decided = 0;
+    for (const char* rung : {"sampling", "densified", "reduced_margin", "relaxed", "emergency",
+                             "manoeuvre", "previous_plan", "brake"}) {
+        ASSERT_TRUE(json["rungs"].contains(rung)) << rung << " " << r.out;
+        decided += json["rungs"][rung].get<std::size_t>();
+    }
+    EXPECT_EQ(decided, json["cycles"].get<std::size_t>());
+    EXPECT_GT(json["rungs"]["sampling"].get<std::size_t>(), 0u);
     const auto sol = dir.path() / "out" / "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml";
     ASSERT_TRUE(std::filesystem::exists(sol));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "ZAM_FrenetixDemo-1_1_T-1.svg"));

@@ -47,8 +47,10 @@ void add_plan_command(CLI::App& app, Action& action) {
         "  {\"benchmark_id\", \"status\", \"message\", \"steps\", \"valid\", \"cost\": {\"TR1\", "
         "\"jerk_lon\", \"steering_rate\", \"distance_obstacles\", \"lane_center\"}, "
         "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
-        "\"over_budget\", "
+        "\"over_budget\", \"rungs\": {\"sampling\", \"densified\", \"reduced_margin\", "
+        "\"relaxed\", \"emergency\", \"manoeuvre\", \"previous_plan\", \"brake\"}, "
         "\"approach_speed_factor\", \"retry\"}\n"
+        "rungs: cycles decided by each rung of the fallback ladder.\n"
         "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
         "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
         "section's sampling variants run in turn until one is (retry names it; \"none\").\n"
@@ -87,9 +89,7 @@ void add_plan_command(CLI::App& app, Action& action) {
             for (const auto& p : run.problems) {
                 line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
                 line.steps = std::max(line.steps, p.states.size() - 1);
-                line.fallbacks += p.fallbacks;
-                line.over_budget += p.over_budget;
-                line.cycles += p.cycles;
+                line.add_counts(p);
                 if (!p.message.empty()) {
                     line.message += (line.message.empty() ? "" : "; ") + std::string("problem ") +
                                     std::to_string(p.planning_problem_id) + ": " + p.message;

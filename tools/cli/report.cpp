@@ -21,8 +21,21 @@ std::string run_json(const RunLine& r, const Judgement& j) {
        << ", \"cycle_ms_median\": " << json_number(median)
        << ", \"cycle_ms_max\": " << json_number(n == 0 ? 0.0 : ms.back())
        << ", \"cycles\": " << r.cycles << ", \"fallbacks\": " << r.fallbacks
-       << ", \"over_budget\": " << r.over_budget << (r.extra.empty() ? "" : ", " + r.extra) << "}";
+       << ", \"over_budget\": " << r.over_budget << ", \"rungs\": {";
+    for (std::size_t k = 0; k < planner::kRungCount; ++k) {
+        os << (k ? ", " : "") << json_string(std::string(to_string(static_cast<planner::Rung>(k))))
+           << ": " << r.rungs[k];
+    }
+    os << "}" << (r.extra.empty() ? "" : ", " + r.extra) << "}";
     return os.str();
+}
+
+void RunLine::add_counts(const planner::ProblemRun& run) {
+    cycles += run.cycles;
+    fallbacks += run.fallbacks;
+    over_budget += run.over_budget;
+    for (std::size_t k = 0; k < planner::kRungCount; ++k)
+        rungs[k] += run.decided[k];
 }
 
 std::string cost_json(const Judgement& j) {

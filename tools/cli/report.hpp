@@ -1,9 +1,12 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include <frenetix/planner/cycle.hpp>
 #include <frenetix/planner/judge.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
 
 namespace frenetix::cli {
 
@@ -17,6 +20,10 @@ using planner::Judgement;
 struct RunLine {
     std::string benchmark_id, status, message;
     std::size_t steps = 0, cycles = 0, fallbacks = 0, over_budget = 0;
+    /// Cycles decided per rung of the ladder, in the ladder's order (printed as "rungs").
+    std::array<std::size_t, planner::kRungCount> rungs{};
+    /// Adds a run's counters (cycles, fallbacks, over_budget, rungs).
+    void add_counts(const planner::ProblemRun& run);
     std::vector<double> cycle_ms;
     std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
 };

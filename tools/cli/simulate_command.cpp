@@ -77,9 +77,7 @@ RunLine run_line(const sim::CosimResult& r, const Judgement& j, const std::strin
     for (const auto& why : j.reasons)
         line.message += (line.message.empty() ? "" : "; ") + why;
     line.steps = r.run.states.size() - 1;
-    line.cycles = r.run.cycles;
-    line.fallbacks = r.run.fallbacks;
-    line.over_budget = r.run.over_budget;
+    line.add_counts(r.run);
     line.cycle_ms = r.step_ms;  // planning and the SUMO step
     line.extra = "\"simulated\": " + json_string(simulated_file.string());
     return line;

@@ -156,16 +156,13 @@ void adopt(CycleResult& result, Plan& plan, std::size_t& plan_index, ProblemRun&
     if (!result.plan.empty()) {
         plan = result.plan;  // a copy: the cycle observer is shown the chosen plan too
         plan_index = 0;
-        if (result.rung == Rung::emergency)
-            ++run.emergencies;
     } else if (plan_index + 1 < plan.size()) {
         result.rung = Rung::previous_plan;
-        ++run.previous_plans;
     } else {
         result.rung = Rung::brake;
         plan.x.clear();
-        ++run.brakes;
     }
+    ++run.decided[static_cast<std::size_t>(result.rung)];
 }
 
 /// One step of the KS-driven ego tracking the plan's next point (or braking along the current

@@ -37,6 +37,7 @@ enum class Rung {
     previous_plan,
     brake
 };
+inline constexpr std::size_t kRungCount = 8;
 [[nodiscard]] std::string_view to_string(Rung r);
 
 /// One rung tried: what it sampled and why its candidates were rejected.

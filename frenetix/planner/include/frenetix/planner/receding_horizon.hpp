@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -49,7 +50,8 @@ struct ProblemRun {
     std::vector<double> cycle_ms;                 ///< wall time of every planning cycle
     std::size_t cycles = 0;
     std::size_t fallbacks = 0;  ///< cycles that needed a rung beyond the first sampling level
-    std::size_t emergencies = 0, previous_plans = 0, brakes = 0;
+    /// Cycles decided by each rung, indexed by Rung (sampling: the first level chose).
+    std::array<std::size_t, kRungCount> decided{};
     std::size_t over_budget = 0;  ///< cycles the cycle budget stopped climbing the ladder
 };
 
