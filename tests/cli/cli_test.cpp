@@ -412,6 +412,34 @@ TEST(CliBatch, ABudgetThatIsNoDurationIsAnInputError) {
     }
 }
 
+// Running out of memory is the machine's or frenetix's limit, not bad input: exit 3 and
+// "internal error", never exit 2. The address-space limit is stepped up from below what the
+// program needs to what it plans with, so some step fails inside the planner whatever the
+// machine's libraries weigh.
+TEST(CliPlan, OutOfMemoryIsAnInternalErrorNotBadInput) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot run it";
+#else
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto file = dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml";
+    bool internal = false, solved = false;
+    for (int mb = 8; mb <= 512 && !solved; mb = mb * 5 / 4) {
+        const auto r =
+            test::run_command("ulimit -v " + std::to_string(mb * 1024) + "; " + kExe + " plan " +
+                              quote(file) + " --out " + quote(dir.path() / "out") + " --threads 1");
+        EXPECT_NE(r.exit_code, 2) << mb << " MB: " << r.err;
+        if (r.exit_code == 3) {
+            internal = true;
+            EXPECT_NE(r.err.find("internal error: out of memory"), std::string::npos) << r.err;
+        }
+        solved = r.exit_code == 0;
+    }
+    EXPECT_TRUE(internal);
+    EXPECT_TRUE(solved);
+#endif
+}
+
 TEST(CliPlan, ATimeLimitEndsTheRunAndStillWritesTheSolution) {
     test::TempDir dir;
     ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);

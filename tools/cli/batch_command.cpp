@@ -92,7 +92,9 @@ std::string summary_row(const Job& j, int wait_status, double seconds, bool& val
         f[14] = "killed by signal " + std::to_string(WTERMSIG(wait_status)) + " (" +
                 strsignal(WTERMSIG(wait_status)) + ")";
     } else {
-        f[2] = "input_error";
+        const bool internal =
+            WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == kExitInternalError;
+        f[2] = internal ? "internal_error" : "input_error";
         f[14] = last_line_of(j.log);
         if (f[14].empty() && WIFEXITED(wait_status)) {
             f[14] = "exited with status " + std::to_string(WEXITSTATUS(wait_status)) +
@@ -369,7 +371,8 @@ void add_batch_command(CLI::App& app, Action& action) {
         "gets one row per scenario as it finishes:\n"
         "  file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
         "lane_center,steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message\n"
-        "status is plan's, or timeout, crash, input_error. Scenarios already in summary.csv are "
+        "status is plan's, or timeout, crash, input_error, internal_error (the planner's exit 3). "
+        "Scenarios already in summary.csv are "
         "skipped (resume). Progress on stderr. Exit 0 when every scenario is valid, 1 otherwise, "
         "2 on usage error.");
     cmd->add_option("PATH", *paths, "scenario files or folders")->required();

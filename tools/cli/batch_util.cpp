@@ -6,6 +6,7 @@
 #include <cstring>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -211,7 +212,7 @@ bool is_interactive(const fs::path& p) {
 pid_t spawn_child(const std::vector<std::string>& args, const fs::path& log, int& out_fd) {
     int pipe_fd[2];
     if (::pipe2(pipe_fd, O_CLOEXEC) != 0)
-        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+        throw std::system_error(errno, std::generic_category(), "pipe");
     const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log_fd < 0) {
         ::close(pipe_fd[0]);

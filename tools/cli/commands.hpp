@@ -10,6 +10,9 @@ namespace frenetix::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;     ///< ran, but the answer is "no" (e.g. no route)
 inline constexpr int kExitInputError = 2;  ///< bad input or usage
+/// An internal error: a failed invariant, memory exhausted, a failed fork or pipe, an
+/// unsupported combination (frenetix::InternalError and the standard library's equivalents).
+inline constexpr int kExitInternalError = 3;
 
 /// Each subcommand registers itself on the app and stores the action to run when it is chosen.
 using Action = std::function<int()>;

@@ -1,6 +1,10 @@
 // The `frenetix` command line: one subcommand per task, JSON on stdout, errors on stderr.
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <stdexcept>
+#include <system_error>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -14,7 +18,8 @@ int main(int argc, char** argv) {
     using namespace frenetix::cli;
     CLI::App app{
         "frenetix: a sampling-based Frenet motion planner for CommonRoad scenarios.\n"
-        "Exit codes: 0 success, 1 the task ran but failed (e.g. no route), 2 bad input or usage."};
+        "Exit codes: 0 success, 1 the task ran but failed (e.g. no route), 2 bad input or usage, "
+        "3 internal error (a bug or a resource limit, e.g. out of memory)."};
     app.require_subcommand(1);
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "log debug messages to stderr");
@@ -35,16 +40,40 @@ int main(int argc, char** argv) {
     }
     spdlog::set_default_logger(spdlog::stderr_color_mt("frenetix"));
     spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
+    // Bad input and usage (exit 2) are told apart from internal errors (exit 3): the input
+    // errors are the readers' and loaders' exceptions, std::invalid_argument, files that cannot
+    // be read or written, and the runtime errors the tools raise for their environment (no SUMO,
+    // a manifest that does not parse); everything else is frenetix's fault or the machine's.
+    auto input_error = [](const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitInputError;
+    };
+    auto internal_error = [](const std::string& what) {
+        std::cerr << "internal error: " << what
+                  << " (a bug or a resource limit of frenetix, not bad input)\n";
+        return kExitInternalError;
+    };
     try {
         return action ? action() : kExitInputError;
     } catch (const frenetix::ScenarioError& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return kExitInputError;
+        return input_error(e);
     } catch (const frenetix::ConfigError& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return kExitInputError;
+        return input_error(e);
+    } catch (const std::invalid_argument& e) {
+        return input_error(e);
+    } catch (const std::filesystem::filesystem_error& e) {
+        return input_error(e);
+    } catch (const std::bad_alloc&) {
+        return internal_error("out of memory");
+    } catch (const std::system_error& e) {
+        return internal_error(e.what());
+    } catch (const std::logic_error& e) {
+        return internal_error(e.what());  // InternalError, out_of_range, ...
+    } catch (const std::runtime_error& e) {
+        return input_error(e);
     } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return kExitInputError;
+        return internal_error(e.what());
+    } catch (...) {
+        return internal_error("an exception of unknown type");
     }
 }

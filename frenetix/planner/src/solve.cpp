@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <frenetix/checks/solution_checker.hpp>
+#include <frenetix/common/internal_error.hpp>
 #include <frenetix/planner/solve.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
@@ -71,7 +72,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         }
     }
     if (!best)
-        throw std::invalid_argument("loop.approach_speed_factors is empty");
+        throw InternalError("loop.approach_speed_factors is empty (the loader refuses that)");
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
     for (const auto& variant : cfg.setup.planner.retry.variants(cfg.setup.planner.sampling)) {
         if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
