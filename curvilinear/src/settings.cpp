@@ -11,7 +11,10 @@ FrameConfig frame_config_from(ConfigNode node) {
 }
 
 RouteSettings load_route_settings(const std::filesystem::path& file) {
-    ConfigNode root = ConfigNode::load_file(file);
+    return route_settings_from(ConfigNode::load_file(file));
+}
+
+RouteSettings route_settings_from(ConfigNode root) {
     RouteSettings s;
     s.route = RouteConfig::from_config(root.child("route"));
     s.reference_path = ReferencePathConfig::from_config(root.child("reference_path"));

@@ -3,7 +3,8 @@
 # the planner; nothing below depends on it.
 frenetix_add_library(sim
   src/cosimulation.cpp
-  src/interactive_scenario.cpp)
+  src/interactive_scenario.cpp
+  src/traffic_record.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario)
 if(FRENETIX_WITH_SUMO)
   target_sources(frenetix_sim PRIVATE src/sumo_simulator.cpp)

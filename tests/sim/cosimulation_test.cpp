@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/sim/cosimulation.hpp>
+#include <frenetix/sim/traffic_record.hpp>
 
 #include "../support/test_support.hpp"
 #include "sumo_fixture.hpp"
@@ -58,11 +59,37 @@ TEST(Cosimulation, RecordsTheTrafficItDroveAmong) {
                      40.0 + 0.8 * static_cast<double>(lead.trajectory.size()));
 }
 
+TEST(Cosimulation, ImplausibleNumbersFromTheSimulatorAreRefusedNamingTheVehicle) {
+    // Each field NaN, infinite, or finite but absurd (a size whose box corners would overflow):
+    // refused before any obstacle is built from it; plausible numbers pass.
+    const VehicleState good{"car7", {120.0, -4.0}, 0.3, 12.0, 4.5, 1.8, "passenger"};
+    EXPECT_NO_THROW(require_plausible({good}));
+    const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < 6; ++f) {
+        for (const double bad : {nan, inf, -inf, 1e300, 0.0, -1.0}) {
+            VehicleState v = good;
+            double* fields[] = {&v.center.x, &v.center.y, &v.theta, &v.v, &v.length, &v.width};
+            *fields[f] = bad;
+            const bool plausible = (bad == 0.0 || bad == -1.0) && f < 4;  // 0 or -1 m, rad, m/s
+            if (plausible) {
+                EXPECT_NO_THROW(require_plausible({good, v})) << f << " " << bad;
+                continue;
+            }
+            try {
+                require_plausible({good, v});
+                ADD_FAILURE() << "accepted field " << f << " = " << bad;
+            } catch (const SimulationError& e) {
+                EXPECT_NE(std::string(e.what()).find("'car7'"), std::string::npos) << e.what();
+            }
+        }
+    }
+}
+
 TEST(Cosimulation, ANonFiniteStateFromTheSimulatorEndsTheRunNamingTheVehicle) {
     const auto scenario = test::straight_road_scenario(false);
     ScriptedTraffic traffic(5);
     const CosimResult r = cosimulate(scenario, traffic, setup(), SimulationConfig{});
-    EXPECT_NE(r.error.find("non-finite state for vehicle 'lead'"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("impossible state for vehicle 'lead'"), std::string::npos) << r.error;
     EXPECT_EQ(r.run.status, planner::RunStatus::aborted);
     EXPECT_EQ(r.run.states.size(), 6u);  // the initial state and the 5 steps executed before
     ASSERT_TRUE(r.simulated.has_value());
@@ -71,7 +98,7 @@ TEST(Cosimulation, ANonFiniteStateFromTheSimulatorEndsTheRunNamingTheVehicle) {
     // Broken from the start: the initial state is kept and nothing is planned.
     ScriptedTraffic broken(0);
     const CosimResult b = cosimulate(scenario, broken, setup(), SimulationConfig{});
-    EXPECT_NE(b.error.find("non-finite"), std::string::npos);
+    EXPECT_NE(b.error.find("impossible state"), std::string::npos);
     EXPECT_EQ(b.run.states.size(), 1u);
 }
 

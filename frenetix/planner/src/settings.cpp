@@ -3,7 +3,10 @@
 namespace frenetix::planner {
 
 PlannerSettings load_planner_settings(const std::filesystem::path& file) {
-    ConfigNode root = ConfigNode::load_file(file);
+    return planner_settings_from(ConfigNode::load_file(file));
+}
+
+PlannerSettings planner_settings_from(ConfigNode root) {
     PlannerSettings s;
     ConfigNode vehicle = root.child("vehicle");
     s.vehicle_type = vehicle.integer("type");

@@ -7,78 +7,13 @@
 #include <frenetix/common/vec2.hpp>
 #include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/sim/cosimulation.hpp>
+#include <frenetix/sim/traffic_record.hpp>
 
 namespace frenetix::sim {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-scenario::ObstacleType type_of(const std::string& vclass) {
-    using scenario::ObstacleType;
-    if (vclass == "truck" || vclass == "trailer" || vclass == "delivery")
-        return ObstacleType::truck;
-    if (vclass == "bus" || vclass == "coach")
-        return ObstacleType::bus;
-    if (vclass == "bicycle")
-        return ObstacleType::bicycle;
-    if (vclass == "pedestrian")
-        return ObstacleType::pedestrian;
-    if (vclass == "motorcycle" || vclass == "moped")
-        return ObstacleType::motorcycle;
-    return ObstacleType::car;
-}
-
-scenario::State state_of(const VehicleState& v, int step) {
-    return scenario::exact_state(v.center, v.theta, v.v, step);
-}
-
-/// A vehicle as a dynamic obstacle with its state at `step`.
-scenario::Obstacle obstacle_of(const VehicleState& v, int id, int step) {
-    return scenario::rectangle_obstacle(id, scenario::ObstacleRole::dynamic_obstacle,
-                                        type_of(v.vehicle_class), v.length, v.width,
-                                        {state_of(v, step)});
-}
-
-/// Every vehicle's states as CommonRoad dynamic obstacles; a vehicle that leaves and comes back
-/// gets a new obstacle (trajectories have no gaps).
-class Recorder {
-  public:
-    explicit Recorder(int first_id) : next_id_(first_id) {}
-    void record(int step, const std::vector<VehicleState>& vehicles) {
-        for (const auto& v : vehicles) {
-            auto it = open_.find(v.id);
-            if (it != open_.end() && last_step_[it->second] == step - 1) {
-                obstacles_[it->second].trajectory.push_back(state_of(v, step));
-                last_step_[it->second] = step;
-                continue;
-            }
-            scenario::Obstacle o = obstacle_of(v, next_id_++, step);
-            open_[v.id] = obstacles_.size();
-            last_step_.push_back(step);
-            obstacles_.push_back(std::move(o));
-        }
-    }
-    [[nodiscard]] const std::vector<scenario::Obstacle>& obstacles() const { return obstacles_; }
-
-  private:
-    int next_id_;
-    std::map<std::string, std::size_t> open_;
-    std::vector<int> last_step_;
-    std::vector<scenario::Obstacle> obstacles_;
-};
-
-/// SUMO's numbers checked before they become obstacles: a non-finite position, heading, speed
-/// or size ends the simulation with an error naming the vehicle (never a silent wrong world).
-void require_finite(const std::vector<VehicleState>& vehicles) {
-    for (const auto& v : vehicles) {
-        if (!is_finite(v.center) || !std::isfinite(v.theta) || !std::isfinite(v.v) ||
-            !std::isfinite(v.length) || !std::isfinite(v.width)) {
-            throw SimulationError("the simulator reported a non-finite state for vehicle '" + v.id +
-                                  "'");
-        }
-    }
-}
 
 /// One co-simulation run: the traffic as the simulator reports it, the world the planner sees,
 /// and what the ego's executed states do to the simulation.
@@ -93,7 +28,7 @@ class Cosimulation {
         try {
             sim_.insert_ego(ego, config_.ego_length, config_.ego_width);
             current_ = sim_.vehicles();
-            require_finite(current_);
+            require_plausible(current_);
             recorder_.record(t0, current_);
         } catch (const SimulationError& e) {
             out.error = e.what();
@@ -106,7 +41,7 @@ class Cosimulation {
         obstacles_.clear();
         int id = s_.max_id() + 1;
         for (const auto& v : current_) {
-            scenario::Obstacle o = obstacle_of(v, id++, step);
+            scenario::Obstacle o = traffic_obstacle(v, id++, step);
             // The turn rate from the last two headings: a vehicle turning at a junction is
             // predicted along its arc (CTRV), not straight across the neighbouring lanes.
             if (const auto it = previous_heading_.find(v.id); it != previous_heading_.end()) {
@@ -130,7 +65,7 @@ class Cosimulation {
             for (const auto& v : current_)
                 previous_heading_[v.id] = v.theta;
             current_ = sim_.vehicles();
-            require_finite(current_);
+            require_plausible(current_);
             recorder_.record(st.time, current_);
         } catch (const SimulationError& e) {
             out.error = e.what();
@@ -150,7 +85,7 @@ class Cosimulation {
     TrafficSimulator& sim_;
     const planner::PlannerSetup& setup_;
     const SimulationConfig& config_;
-    Recorder recorder_;
+    TrafficRecorder recorder_;
     std::vector<VehicleState> current_;
     std::map<std::string, double> previous_heading_;  ///< of current_'s vehicles a step earlier
     std::vector<scenario::Obstacle> obstacles_;       ///< world()'s, reused every step

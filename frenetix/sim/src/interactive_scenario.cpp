@@ -51,10 +51,14 @@ InteractiveScenario load_interactive(const fs::path& folder) {
         throw std::invalid_argument(folder.string() + ": no <id>.sumo.cfg");
     if (!fs::exists(yaml))
         throw std::invalid_argument(folder.string() + ": no simulation_config.yaml");
+    return {folder, cfg, scenario::read_scenario(cr),
+            simulation_config_from(ConfigNode::load_file(yaml), yaml.string())};
+}
+
+SimulationConfig simulation_config_from(ConfigNode n, const std::string& origin) {
     // The strict reader, for errors naming the file and key; finish() is not called because the
     // file holds many more of the converter's fields than the co-simulation uses.
     SimulationConfig c;
-    ConfigNode n = ConfigNode::load_file(yaml);
     c.dt = n.real_in("dt", 1e-6, 10.0);
     c.presimulation_steps = n.integer("presimulation_steps");
     c.simulation_steps = n.integer("simulation_steps");
@@ -62,11 +66,11 @@ InteractiveScenario load_interactive(const fs::path& folder) {
     c.ego_length = n.real_in("ego_veh_length", 0.1, 100.0);
     c.ego_width = n.real_in("ego_veh_width", 0.1, 100.0);
     if (c.presimulation_steps < 0 || c.simulation_steps <= 0) {
-        throw ConfigError(yaml.string() +
+        throw ConfigError(origin +
                           ": simulation_steps must be positive and presimulation_steps not "
                           "negative");
     }
-    return {folder, cfg, scenario::read_scenario(cr), c};
+    return c;
 }
 
 }  // namespace frenetix::sim

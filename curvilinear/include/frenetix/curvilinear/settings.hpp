@@ -21,5 +21,7 @@ struct RouteSettings {
 /// Loads the three sections from a YAML file; throws ConfigError naming the file and key on a
 /// missing or unknown key.
 [[nodiscard]] RouteSettings load_route_settings(const std::filesystem::path& file);
+/// The same from a parsed document (e.g. ConfigNode::load_text).
+[[nodiscard]] RouteSettings route_settings_from(ConfigNode root);
 
 }  // namespace frenetix::curvilinear

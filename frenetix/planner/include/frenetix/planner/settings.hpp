@@ -30,5 +30,7 @@ struct PlannerSettings {
 
 /// Throws ConfigError naming the file and key on a missing or unknown key.
 [[nodiscard]] PlannerSettings load_planner_settings(const std::filesystem::path& file);
+/// The same from a parsed document (e.g. ConfigNode::load_text).
+[[nodiscard]] PlannerSettings planner_settings_from(ConfigNode root);
 
 }  // namespace frenetix::planner

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include <frenetix/common/config.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::sim {
@@ -33,5 +34,9 @@ struct InteractiveScenario {
 /// Loads the folder. Throws frenetix::ScenarioError for a bad .cr.xml and std::invalid_argument
 /// naming the file for a missing piece or a bad simulation_config.yaml.
 [[nodiscard]] InteractiveScenario load_interactive(const std::filesystem::path& folder);
+
+/// The fields of a parsed simulation_config.yaml (`origin` names it in errors). Throws
+/// ConfigError for a missing key or a value out of range.
+[[nodiscard]] SimulationConfig simulation_config_from(ConfigNode n, const std::string& origin);
 
 }  // namespace frenetix::sim
