@@ -1,11 +1,22 @@
 // The `frenetix` binary as a user runs it: JSON on stdout, errors on stderr, exit codes.
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <fstream>
+#include <iterator>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <vector>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <frenetix/common/spawn.hpp>
 #include <frenetix/corpus/manifest.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
@@ -332,6 +343,85 @@ TEST(CliBatch, KeepsGoingPastACorruptScenarioWritesTheSummaryAndResumes) {
     EXPECT_EQ(count_lines(csv2), 4u) << csv2;
     EXPECT_EQ(csv2.rfind(csv, 0), 0u);  // the earlier rows are kept as they were
     EXPECT_NE(csv2.find("again.xml"), std::string::npos);
+}
+
+/// Processes whose command line mentions `needle` (a batch's children name their --out folder).
+std::vector<int> processes_mentioning(const std::string& needle) {
+    std::vector<int> found;
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+        const std::string name = e.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        std::ifstream in(e.path() / "cmdline", std::ios::binary);
+        const std::string cmd{std::istreambuf_iterator<char>(in), {}};
+        if (cmd.find(needle) != std::string::npos && std::stoi(name) != ::getpid())
+            found.push_back(std::stoi(name));
+    }
+    return found;
+}
+
+// A batch killed at random moments (SIGINT, then SIGKILL) and resumed loses no finished row,
+// leaves no partial row, solution or picture, and no child outlives it; the last run completes
+// with exactly one row per scenario.
+TEST(CliBatch, KilledAndResumedLosesNothingAndLeavesNoStrayChild) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    constexpr int kFiles = 50;
+    for (int k = 0; k < kFiles; ++k) {
+        std::filesystem::copy_file(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml",
+                                   in / ("copy_" + std::to_string(k) + ".xml"));
+    }
+    const auto out = dir.path() / "out";
+    const std::vector<std::string> args = {kExe,         "batch",  in.string(), "--out",
+                                           out.string(), "--jobs", "2"};
+    std::mt19937 rng(7);
+    std::size_t rows_before = 0;
+    for (const int sig : {SIGINT, SIGKILL, SIGKILL}) {
+        frenetix::SpawnRequest r;
+        r.argv = args;
+        const int devnull = ::open("/dev/null", O_WRONLY);
+        r.stdout_fd = r.stderr_fd = devnull;
+        const pid_t batch = frenetix::spawn_process(r);
+        ::close(devnull);
+        std::this_thread::sleep_for(
+            std::chrono::milliseconds(std::uniform_int_distribution<int>(1500, 4000)(rng)));
+        ::kill(batch, sig);
+        int status = 0;
+        ::waitpid(batch, &status, 0);
+        // No child outlives the batch (the kernel kills them; give it a moment).
+        std::vector<int> stray;
+        for (int wait = 0; wait < 50; ++wait) {
+            stray = processes_mentioning(out.string());
+            if (stray.empty())
+                break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        EXPECT_TRUE(stray.empty()) << stray.size() << " processes left after signal " << sig;
+        // Rows written so far stay written.
+        const std::string csv = test::read_text(out / "summary.csv");
+        const std::size_t rows = count_lines(csv);
+        EXPECT_GE(rows, rows_before) << "signal " << sig;
+        rows_before = rows;
+    }
+    const auto last =
+        test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) + " --jobs 2");
+    EXPECT_EQ(last.exit_code, 0) << last.err;
+    const std::string csv = test::read_text(out / "summary.csv");
+    EXPECT_EQ(count_lines(csv), static_cast<std::size_t>(kFiles) + 1) << csv;  // header + rows
+    EXPECT_EQ(csv.back(), '\n');
+    std::set<std::string> files;
+    std::istringstream rows(csv);
+    std::string row;
+    std::getline(rows, row);  // header
+    while (std::getline(rows, row)) {
+        EXPECT_NE(row.find(",solved,true,"), std::string::npos) << row;
+        files.insert(row.substr(0, row.find(',')));
+    }
+    EXPECT_EQ(files.size(), static_cast<std::size_t>(kFiles));
+    for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
 
 TEST(CliBatch, AChildThatCannotStartIsACrashRowAndTheBatchCompletes) {

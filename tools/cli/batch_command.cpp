@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <set>
@@ -138,6 +139,27 @@ struct BatchOptions {
     std::string budget;  ///< empty: none
 };
 
+/// A batch killed while appending a row leaves it cut short: the cut row is dropped (its
+/// scenario runs again), so every row of summary.csv is whole.
+void drop_partial_row(const fs::path& csv) {
+    std::ifstream in(csv, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    if (text.empty() || text.back() == '\n')
+        return;
+    const auto cut = text.find_last_of('\n');
+    fs::resize_file(csv, cut == std::string::npos ? 0 : cut + 1);
+}
+
+/// Temporaries of solution and picture files a killed child was writing (the atomic writer's
+/// "<file>.tmp<pid>"): never a partial file left beside the finished ones.
+void remove_temporaries(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.path().filename().string().find(".tmp") != std::string::npos)
+            fs::remove(e.path(), ec);
+    }
+}
+
 /// One `frenetix batch` run: the scenarios still to do, the children running, summary.csv.
 class BatchRun {
   public:
@@ -187,6 +209,7 @@ BatchRun::BatchRun(const BatchOptions& o) : o_(o) {
 void BatchRun::read_done() {
     if (!fs::exists(csv_))
         return;
+    drop_partial_row(csv_);
     std::ifstream in(csv_);
     std::string line;
     std::getline(in, line);
@@ -252,6 +275,7 @@ void BatchRun::start_jobs() {
             j.file.filename().empty() ? j.file.parent_path().filename() : j.file.filename();
         const fs::path sub = dir_ / (interactive ? name : j.file.stem());
         fs::create_directories(sub);
+        remove_temporaries(sub);
         j.log = sub / (interactive ? "simulate.log" : "plan.log");
         const auto args = child_arguments(j, sub, share);
         try {

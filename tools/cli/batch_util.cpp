@@ -6,6 +6,7 @@
 #include <cstring>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include <fcntl.h>
@@ -221,6 +222,13 @@ pid_t spawn_child(const std::vector<std::string>& args, const fs::path& log, int
     }
     SpawnRequest r;
     r.argv = args;
+    // The child dies with the batch, even when the batch is killed with SIGKILL (main() asks
+    // the kernel for it, PR_SET_PDEATHSIG): a killed batch leaves no planner running.
+    for (char** e = environ; *e != nullptr; ++e) {
+        if (std::string_view(*e).rfind(kDieWithParentVariable, 0) != 0)
+            r.environment.emplace_back(*e);
+    }
+    r.environment.push_back(std::string(kDieWithParentVariable) + "=" + std::to_string(::getpid()));
     r.stdout_fd = pipe_fd[1];
     r.stderr_fd = log_fd;
     pid_t pid = -1;

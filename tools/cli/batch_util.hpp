@@ -45,6 +45,9 @@ namespace frenetix::cli {
 /// out_fd, non-blocking) and stderr into `log`. Returns the pid; throws SpawnError when the
 /// program does not start, std::runtime_error when the pipe or the log cannot be opened.
 
+/// The environment variable a batch child finds its batch's PID in (see main()).
+inline constexpr const char* kDieWithParentVariable = "FRENETIX_DIE_WITH_PARENT";
+
 [[nodiscard]] pid_t spawn_child(const std::vector<std::string>& args,
                                 const std::filesystem::path& log, int& out_fd);
 

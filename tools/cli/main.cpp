@@ -1,4 +1,6 @@
 // The `frenetix` command line: one subcommand per task, JSON on stdout, errors on stderr.
+#include <csignal>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -8,14 +10,34 @@
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
+#include "batch_util.hpp"
 #include "commands.hpp"
+
+namespace {
+
+/// A child of `frenetix batch` (FRENETIX_DIE_WITH_PARENT holds the batch's PID) must not outlive
+/// it: the kernel kills it when the batch dies, however the batch dies. Returns false when the
+/// batch is already gone (it died between starting this process and this call).
+bool die_with_parent() {
+    const char* parent = std::getenv(frenetix::cli::kDieWithParentVariable);
+    if (parent == nullptr)
+        return true;
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    return std::to_string(::getppid()) == parent;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace frenetix::cli;
+    if (!die_with_parent())
+        return kExitInternalError;
     CLI::App app{
         "frenetix: a sampling-based Frenet motion planner for CommonRoad scenarios.\n"
         "Exit codes: 0 success, 1 the task ran but failed (e.g. no route), 2 bad input or usage, "
