@@ -4,6 +4,8 @@
 #include <vector>
 
 #include <frenetix/common/vehicle.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/planner/settings.hpp>
 
 namespace frenetix::planner::test {
 
@@ -35,6 +37,14 @@ std::unique_ptr<Evaluator> evaluator(int threads, costs::CostWeights w) {
     c.block_size = 16;
     return std::make_unique<Evaluator>(arc(), load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2),
                                        sampling::SamplingConfig{}, w, c);
+}
+
+PlannerSetup shipped_setup() {
+    PlannerSetup s;
+    s.planner = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    s.route = curvilinear::load_route_settings(FRENETIX_TEST_CONFIG_DIR "/route.yaml");
+    s.vehicle = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 1);
+    return s;
 }
 
 }  // namespace frenetix::planner::test

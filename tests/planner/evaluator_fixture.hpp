@@ -6,6 +6,7 @@
 #include <frenetix/costs/planner_costs.hpp>
 #include <frenetix/curvilinear/frame.hpp>
 #include <frenetix/planner/evaluator.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
 
 namespace frenetix::planner::test {
 
@@ -16,5 +17,8 @@ const curvilinear::CurvilinearFrame& arc();
 EvaluationRequest request(int nt, int nv, int nd, double v0 = 10.0);
 /// Blocks of 16 candidates, default sampling settings, vehicle 2.
 std::unique_ptr<Evaluator> evaluator(int threads, costs::CostWeights w = {});
+/// The shipped configuration (configs/planner.yaml and route.yaml) with vehicle 1, as `plan`
+/// loads it.
+PlannerSetup shipped_setup();
 
 }  // namespace frenetix::planner::test

@@ -14,6 +14,7 @@
 #include <frenetix/scenario/obstacle_builder.hpp>
 
 #include "../support/test_support.hpp"
+#include "evaluator_fixture.hpp"
 
 namespace frenetix::planner {
 namespace {
@@ -21,11 +22,8 @@ namespace {
 const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
 
 PlannerSetup setup() {
-    PlannerSetup s;
-    s.planner = load_planner_settings(kConfigs + "/planner.yaml");
+    PlannerSetup s = test::shipped_setup();
     s.planner.loop.cycle_budget_ms = 0.0;  // the ladder climbs as far as the situation needs
-    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
-    s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
     return s;
 }
 
@@ -59,7 +57,7 @@ Outcome run(const scenario::Scenario& s, const PlannerSetup& cfg) {
 
 scenario::Scenario road_with(std::vector<scenario::Obstacle> obstacles, double v0 = 10.0,
                              std::optional<double> steering = std::nullopt, double theta = 0.0) {
-    auto d = test::straight_road_scenario(false).data();
+    auto d = frenetix::test::straight_road_scenario(false).data();
     for (auto& o : obstacles)
         d.obstacles.push_back(std::move(o));
     auto& init = d.planning_problems[0].initial_state;

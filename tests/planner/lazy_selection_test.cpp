@@ -11,6 +11,7 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
+#include "evaluator_fixture.hpp"
 
 namespace frenetix::planner {
 namespace {
@@ -18,11 +19,8 @@ namespace {
 const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
 
 PlannerSetup setup() {
-    PlannerSetup s;
-    s.planner = load_planner_settings(kConfigs + "/planner.yaml");
-    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
-    s.vehicle = load_vehicle(kConfigs + "/vehicles", 1);
-    s.planner.loop.cycle_budget_ms = 0.0;  // both searches must see the same ladder
+    PlannerSetup s = test::shipped_setup();
+    s.planner.loop.cycle_budget_ms = 0.0;  // the ladder climbs as far as the situation needs
     return s;
 }
 
@@ -50,7 +48,7 @@ void expect_same_cycle(const CycleResult& lazy, const CycleResult& reference,
 // Scenarios with goal-reaching cycles of several kinds: an urban junction, a highway, a
 // T-junction, a lane change into the goal lanelet (goal search over denser levels), a stop.
 TEST(LazySelection, ChoosesAsTheExhaustiveSearchOnEveryCorpusCycle) {
-    const auto dir = test::corpus_dir();
+    const auto dir = frenetix::test::corpus_dir();
     if (!dir) {
         GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
                         "../shared/scenarios";

@@ -23,6 +23,7 @@
 #include <frenetix/scenario/xml_reader.hpp>
 
 #include "../support/test_support.hpp"
+#include "evaluator_fixture.hpp"
 
 namespace frenetix::planner {
 namespace {
@@ -34,10 +35,7 @@ VehicleParameters ford() {
 }
 
 PlannerSetup setup() {
-    PlannerSetup s;
-    s.planner = load_planner_settings(kConfigs + "/planner.yaml");
-    s.route = curvilinear::load_route_settings(kConfigs + "/route.yaml");
-    s.vehicle = ford();
+    PlannerSetup s = test::shipped_setup();
     return s;
 }
 
@@ -183,7 +181,7 @@ TEST(GoalAim, WindowShiftsTheRegionToTheRearAxleAndTheTimesToTheCycle) {
 }
 
 TEST(GoalAim, RegionIntervalIsWhereTheReferenceRunsInsideTheGoal) {
-    const auto s = test::straight_road_scenario(false);
+    const auto s = frenetix::test::straight_road_scenario(false);
     const auto rs = curvilinear::load_route_settings(kConfigs + "/route.yaml");
     const auto& p = s.planning_problems()[0];
     const auto r = curvilinear::analyze_route(s, p, rs);
@@ -229,7 +227,7 @@ TEST(Planner, SolvesTheDefaultScenario) {
 // a cycle's time makes every fallback cycle a cut one. Both lanes blocked by standing cars: the
 // ego has to stop, which the ladder decides.
 TEST(Planner, SpentCycleBudgetStopsTheLadderClimbing) {
-    auto d = test::straight_road_scenario(true).data();
+    auto d = frenetix::test::straight_road_scenario(true).data();
     d.obstacles.push_back(scenario::rectangle_obstacle(
         61, scenario::ObstacleRole::static_obstacle, scenario::ObstacleType::parked_vehicle, 4.5,
         1.8, {scenario::exact_state({60.0, 3.5}, 0.0, 0.0, 0)}));
@@ -286,7 +284,7 @@ TEST(Planner, LogsIntoTheLoggerItIsGivenNotTheDefaultOne) {
 }
 
 TEST(Planner, OvertakesOrStopsForAStandingCar) {
-    const auto s = test::straight_road_scenario(true);
+    const auto s = frenetix::test::straight_road_scenario(true);
     const ScenarioRun run = plan_scenario(s, setup());
     EXPECT_EQ(run.problems[0].status, RunStatus::goal_reached) << run.problems[0].message;
     const auto v = judge(s, run);
@@ -297,7 +295,7 @@ TEST(Planner, OvertakesOrStopsForAStandingCar) {
 // that keeps its slow speed. The planner checks obstacles behind as well as ahead and must get
 // out of the way (accelerate or change lanes).
 TEST(Planner, AvoidsARearEndCollisionWithAFasterFollower) {
-    auto d = test::straight_road_scenario(false).data();
+    auto d = frenetix::test::straight_road_scenario(false).data();
     d.planning_problems[0].initial_state.position = {40.0, 0.0};
     d.planning_problems[0].initial_state.velocity = scenario::RealRange::of(5.0);
     scenario::Obstacle f;
@@ -328,7 +326,7 @@ TEST(Planner, AvoidsARearEndCollisionWithAFasterFollower) {
 // into the goal lanelet within 1 s: the goal search over denser levels); each solution
 // must be valid by the checker. Skipped without the corpus.
 TEST(Planner, SolvesCorpusScenarios) {
-    const auto dir = test::corpus_dir();
+    const auto dir = frenetix::test::corpus_dir();
     if (!dir) {
         GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
                         "../shared/scenarios";
@@ -347,7 +345,7 @@ TEST(Planner, SolvesCorpusScenarios) {
 // angle given: from delta0 = 0 every plan leaves the road; starting steered as the reference
 // curves (as far as the friction circle allows at 8.6 m/s) it stays on.
 TEST(Planner, StartsSteeredAsTheReferenceCurvesWhenAsked) {
-    const auto dir = test::corpus_dir();
+    const auto dir = frenetix::test::corpus_dir();
     if (!dir) {
         GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
                         "../shared/scenarios";
