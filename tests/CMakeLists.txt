@@ -28,7 +28,8 @@ frenetix_add_test(scenario_tests
   scenario/obstacle_builder_test.cpp
   scenario/reader_test.cpp
   scenario/solution_test.cpp
-  scenario/writer_test.cpp)
+  scenario/writer_test.cpp
+  scenario/atomic_file_test.cpp)
 target_link_libraries(scenario_tests PRIVATE frenetix::scenario)
 
 frenetix_add_test(cli_tests cli/cli_test.cpp)
