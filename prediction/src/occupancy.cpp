@@ -228,6 +228,22 @@ bool finite_shape(const OccupancyShape& s, std::span<const Vec2> vertices) {
     return false;
 }
 
+/// Throws std::invalid_argument naming the obstacle and step of the first shape that is not
+/// finite.
+void require_finite(const std::vector<std::vector<OccupancyShape>>& per_step,
+                    std::span<const Vec2> vertices, int first_step) {
+    for (std::size_t k = 0; k < per_step.size(); ++k) {
+        for (const OccupancyShape& sh : per_step[k]) {
+            if (!finite_shape(sh, vertices)) {
+                throw std::invalid_argument(
+                    "obstacle " + std::to_string(sh.obstacle_id) + " at time step " +
+                    std::to_string(first_step + static_cast<int>(k)) +
+                    ": a NaN or infinite position, orientation or size (it cannot be checked)");
+            }
+        }
+    }
+}
+
 bool reachable(const Aabb& b, const ReachFilter& f) {
     const double dx = std::max({b.min_x - f.center.x, 0.0, f.center.x - b.max_x});
     const double dy = std::max({b.min_y - f.center.y, 0.0, f.center.y - b.max_y});
@@ -311,15 +327,8 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
     }
     auto per_step = std::move(b).per_step_shapes();
     out.offsets_.assign(per_step.size() + 1, 0);
+    require_finite(per_step, b.vertices(), first_step);
     for (std::size_t k = 0; k < per_step.size(); ++k) {
-        for (const OccupancyShape& sh : per_step[k]) {
-            if (!finite_shape(sh, b.vertices())) {
-                throw std::invalid_argument(
-                    "obstacle " + std::to_string(sh.obstacle_id) + " at time step " +
-                    std::to_string(first_step + static_cast<int>(k)) +
-                    ": a NaN or infinite position, orientation or size (it cannot be checked)");
-            }
-        }
         out.offsets_[k + 1] = out.offsets_[k] + static_cast<std::uint32_t>(per_step[k].size());
         out.shapes_.insert(out.shapes_.end(), per_step[k].begin(), per_step[k].end());
     }
