@@ -471,12 +471,21 @@ TEST(CliBatch, BudgetSharesTheTimeAndEveryStartedScenarioWritesASolution) {
     EXPECT_LT(secs, 1.5 + 1.0) << r.err;
     const std::string csv = test::read_text(out / "summary.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+    // Every scenario that started wrote its solution; a slow build (the sanitizers') may use the
+    // budget up before the third starts, which then has a budget row and no solution.
+    std::size_t started = 0;
     for (const char* name : {"a", "b", "c"}) {
+        const auto row = csv.find(std::string("/") + name + ".xml,");
+        ASSERT_NE(row, std::string::npos) << csv;
+        if (csv.compare(csv.find(',', csv.find(',', row) + 1) + 1, 7, "budget,") == 0)
+            continue;
+        ++started;
         EXPECT_TRUE(std::filesystem::exists(out / name /
                                             "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml"))
             << name << "\n"
             << csv;
     }
+    EXPECT_GE(started, 2u) << csv;
 }
 
 TEST(CliBatch, AUsedUpBudgetStartsNothingAndSaysSo) {
