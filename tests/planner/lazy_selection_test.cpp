@@ -46,7 +46,9 @@ void expect_same_cycle(const CycleResult& lazy, const CycleResult& reference,
 }
 
 // Scenarios with goal-reaching cycles of several kinds: an urban junction, a highway, a
-// T-junction, a lane change into the goal lanelet (goal search over denser levels), a stop.
+// T-junction, a lane change into the goal lanelet (goal search over denser levels), a stop, a
+// merge whose goal no candidate reaches (every margin of the goal search, cycle after cycle) and
+// a start that leaves the road (the road verdicts kept across the ladder).
 TEST(LazySelection, ChoosesAsTheExhaustiveSearchOnEveryCorpusCycle) {
     const auto dir = frenetix::test::corpus_dir();
     if (!dir) {
@@ -54,8 +56,9 @@ TEST(LazySelection, ChoosesAsTheExhaustiveSearchOnEveryCorpusCycle) {
                         "../shared/scenarios";
     }
     std::size_t cycles = 0, goal_cycles = 0;
-    for (const char* id : {"DEU_Flensburg-56_1_T-1", "USA_US101-13_2_T-1",
-                           "ZAM_Tjunction-1_277_T-1", "USA_US101-1_1_S-1"}) {
+    for (const char* id :
+         {"DEU_Flensburg-56_1_T-1", "USA_US101-13_2_T-1", "ZAM_Tjunction-1_277_T-1",
+          "USA_US101-1_1_S-1", "ZAM_Merge-1_1_T-1", "ESP_Ceuta-11_1_T-1"}) {
         const auto s =
             scenario::read_scenario(*dir / "noninteractive" / (std::string(id) + ".xml"));
         PlannerSetup with_probe = setup();

@@ -15,10 +15,22 @@ void TrackingCache::reset(std::size_t candidates, std::size_t steps) {
     steps_ = steps;
     done_.assign(candidates, 0);
     state_.resize(candidates);
+    memo_.assign(candidates, Memo{});
+    clear_box_ = {};
     for (auto* ch : {&x_, &y_, &psi_, &v_}) {
         if (ch->size() < candidates * steps)
             ch->resize(candidates * steps);
     }
+}
+
+void TrackingCache::use_box(const checks::EgoFootprint& ego) {
+    const bool inside = ego.length <= clear_box_.length && ego.width <= clear_box_.width &&
+                        ego.center_offset == clear_box_.center_offset;
+    if (!inside) {
+        for (Memo& m : memo_)
+            m.clear = 0;
+    }
+    clear_box_ = ego;
 }
 
 bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
@@ -122,8 +134,9 @@ std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction
     return pass;
 }
 
-/// One candidate's tracked path, simulated on demand up to the step asked for: into the cache
-/// (kept for later searches over the same evaluation) or into the task's scratch.
+/// One candidate's tracked path, simulated on demand up to the step asked for, and what is known
+/// of it: in the cache (kept for later searches over the same evaluation) or in the task's
+/// scratch.
 class TrackedPath {
   public:
     TrackedPath(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& scratch)
@@ -135,11 +148,19 @@ class TrackedPath {
             x_ = k.x(c), y_ = k.y(c), psi_ = k.psi(c), sv_ = k.v(c);
             done_ = &k.done(c);
             state_ = &k.state(c);
+            goal_ = &k.goal(c);
+            clear_ = &k.clear(c);
+            road_ok_ = &k.road_ok(c);
+            road_off_ = &k.road_off(c);
         } else {
             x_ = scratch.sx.data(), y_ = scratch.sy.data(), psi_ = scratch.st.data();
             sv_ = scratch.sv.data();
             done_ = &local_done_;
             state_ = &local_state_;
+            goal_ = &local_goal_;
+            clear_ = &local_clear_;
+            road_ok_ = &local_road_ok_;
+            road_off_ = &local_road_off_;
         }
     }
     /// Simulates up to step i (inclusive) if not done yet.
@@ -159,6 +180,35 @@ class TrackedPath {
     [[nodiscard]] const double* y() const { return y_; }
     [[nodiscard]] const double* psi() const { return psi_; }
     [[nodiscard]] const double* v() const { return sv_; }
+    /// TrackingCache::goal's value for this candidate.
+    [[nodiscard]] std::int32_t& goal() { return *goal_; }
+
+    /// Whether one of the (simulated) states [0, n) hits an obstacle: only those after the ones
+    /// known collision-free are checked.
+    bool hits(const prediction::Occupancy& world, int first_step, std::size_t n) {
+        const std::size_t k = *clear_;
+        if (k >= n)
+            return false;
+        const auto hit =
+            checks::first_collision(world, first_step + static_cast<int>(k), {x_ + k, n - k},
+                                    {y_ + k, n - k}, {psi_ + k, n - k}, checks_.ego);
+        *clear_ = static_cast<std::uint32_t>(hit ? hit->step - first_step : static_cast<int>(n));
+        return hit.has_value();
+    }
+    /// Whether one of the (simulated) states [0, n) leaves the road.
+    bool leaves_road(std::size_t n) {
+        if (*road_off_ >= 0)
+            return static_cast<std::size_t>(*road_off_) < n;
+        for (std::size_t i = *road_ok_; i < n; ++i) {
+            if (!stays_on_road(*checks_.road, {x_ + i, 1}, {y_ + i, 1}, {psi_ + i, 1},
+                               checks_.road_box)) {
+                *road_off_ = static_cast<std::int32_t>(i);
+                return true;
+            }
+        }
+        *road_ok_ = std::max(*road_ok_, static_cast<std::uint32_t>(n));
+        return false;
+    }
 
   private:
     std::span<const double> v_, kappa_;
@@ -166,47 +216,61 @@ class TrackedPath {
     double *x_, *y_, *psi_, *sv_;
     std::size_t* done_;
     KsState* state_;
+    std::int32_t* goal_;
+    std::uint32_t *clear_, *road_ok_;
+    std::int32_t* road_off_;
     std::size_t local_done_ = 0;
     KsState local_state_{};
+    std::int32_t local_goal_ = TrackingCache::kGoalUnknown;
+    std::uint32_t local_clear_ = 0, local_road_ok_ = 0;
+    std::int32_t local_road_off_ = -1;
 };
 
-/// judge_candidate in the goal pass with a tracked path: simulated step by step, only until its
-/// first goal state (what follows is not checked anyway), and given up as soon as the goal is
-/// out of reach from where the ego is (goal_near with the remaining steps' bound).
-std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
-                                 const prediction::Occupancy& world, int first_step,
-                                 const SelectionChecks& checks) {
-    const std::size_t n = e.steps();
-    if (checks.tracking == nullptr || n > kMaxSteps)
-        return judge_candidate(e, c, world, first_step, checks, true);
+/// The index of the tracked path's first goal state (TrackingCache::kNoGoal: none), simulated
+/// step by step only until it (what follows is not checked anyway) and given up as soon as the
+/// goal is out of reach from where the ego is (goal_near with the remaining steps' bound).
+std::int32_t first_goal_stepwise(const Evaluator& e, std::size_t c, int first_step,
+                                 const SelectionChecks& checks, TrackedPath& p) {
     if (!may_reach_goal(e, c, first_step, checks))
-        return misses_goal;
+        return TrackingCache::kNoGoal;
+    const std::size_t n = e.steps();
     const auto v = e.v(c);
     double v_top = checks.start.v;
     for (const double vi : v)
         v_top = std::max(v_top, vi);
     const int last = first_step + static_cast<int>(n) - 1;
-    Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
-    TrackedPath p(e, c, checks, scratch);
-    std::size_t g = n;  // the first goal state
-    for (std::size_t i = 0; i < n && g == n; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         p.ensure(i);
         const int step = first_step + static_cast<int>(i);
-        if (checks.reaches_goal(step, p.x()[i], p.y()[i], p.psi()[i], p.v()[i])) {
-            g = i;
-        } else if (checks.goal_near && i + 1 < n) {
+        if (checks.reaches_goal(step, p.x()[i], p.y()[i], p.psi()[i], p.v()[i]))
+            return static_cast<std::int32_t>(i);
+        if (checks.goal_near && i + 1 < n) {
             const double reach = static_cast<double>(n - 1 - i) * checks.dt * v_top;
             if (!checks.goal_near(step + 1, last, {p.x()[i], p.y()[i]},
                                   reach * (1.0 + 1e-6) + 1e-3))
-                return misses_goal;
+                return TrackingCache::kNoGoal;
         }
     }
-    if (g == n)
+    return TrackingCache::kNoGoal;
+}
+
+/// judge_candidate in the goal pass with a tracked path (the first goal state found once per
+/// candidate and evaluation: it does not depend on the margin).
+std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
+                                 const prediction::Occupancy& world, int first_step,
+                                 const SelectionChecks& checks) {
+    if (checks.tracking == nullptr || e.steps() > kMaxSteps)
+        return judge_candidate(e, c, world, first_step, checks, true);
+    Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
+    TrackedPath p(e, c, checks, scratch);
+    if (p.goal() == TrackingCache::kGoalUnknown)
+        p.goal() = first_goal_stepwise(e, c, first_step, checks, p);
+    if (p.goal() == TrackingCache::kNoGoal)
         return misses_goal;
-    const std::span<const double> x{p.x(), g + 1}, y{p.y(), g + 1}, th{p.psi(), g + 1};
-    if (checks::first_collision(world, first_step, x, y, th, checks.ego))
+    const std::size_t n = static_cast<std::size_t>(p.goal()) + 1;
+    if (p.hits(world, first_step, n))
         return collides;
-    if (checks.road != nullptr && !stays_on_road(*checks.road, x, y, th, checks.road_box))
+    if (checks.road != nullptr && p.leaves_road(n))
         return leaves_road;
     return pass;
 }
@@ -225,12 +289,10 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
     TrackedPath p(e, c, checks, scratch);
     for (std::size_t i = 0; i < n; ++i) {
         p.ensure(i);
-        if (checks::first_collision(world, first_step + static_cast<int>(i), {p.x() + i, 1},
-                                    {p.y() + i, 1}, {p.psi() + i, 1}, checks.ego))
+        if (p.hits(world, first_step, i + 1))
             return collides;
     }
-    if (checks.road != nullptr &&
-        !stays_on_road(*checks.road, {p.x(), n}, {p.y(), n}, {p.psi(), n}, checks.road_box))
+    if (checks.road != nullptr && p.leaves_road(n))
         return leaves_road;
     return pass;
 }
@@ -361,6 +423,8 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
 Selection select_collision_free(const Evaluator& e, const prediction::Occupancy& world,
                                 int first_step, const SelectionChecks& checks) {
     init_fates(e, checks);
+    if (checks.cache != nullptr)
+        checks.cache->use_box(checks.ego);
     if (checks.exhaustive)
         return select_exhaustive(e, world, first_step, checks);
     Selection sel;

@@ -49,10 +49,34 @@ class TrackingCache {
     [[nodiscard]] double* psi(std::size_t c) { return psi_.data() + c * steps_; }
     [[nodiscard]] double* v(std::size_t c) { return v_.data() + c * steps_; }
 
+    /// What the searches learnt of candidate c's tracked path that a smaller margin does not
+    /// change, so that the ladder's later searches skip it: the index of its first goal state
+    /// (kGoalUnknown until a goal pass judged it, kNoGoal when it has none), ...
+    static constexpr std::int32_t kGoalUnknown = -2;
+    static constexpr std::int32_t kNoGoal = -1;
+    [[nodiscard]] std::int32_t& goal(std::size_t c) { return memo_[c].goal; }
+    /// ... how many leading states are known on the road, and the first off it (-1: none known),
+    [[nodiscard]] std::uint32_t& road_ok(std::size_t c) { return memo_[c].road_ok; }
+    [[nodiscard]] std::int32_t& road_off(std::size_t c) { return memo_[c].road_off; }
+    /// ... and how many leading states are known collision-free with the collision box of
+    /// use_box() (and so with any box inside it).
+    [[nodiscard]] std::uint32_t& clear(std::size_t c) { return memo_[c].clear; }
+    /// Before a search with collision box `ego`: what is known collision-free stays known when
+    /// `ego` fits inside the box it was found with (a smaller margin), else it is forgotten.
+    void use_box(const checks::EgoFootprint& ego);
+
   private:
+    struct Memo {
+        std::int32_t goal = kGoalUnknown;
+        std::uint32_t road_ok = 0;
+        std::int32_t road_off = -1;
+        std::uint32_t clear = 0;
+    };
     std::size_t steps_ = 0;
     std::vector<std::size_t> done_;
     std::vector<KsState> state_;
+    std::vector<Memo> memo_;
+    checks::EgoFootprint clear_box_{};     // the box the clear() counts hold for
     std::vector<double> x_, y_, psi_, v_;  // candidate x step, grown on demand, never shrunk
 };
 
