@@ -377,11 +377,21 @@ bool DrivableArea::contains(const OrientedBox& box) const {
     // Inside iff the centre is on the road and no boundary piece meets the box (a hole or a
     // notch inside the box always has a boundary piece crossing or inside it).
     const auto& c = box.corners();
+    // The grid gives every piece in the cells the box touches (some twice): a piece whose bounds
+    // miss the box's, grown by far more than the rounding of the tests below, can neither end
+    // inside the box nor cross its sides.
+    const Aabb b = box.aabb();
+    const double grow = 1e-6 + 1e-9 * std::max({std::abs(b.min_x), std::abs(b.max_x),
+                                                std::abs(b.min_y), std::abs(b.max_y)});
+    const Aabb near{b.min_x - grow, b.min_y - grow, b.max_x + grow, b.max_y + grow};
     bool crossed = false;
-    impl_->segment_grid.query(box.aabb(), [&](std::uint32_t k) {
+    impl_->segment_grid.query(b, [&](std::uint32_t k) {
         if (crossed)
             return;
         const auto& sg = impl_->segments[k];
+        if (std::max(sg.a.x, sg.b.x) < near.min_x || std::min(sg.a.x, sg.b.x) > near.max_x ||
+            std::max(sg.a.y, sg.b.y) < near.min_y || std::min(sg.a.y, sg.b.y) > near.max_y)
+            return;
         if (box.contains(sg.a) || box.contains(sg.b)) {
             crossed = true;
             return;

@@ -148,6 +148,19 @@ TEST(TrackingCache, WhatASearchKeepsHoldsAtEverySmallerMargin) {
                 ASSERT_TRUE(collides_at(c, clear)) << margin << " candidate " << c;
             }
             kept_clear += clear > 0 ? 1 : 0;
+            // The fate is the first state that fails (up to the goal state, where the solution
+            // would end), a collision before leaving the road at the same state.
+            if (fates[c] == CandidateFate::colliding || fates[c] == CandidateFate::off_road) {
+                const std::size_t len =
+                    first_goal[c] >= 0 ? static_cast<std::size_t>(first_goal[c]) + 1 : n;
+                std::size_t i = 0;
+                while (i < len && !collides_at(c, i) && on_road_at(c, i))
+                    ++i;
+                ASSERT_LT(i, len) << c;
+                EXPECT_EQ(fates[c],
+                          collides_at(c, i) ? CandidateFate::colliding : CandidateFate::off_road)
+                    << margin << " candidate " << c << " state " << i;
+            }
             for (std::size_t i = 0; i < cache.road_ok(c); ++i)
                 ASSERT_TRUE(on_road_at(c, i)) << c << " state " << i;
             if (const std::int32_t off = cache.road_off(c); off >= 0) {

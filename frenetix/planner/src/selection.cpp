@@ -115,7 +115,8 @@ bool may_reach_goal(const Evaluator& e, std::size_t c, int first_step,
 
 /// One candidate judged: with `goal_pass`, misses_goal unless its path reaches the goal (and
 /// then checked up to its first goal state); otherwise checked over its whole path (or up to a
-/// goal state, when one is reached).
+/// goal state, when one is reached). The verdict is the first state that fails, in time order
+/// (a collision before leaving the road at the same state): the stepwise searches stop there.
 std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction::Occupancy& world,
                              int first_step, const SelectionChecks& checks, bool goal_pass) {
     if (goal_pass && !may_reach_goal(e, c, first_step, checks))
@@ -126,12 +127,14 @@ std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction
     if (goal_pass && !g)
         return misses_goal;
     const std::size_t n = g ? *g + 1 : path.x.size();
-    const auto x = path.x.first(n), y = path.y.first(n), th = path.theta.first(n);
-    if (checks::first_collision(world, first_step, x, y, th, checks.ego))
-        return collides;
-    if (checks.road != nullptr && !stays_on_road(*checks.road, x, y, th, checks.road_box))
+    const auto hit = checks::first_collision(world, first_step, path.x.first(n), path.y.first(n),
+                                             path.theta.first(n), checks.ego);
+    const std::size_t before = hit ? static_cast<std::size_t>(hit->step - first_step) : n;
+    if (checks.road != nullptr &&
+        !stays_on_road(*checks.road, path.x.first(before), path.y.first(before),
+                       path.theta.first(before), checks.road_box))
         return leaves_road;
-    return pass;
+    return hit ? collides : pass;
 }
 
 /// One candidate's tracked path, simulated on demand up to the step asked for, and what is known
@@ -182,9 +185,11 @@ class TrackedPath {
     [[nodiscard]] const double* v() const { return sv_; }
     /// TrackingCache::goal's value for this candidate.
     [[nodiscard]] std::int32_t& goal() { return *goal_; }
+    /// How many leading states are known collision-free.
+    [[nodiscard]] std::size_t clear() const { return *clear_; }
 
     /// Whether one of the (simulated) states [0, n) hits an obstacle: only those after the ones
-    /// known collision-free are checked.
+    /// known collision-free are checked (clear() then says which one hit).
     bool hits(const prediction::Occupancy& world, int first_step, std::size_t n) {
         const std::size_t k = *clear_;
         if (k >= n)
@@ -268,17 +273,17 @@ std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
     if (p.goal() == TrackingCache::kNoGoal)
         return misses_goal;
     const std::size_t n = static_cast<std::size_t>(p.goal()) + 1;
-    if (p.hits(world, first_step, n))
-        return collides;
-    if (checks.road != nullptr && p.leaves_road(n))
+    const bool hit = p.hits(world, first_step, n);
+    if (checks.road != nullptr && p.leaves_road(hit ? p.clear() : n))
         return leaves_road;
-    return pass;
+    return hit ? collides : pass;
 }
 
 /// judge_candidate outside the goal pass, for a search whose goal pass has run (or that has no
 /// goal test): no candidate left reaches the goal, so none is cut at a goal state, and the
-/// tracked path is simulated step by step and checked as it goes. A colliding candidate costs
-/// only the steps up to its collision (the simulation is most of the selection's time).
+/// tracked path is simulated step by step and checked as it goes. A candidate that collides or
+/// leaves the road costs only the steps up to there (the simulation is most of the selection's
+/// time).
 std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
                                     const prediction::Occupancy& world, int first_step,
                                     const SelectionChecks& checks) {
@@ -291,9 +296,9 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
         p.ensure(i);
         if (p.hits(world, first_step, i + 1))
             return collides;
+        if (checks.road != nullptr && p.leaves_road(i + 1))
+            return leaves_road;
     }
-    if (checks.road != nullptr && p.leaves_road(n))
-        return leaves_road;
     return pass;
 }
 
