@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <frenetix/common/ks_model.hpp>
 #include <frenetix/common/vec2.hpp>
@@ -39,11 +40,24 @@ KsState ks_integrate(const VehicleParameters& p, const KsState& s0, const KsInpu
                      int substeps) {
     KsState s = s0;
     const double h = dt / substeps;
+    // ks_derivative with tan(delta) remembered for the last angle: with a constant steering
+    // rate the two midpoint stages have the same angle, often a substep's start the last
+    // stage's (the tangent is a fifth of a tracked step's time). Bit for bit ks_derivative.
+    double last_delta = std::numeric_limits<double>::quiet_NaN(), last_tan = 0.0;
+    auto derivative = [&](const KsState& x) {
+        if (!(x.delta == last_delta)) {
+            last_delta = x.delta;
+            last_tan = std::tan(x.delta);
+        }
+        return KsState{x.v * std::cos(x.psi), x.v * std::sin(x.psi),
+                       ks_steering_rate(p, x.delta, u.v_delta), ks_acceleration(p, x.v, u.a),
+                       x.v / p.wheelbase() * last_tan};
+    };
     for (int i = 0; i < substeps; ++i) {
-        const KsState k1 = ks_derivative(p, s, u);
-        const KsState k2 = ks_derivative(p, axpy(s, 0.5 * h, k1), u);
-        const KsState k3 = ks_derivative(p, axpy(s, 0.5 * h, k2), u);
-        const KsState k4 = ks_derivative(p, axpy(s, h, k3), u);
+        const KsState k1 = derivative(s);
+        const KsState k2 = derivative(axpy(s, 0.5 * h, k1));
+        const KsState k3 = derivative(axpy(s, 0.5 * h, k2));
+        const KsState k4 = derivative(axpy(s, h, k3));
         s = {s.x + h / 6.0 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x),
              s.y + h / 6.0 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
              s.delta + h / 6.0 * (k1.delta + 2 * k2.delta + 2 * k3.delta + k4.delta),
