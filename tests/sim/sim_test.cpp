@@ -5,14 +5,17 @@
 #include <fstream>
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/config.hpp>
+#include <frenetix/common/spawn.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/cosimulation.hpp>
@@ -293,6 +296,44 @@ TEST(SumoFaults, SumoKilledMidRunKeepsTheExecutedStates) {
     EXPECT_EQ(r.run.states.size(), static_cast<std::size_t>(step_calls) + 1);
     ASSERT_TRUE(r.simulated.has_value());
     EXPECT_FALSE(process_alive(pid));
+}
+
+// `frenetix simulate` killed with SIGKILL (it cleans up nothing) at moments from before SUMO
+// has its client to mid-run: SUMO must end too. Before it connects, SUMO would wait for a client
+// forever; the kernel kills it with its parent (SpawnRequest::die_with_parent).
+TEST(SumoFaults, SumoEndsWhenSimulateIsKilledBySigkill) {
+    test::TempDir dir;
+    const auto folder = test::write_sumo_fixture(dir.path());
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    ASSERT_GE(null, 0);
+    for (const int delay_ms : {10, 30, 50, 80, 120, 200, 350}) {
+        const int port = SumoSimulator::free_port();
+        SpawnRequest r;
+        r.argv = {kExe,
+                  "simulate",
+                  folder.string(),
+                  "--out",
+                  (dir.path() / ("out" + std::to_string(delay_ms))).string(),
+                  "--sumo-port",
+                  std::to_string(port)};
+        r.stdout_fd = r.stderr_fd = null;
+        const pid_t simulate = spawn_process(r);
+        ::usleep(static_cast<useconds_t>(delay_ms) * 1000);
+        ::kill(simulate, SIGKILL);
+        ::waitpid(simulate, nullptr, 0);
+        bool gone = false;
+        for (int i = 0; i < 30 && !gone; ++i) {  // up to 3 s
+            gone = sumo_gone(port);
+            if (!gone)
+                ::usleep(100000);
+        }
+        EXPECT_TRUE(gone) << "SUMO on port " << port << " outlived simulate killed after "
+                          << delay_ms << " ms";
+        if (!gone)
+            (void)test::run_command("pkill -KILL -f -- '--remote-port " + std::to_string(port) +
+                                    "( |$)'");
+    }
+    ::close(null);
 }
 
 TEST(Simulate, CorpusInteractiveScenariosRun) {

@@ -231,6 +231,9 @@ void SumoSimulator::start() {
     spawn.search_path = true;
     spawn.environment = sumo_environment();
     spawn.stdout_fd = spawn.stderr_fd = log_fd;
+    // SUMO waits for its client until one connects: if we are killed before (or while) talking
+    // to it, the kernel ends it too.
+    spawn.die_with_parent = true;
     try {
         pid_ = spawn_process(spawn);
     } catch (const SpawnError& e) {  // e.g. no such binary

@@ -23,6 +23,12 @@ struct SpawnRequest {
     std::vector<std::string> environment;
     int stdout_fd = -1;  ///< becomes the child's stdout (-1: ours)
     int stderr_fd = -1;  ///< becomes the child's stderr (-1: ours)
+    /// The kernel kills the child (SIGKILL) when the thread that started it ends, however it
+    /// ends (our process killed with SIGKILL included), so that a server we started cannot
+    /// outlive us. posix_spawn has no such attribute: the child is then started with fork and
+    /// execve, running only async-signal-safe calls in between (the program is looked up in PATH
+    /// before the fork). Start such children from a thread that lives as long as they should.
+    bool die_with_parent = false;
 };
 
 /// Starts a child process with posix_spawn, so that none of our code runs in the child between
