@@ -16,6 +16,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # project, off when another project adds it with add_subdirectory or FetchContent.
 option(FRENETIX_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FRENETIX_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang; preset fuzz)" OFF)
+option(FRENETIX_TSAN "Build with ThreadSanitizer (clang; preset tsan)" OFF)
+if(FRENETIX_TSAN AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # GCC has no ignore list: TBB's headers would be instrumented, and TBB's library is not.
+  message(FATAL_ERROR "FRENETIX_TSAN needs clang (the tsan preset uses clang++-14)")
+endif()
 option(FRENETIX_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(FRENETIX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(FRENETIX_WERROR "Treat warnings in frenetix's own targets as errors" ${PROJECT_IS_TOP_LEVEL})

@@ -19,6 +19,13 @@ function(frenetix_target_defaults target)
                                              -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  if(FRENETIX_TSAN)
+    # TBB's headers stay uninstrumented like its library (tools/tsan/ignorelist.txt); what TBB
+    # synchronises is told to ThreadSanitizer by frenetix::TsanRegion.
+    target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer
+      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tools/tsan/ignorelist.txt)
+    target_link_options(${target} PRIVATE -fsanitize=thread)
+  endif()
   if(FRENETIX_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)

@@ -8,6 +8,7 @@
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
+#include <frenetix/common/tsan_region.hpp>
 #include <frenetix/planner/evaluator.hpp>
 
 namespace frenetix::planner {
@@ -93,6 +94,32 @@ void Evaluator::generate(const EvaluationRequest& req) {
     tabulate();
 }
 
+void Evaluator::tabulate_longitudinal(std::size_t l) {
+    const std::size_t n = steps_;
+    const double dt = sampling_.dt;
+    const auto& p = lon_poly_[l];
+    const double T = lon_T_[l];
+    LonStep* row = lon_steps_.data() + l * n;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) * dt;
+        LonStep& o = row[i];
+        if (low_velocity_) {
+            // eval's fused form, as low-velocity mode has always converted.
+            const auto e = p.eval(std::min(t, T));
+            o = t <= T ? LonStep{e.x, e.dx, e.ddx, 0.0}
+                       : LonStep{e.x + e.dx * (t - T), e.dx, 0.0, 0.0};
+        } else if (t <= T) {
+            p.eval2(t, o.s, o.s_dot, o.s_ddot);
+        } else {
+            double sT = 0.0, vT = 0.0, aT = 0.0;
+            p.eval2(T, sT, vT, aT);
+            o = {sT + vT * (t - T), vT, 0.0, 0.0};
+        }
+        o.inv_s_dot = o.s_dot > kMinSpeed ? 1.0 / o.s_dot : 0.0;
+        stations_[l * n + i] = frame_.station(o.s);
+    }
+}
+
 void Evaluator::tabulate() {
     // Every longitudinal profile is paired with every lateral one of its end time: its states and
     // the frame's stations along it are computed here once, not once per pair.
@@ -101,43 +128,35 @@ void Evaluator::tabulate() {
     lon_steps_.resize(lon_poly_.size() * n);
     stations_.resize(lon_poly_.size() * n);
     lat_steps_.resize(low_velocity_ ? 0 : lat_poly_.size() * n);
+    TsanRegion region;
     arena_->arena.execute([&] {
-        tbb::parallel_for(std::size_t{0}, lon_poly_.size(), [&](std::size_t l) {
-            if (lon_reject_[l] != Infeasibility::none)
-                return;
-            const auto& p = lon_poly_[l];
-            const double T = lon_T_[l];
-            LonStep* row = lon_steps_.data() + l * n;
-            for (std::size_t i = 0; i < n; ++i) {
-                const double t = static_cast<double>(i) * dt;
-                LonStep& o = row[i];
-                if (low_velocity_) {
-                    // eval's fused form, as low-velocity mode has always converted.
-                    const auto e = p.eval(std::min(t, T));
-                    o = t <= T ? LonStep{e.x, e.dx, e.ddx, 0.0}
-                               : LonStep{e.x + e.dx * (t - T), e.dx, 0.0, 0.0};
-                } else if (t <= T) {
-                    p.eval2(t, o.s, o.s_dot, o.s_ddot);
-                } else {
-                    double sT = 0.0, vT = 0.0, aT = 0.0;
-                    p.eval2(T, sT, vT, aT);
-                    o = {sT + vT * (t - T), vT, 0.0, 0.0};
-                }
-                o.inv_s_dot = o.s_dot > kMinSpeed ? 1.0 / o.s_dot : 0.0;
-                stations_[l * n + i] = frame_.station(o.s);
+        // Range bodies (not the index overload, whose wrapper TBB builds on this stack).
+        const auto longitudinal = [&](const tbb::blocked_range<std::size_t>& r) {
+            const auto task = region.task();
+            for (std::size_t l = r.begin(); l != r.end(); ++l) {
+                if (lon_reject_[l] == Infeasibility::none)
+                    tabulate_longitudinal(l);
             }
-        });
-        tbb::parallel_for(std::size_t{0}, lat_steps_.size() / std::max<std::size_t>(n, 1),
-                          [&](std::size_t l) {
-                              for (std::size_t i = 0; i < n; ++i) {
-                                  const double t = static_cast<double>(i) * dt;
-                                  LatStep& o = lat_steps_[l * n + i];
-                                  o = {lat_d1_[l], 0.0, 0.0};
-                                  if (t <= lat_T_[l])
-                                      lateral_at(l, t, o.d, o.d_dot, o.d_ddot);
-                              }
-                          });
+        };
+        const auto lateral = [&](const tbb::blocked_range<std::size_t>& r) {
+            const auto task = region.task();
+            for (std::size_t l = r.begin(); l != r.end(); ++l) {
+                for (std::size_t i = 0; i < n; ++i) {
+                    const double t = static_cast<double>(i) * dt;
+                    LatStep& o = lat_steps_[l * n + i];
+                    o = {lat_d1_[l], 0.0, 0.0};
+                    if (t <= lat_T_[l])
+                        lateral_at(l, t, o.d, o.d_dot, o.d_ddot);
+                }
+            }
+        };
+        region.fork(longitudinal, lateral);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lon_poly_.size()), longitudinal);
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, lat_steps_.size() / std::max<std::size_t>(n, 1)),
+            lateral);
     });
+    region.joined();
 }
 
 void Evaluator::build_longitudinal_set(std::span<const double> times, std::size_t per_time) {
@@ -425,15 +444,18 @@ double Evaluator::cost_of(std::size_t c, const Scratch& scratch) const {
 void Evaluator::evaluate_candidates() {
     const std::size_t count = pairs_.size();
     const auto block = static_cast<std::size_t>(config_.block_size);
+    TsanRegion region;
     arena_->arena.execute([&] {
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, count, block),
-            [&](const tbb::blocked_range<std::size_t>& r) {
-                for (std::size_t c = r.begin(); c != r.end(); ++c)
-                    evaluate_one(c);
-            },
-            tbb::simple_partitioner());
+        const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
+            const auto task = region.task();
+            for (std::size_t c = r.begin(); c != r.end(); ++c)
+                evaluate_one(c);
+        };
+        region.fork(body);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, block), body,
+                          tbb::simple_partitioner());
     });
+    region.joined();
     // Counting after the parallel pass keeps the counts independent of scheduling.
     result_.feasible = 0;
     for (std::size_t c = 0; c < count; ++c) {
@@ -460,7 +482,12 @@ void Evaluator::rank() {
             return cost_[l] < cost_[r];
         return l < r;
     };
+#ifdef FRENETIX_TSAN
+    // TBB's sort runs in tasks TsanRegion cannot reach; the order is the same (see above).
+    std::sort(order.begin(), order.end(), before);
+#else
     arena_->arena.execute([&] { tbb::parallel_sort(order.begin(), order.end(), before); });
+#endif
 }
 
 }  // namespace frenetix::planner

@@ -6,6 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <frenetix/common/tsan_region.hpp>
 #include <frenetix/planner/selection.hpp>
 #include <frenetix/planner/tracking.hpp>
 
@@ -328,14 +329,17 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
          begin += batch, batch = std::min(2 * batch, 64 * first_batch)) {
         const std::size_t end = std::min(order.size(), begin + batch);
         verdict.assign(end - begin, pass);
+        TsanRegion region;
         e.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4),
-                              [&](const tbb::blocked_range<std::size_t>& r) {
-                                  for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                                      verdict[k - begin] = judge(ranking[order[k]]);
-                                  }
-                              });
+            const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
+                const auto task = region.task();
+                for (std::size_t k = r.begin(); k != r.end(); ++k)
+                    verdict[k - begin] = judge(ranking[order[k]]);
+            };
+            region.fork(body);
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4), body);
         });
+        region.joined();
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint8_t v = verdict[k - begin];
             if (v == misses_goal)
@@ -393,17 +397,20 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
     std::vector<std::uint8_t> first_mask;  // ranking positions checked in the first pass
     if (checks.reaches_goal) {
         std::vector<std::uint8_t> reaches(feasible, 0);
+        TsanRegion region;
         e.execute([&] {
-            tbb::parallel_for(
-                tbb::blocked_range<std::size_t>(0, feasible, 64),
-                [&](const tbb::blocked_range<std::size_t>& r) {
-                    for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                        Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-                        path_of(e, ranking[k], checks, path);
-                        reaches[k] = first_goal_state(path, first_step, checks).has_value();
-                    }
-                });
+            const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
+                const auto task = region.task();
+                for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                    Path path;  // 32 KB on the task's stack: nothing allocated per candidate
+                    path_of(e, ranking[k], checks, path);
+                    reaches[k] = first_goal_state(path, first_step, checks).has_value();
+                }
+            };
+            region.fork(body);
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, feasible, 64), body);
         });
+        region.joined();
         std::vector<std::size_t> first;
         for (std::size_t k = 0; k < feasible; ++k) {
             if (reaches[k])

@@ -177,6 +177,8 @@ class Evaluator {
     void pair_profiles(std::size_t n_times, std::size_t per_time);
     /// The 1-D profiles' states per step and the frame's stations along the longitudinal ones.
     void tabulate();
+    /// One longitudinal profile's states and stations (a task of tabulate).
+    void tabulate_longitudinal(std::size_t l);
     /// Lateral profile l at time t (t <= its T).
     void lateral_at(std::size_t l, double t, double& d, double& d_dot, double& d_ddot) const;
 
