@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <malloc.h>
+
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
@@ -32,12 +34,22 @@ bool die_with_parent() {
     return std::to_string(::getppid()) == parent;
 }
 
+/// A scenario is planned several times (approach factors, retries), and each run's evaluators
+/// allocate and free tens of MB of candidate buffers (3 MB per channel at the densest level). By
+/// default glibc maps such blocks afresh and returns them at free, so every run faults the same
+/// pages in again; kept in the heap (no mmap below 32 MB, no trimming), later runs reuse them.
+void keep_freed_buffers() {
+    ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace frenetix::cli;
     if (!die_with_parent())
         return kExitInternalError;
+    keep_freed_buffers();
     CLI::App app{
         "frenetix: a sampling-based Frenet motion planner for CommonRoad scenarios.\n"
         "Exit codes: 0 success, 1 the task ran but failed (e.g. no route), 2 bad input or usage, "
