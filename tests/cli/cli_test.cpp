@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -508,6 +509,97 @@ TEST(CliBatch, ABudgetThatIsNoDurationIsAnInputError) {
                                          quote(dir.path() / "out") + " --budget " + bad);
         EXPECT_EQ(r.exit_code, 2) << bad;
         EXPECT_NE(r.err.find("is not a duration"), std::string::npos) << bad << ": " << r.err;
+    }
+}
+
+/// The paths `frenetix batch PATH --shard SHARD --dry-run` lists (all with an empty SHARD).
+std::set<std::string> shard_list(const std::filesystem::path& in, const std::string& shard) {
+    const auto r =
+        test::run_command(kExe + " batch " + quote(in) + " --out " + quote(in / "unused") +
+                          (shard.empty() ? "" : " --shard " + shard) + " --dry-run");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::set<std::string> out;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+        out.insert(line);
+    return out;
+}
+
+// --shard K/N: every scenario in exactly one of the N parts, and adding scenarios to the set
+// moves none of those already there (a scenario's part depends on its name and N only).
+TEST(CliBatch, ShardsPartitionTheScenariosAndNewScenariosMoveNoOther) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    const auto one = dir.path() / "one.xml";
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(one)).exit_code, 0);
+    auto add = [&](int from, int to) {
+        for (int i = from; i < to; ++i) {
+            std::filesystem::create_symlink(one,
+                                            in / ("ZAM_Shard-" + std::to_string(i) + "_1_T-1.xml"));
+        }
+    };
+    add(0, 60);
+    std::map<std::string, int> part_of;
+    const auto all = shard_list(in, "");
+    ASSERT_EQ(all.size(), 60u);
+    for (int k = 1; k <= 3; ++k) {
+        const auto part = shard_list(in, std::to_string(k) + "/3");
+        EXPECT_GE(part.size(), 5u) << k;  // none of the three parts is (nearly) empty
+        for (const auto& f : part) {
+            EXPECT_TRUE(all.contains(f)) << f;
+            EXPECT_TRUE(part_of.emplace(f, k).second) << f << " is in two parts";
+        }
+    }
+    EXPECT_EQ(part_of.size(), all.size());  // and every one is in a part
+    add(60, 90);
+    std::size_t new_ones = 0;
+    for (int k = 1; k <= 3; ++k) {
+        for (const auto& f : shard_list(in, std::to_string(k) + "/3")) {
+            const auto was = part_of.find(f);
+            if (was == part_of.end())
+                ++new_ones;
+            else
+                EXPECT_EQ(was->second, k) << f << " moved";
+        }
+    }
+    EXPECT_EQ(new_ones, 30u);
+    EXPECT_EQ(shard_list(in, "1/1"), shard_list(in, ""));
+    EXPECT_FALSE(std::filesystem::exists(in / "unused"));  // a dry run creates nothing
+}
+
+// A shard is a batch of its own: it plans only its scenarios and writes only their rows.
+TEST(CliBatch, AShardPlansOnlyItsScenarios) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(in / "a.xml")).exit_code, 0);
+    for (const char* name : {"b", "c", "d"})
+        std::filesystem::copy_file(in / "a.xml", in / (std::string(name) + ".xml"));
+    std::size_t rows = 0;
+    for (const char* shard : {"1/2", "2/2"}) {
+        const auto mine = shard_list(in, shard);
+        const auto out = dir.path() / (std::string("out") + shard[0]);
+        const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
+                                         " --shard " + shard);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string csv = test::read_text(out / "summary.csv");
+        const auto lines = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));
+        EXPECT_EQ(lines, mine.size() + 1) << csv;
+        for (const auto& f : mine)
+            EXPECT_NE(csv.find(f + ","), std::string::npos) << f << "\n" << csv;
+        rows += lines - 1;
+    }
+    EXPECT_EQ(rows, 4u);
+}
+
+TEST(CliBatch, AShardThatIsNoKOfNIsAnInputError) {
+    test::TempDir dir;
+    for (const char* bad : {"0/3", "4/3", "1/0", "2", "a/b", "1/-2", "/3", "1/"}) {
+        const auto r = test::run_command(kExe + " batch " + quote(dir.path()) + " --out " +
+                                         quote(dir.path() / "out") + " --shard " + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad;
+        EXPECT_NE(r.err.find("expected K/N"), std::string::npos) << bad << ": " << r.err;
     }
 }
 

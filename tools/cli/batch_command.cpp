@@ -137,6 +137,8 @@ struct BatchOptions {
     std::string config;
     int threads = 1;
     std::string budget;  ///< empty: none
+    std::string shard;   ///< "K/N"; empty: all
+    bool dry_run = false;
 };
 
 /// A batch killed while appending a row leaves it cut short: the cut row is dropped (its
@@ -180,6 +182,7 @@ class BatchRun {
     void progress() const;
 
     BatchOptions o_;
+    Shard shard_;
     double budget_s_ = 0.0;
     fs::path dir_, csv_, self_;
     std::set<std::string> done_;
@@ -196,8 +199,11 @@ BatchRun::BatchRun(const BatchOptions& o) : o_(o) {
     if (o_.jobs < 1 || o_.timeout <= 0.0 || o_.threads < 1)
         throw std::invalid_argument("--jobs, --timeout and --threads must be positive");
     budget_s_ = o_.budget.empty() ? 0.0 : parse_duration(o_.budget);
+    if (!o_.shard.empty())
+        shard_ = parse_shard(o_.shard);
     dir_ = o_.out;
-    fs::create_directories(dir_);
+    if (!o_.dry_run)
+        fs::create_directories(dir_);
     csv_ = dir_ / "summary.csv";
     // The program run per scenario: this one, or FRENETIX_PLAN_BINARY (tests use it to make a
     // child that cannot start).
@@ -223,6 +229,8 @@ void BatchRun::read_done() {
 
 void BatchRun::collect_todo() {
     for (const auto& f : find_scenarios(o_.paths)) {
+        if (shard_.count > 1 && shard_of(scenario_name(f), shard_.count) != shard_.index)
+            continue;
         ++total_;
         if (!done_.contains(f.string()))
             todo_.push_back(f);
@@ -236,6 +244,12 @@ void BatchRun::collect_todo() {
 }
 
 int BatchRun::run() {
+    if (o_.dry_run) {
+        collect_todo();
+        for (const auto& f : todo_)
+            std::cout << f.string() << "\n";
+        return kExitOk;
+    }
     read_done();
     collect_todo();
     summary_.open(csv_, std::ios::app);
@@ -386,6 +400,8 @@ void add_batch_command(CLI::App& app, Action& action) {
     auto config = std::make_shared<std::string>();
     auto threads = std::make_shared<int>(1);
     auto budget = std::make_shared<std::string>();
+    auto shard = std::make_shared<std::string>();
+    auto dry_run = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand(
         "batch",
         "Plan many scenarios (files, or folders searched recursively for scenario XML; a folder "
@@ -411,9 +427,20 @@ void add_batch_command(CLI::App& app, Action& action) {
                     "(left x JOBS / scenarios not finished) as plan's --time-limit, so that a "
                     "scenario reaching it still writes its best solution so far; once the budget "
                     "is used up no scenario starts (status budget)");
-    cmd->callback([&action, paths, out, jobs, timeout, config, threads, budget] {
-        action = [paths, out, jobs, timeout, config, threads, budget] {
-            BatchRun run({*paths, *out, *jobs, *timeout, *config, *threads, *budget});
+    cmd->add_option(
+        "--shard", *shard,
+        "K/N: only part K (1..N) of the scenarios, for running one batch as N jobs "
+        "(e.g. a Slurm array) with one --out each. A scenario belongs to part "
+        "FNV-1a-64(name) mod N + 1, its name being the file name without .xml (the "
+        "benchmark ID) or an interactive folder's name: the parts do not depend on "
+        "which other scenarios there are, so adding scenarios moves none of the others");
+    cmd->add_flag("--dry-run", *dry_run,
+                  "print the scenarios this batch (or shard) would plan, one path per line, and "
+                  "plan none");
+    cmd->callback([&action, paths, out, jobs, timeout, config, threads, budget, shard, dry_run] {
+        action = [paths, out, jobs, timeout, config, threads, budget, shard, dry_run] {
+            BatchRun run(
+                {*paths, *out, *jobs, *timeout, *config, *threads, *budget, *shard, *dry_run});
             return run.run();
         };
     });

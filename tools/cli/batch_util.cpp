@@ -150,6 +150,44 @@ std::vector<fs::path> find_scenarios(const std::vector<std::string>& paths) {
     return {out.begin(), out.end()};
 }
 
+Shard parse_shard(std::string_view text) {
+    const std::string s(text);
+    const auto bad = [&] {
+        return std::invalid_argument("--shard '" + s +
+                                     "': expected K/N with 1 <= K <= N (e.g. 2/8)");
+    };
+    const auto slash = s.find('/');
+    if (slash == std::string::npos)
+        throw bad();
+    auto whole = [&](const std::string& part) {
+        if (part.empty() || part.size() > 6 ||
+            !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+            throw bad();
+        return std::stoi(part);
+    };
+    const Shard shard{whole(s.substr(0, slash)), whole(s.substr(slash + 1))};
+    if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+        throw bad();
+    return shard;
+}
+
+std::string scenario_name(const fs::path& p) {
+    if (is_interactive(p)) {
+        const fs::path clean = p.lexically_normal();
+        return (clean.filename().empty() ? clean.parent_path() : clean).filename().string();
+    }
+    return p.stem().string();
+}
+
+int shard_of(std::string_view name, int count) {
+    std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis
+    for (const char c : name) {
+        h ^= static_cast<unsigned char>(c);
+        h *= 1099511628211ULL;  // FNV prime
+    }
+    return static_cast<int>(h % static_cast<std::uint64_t>(count)) + 1;
+}
+
 double parse_duration(std::string_view text) {
     const std::string s(text);
     auto bad = [&] {

@@ -41,6 +41,22 @@ namespace frenetix::cli {
 /// Whether a path find_scenarios returned is an interactive scenario folder.
 [[nodiscard]] bool is_interactive(const std::filesystem::path& p);
 
+/// Part K of N of a batch (`--shard K/N`, 1 <= K <= N).
+struct Shard {
+    int index = 1;
+    int count = 1;
+};
+/// "K/N" with 1 <= K <= N; throws std::invalid_argument naming the text otherwise.
+[[nodiscard]] Shard parse_shard(std::string_view text);
+/// The name a scenario is sharded by: an interactive folder's name, else the file name without
+/// .xml (by CommonRoad's naming, the benchmark ID): renaming or moving the folder it is in does
+/// not move it to another shard.
+[[nodiscard]] std::string scenario_name(const std::filesystem::path& p);
+/// The shard (1..count) a scenario name belongs to: FNV-1a (64 bit) of the name modulo count.
+/// Each name's shard depends on the name and the count only, so adding scenarios to a set moves
+/// none of the others.
+[[nodiscard]] int shard_of(std::string_view name, int count);
+
 /// Starts `args` with spawn_process (its own process group) with stdout into a pipe (returned in
 /// out_fd, non-blocking) and stderr into `log`. Returns the pid; throws SpawnError when the
 /// program does not start, std::runtime_error when the pipe or the log cannot be opened.
