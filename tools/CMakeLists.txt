@@ -11,6 +11,8 @@ add_executable(frenetix
   cli/plan_command.cpp
   cli/batch_util.cpp
   cli/batch_command.cpp
+  cli/summary_table.cpp
+  cli/summary_command.cpp
   cli/config_lookup.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks

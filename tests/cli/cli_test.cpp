@@ -603,6 +603,126 @@ TEST(CliBatch, AShardThatIsNoKOfNIsAnInputError) {
     }
 }
 
+/// file -> (status, TR1) of a summary.csv (the first four columns are never quoted here).
+std::map<std::string, std::pair<std::string, std::string>> outcomes(
+    const std::filesystem::path& csv) {
+    std::map<std::string, std::pair<std::string, std::string>> out;
+    std::istringstream lines(test::read_text(csv));
+    std::string line;
+    std::getline(lines, line);  // header
+    while (std::getline(lines, line)) {
+        std::vector<std::string> f;
+        std::istringstream fields(line);
+        for (std::string x; f.size() < 5 && std::getline(fields, x, ',');)
+            f.push_back(x);
+        if (f.size() == 5)
+            out[f[0]] = {f[2], f[4]};
+    }
+    return out;
+}
+
+// The three shards of a batch merged: the same rows as the unsharded batch (statuses, TR1), in
+// file order, and a report; a shard missing, given twice or cut short is refused.
+TEST(CliSummary, MergedShardsEqualThePlainBatchAndGapsAreRefused) {
+    test::TempDir dir;
+    const auto in = dir.path() / "in";
+    std::filesystem::create_directories(in);
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(in / "a.xml")).exit_code, 0);
+    for (const char* name : {"b", "c", "d", "e", "f"})
+        std::filesystem::copy_file(in / "a.xml", in / (std::string(name) + ".xml"));
+    const auto plain = dir.path() / "plain";
+    ASSERT_EQ(test::run_command(kExe + " batch " + quote(in) + " --out " + quote(plain)).exit_code,
+              0);
+    std::string shards;
+    for (int k = 1; k <= 3; ++k) {
+        const auto out = dir.path() / ("s" + std::to_string(k));
+        const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
+                                         " --shard " + std::to_string(k) + "/3");
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        shards += " " + quote(out);
+    }
+    const auto merged = dir.path() / "merged";
+    const auto r = test::run_command(kExe + " summary" + shards + " --out " + quote(merged));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(outcomes(merged / "summary.csv"), outcomes(plain / "summary.csv"));
+    EXPECT_EQ(outcomes(merged / "summary.csv").size(), 6u);
+    const std::string csv = test::read_text(merged / "summary.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              test::read_text(plain / "summary.csv").substr(0, csv.find('\n')));
+    EXPECT_LT(csv.find("/a.xml,"), csv.find("/f.xml,"));  // sorted by file
+    EXPECT_NE(r.out.find("scenarios 6\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("valid 6 (100.0 %)"), std::string::npos) << r.out;
+    EXPECT_EQ(test::read_text(merged / "report.txt"), r.out);
+
+    const auto s1 = quote(dir.path() / "s1"), s2 = quote(dir.path() / "s2");
+    const auto s3 = quote(dir.path() / "s3"), bad = quote(dir.path() / "bad");
+    auto refused = [&](const std::string& args, const std::string& why) {
+        const auto x = test::run_command(kExe + " summary " + args + " --out " + bad);
+        EXPECT_EQ(x.exit_code, 2) << args;
+        EXPECT_NE(x.err.find(why), std::string::npos) << args << ": " << x.err;
+    };
+    refused(s1 + " " + s3, "shard 2/3 is missing");
+    refused(s1 + " " + s2 + " " + s3 + " " + s2, "shard 2/3 given twice");
+    refused(quote(plain) + " " + quote(plain), "is in two summaries");
+    // A shard cut short: its last row gone (its scenarios.txt still lists the scenario).
+    std::string rows;
+    for (int k = 1; k <= 3 && rows.empty(); ++k) {
+        const auto file = dir.path() / ("s" + std::to_string(k)) / "summary.csv";
+        const std::string text = test::read_text(file);
+        if (std::count(text.begin(), text.end(), '\n') < 2)
+            continue;
+        rows = text.substr(0, text.rfind('\n', text.size() - 2) + 1);
+        std::ofstream(file, std::ios::trunc) << rows;
+    }
+    ASSERT_FALSE(rows.empty());
+    refused(s1 + " " + s2 + " " + s3, "scenarios have no row");
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad" / "summary.csv"));
+}
+
+// Two summaries compared scenario by scenario; quoted fields (commas, quotes, line breaks in a
+// message) survive a merge byte for byte.
+TEST(CliSummary, ComparesTwoSummariesAndKeepsQuotedFields) {
+    test::TempDir dir;
+    const std::string header =
+        "file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
+        "lane_center,steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message\n";
+    auto row = [](const std::string& file, const std::string& status, const std::string& valid,
+                  const std::string& tr1, const std::string& message) {
+        return file + ",ID," + status + "," + valid + "," + tr1 + ",1,0,0,0,30,1.5,9.0,2.0,0.5," +
+               message + "\n";
+    };
+    const auto a = dir.path() / "a", b = dir.path() / "b";
+    std::filesystem::create_directories(a);
+    std::filesystem::create_directories(b);
+    const std::string quoted = "\"collision with obstacle 5, \"\"the\"\" car\nat step 3\"";
+    std::ofstream(a / "summary.csv") << header << row("x.xml", "solved", "true", "2.0", "")
+                                     << row("y.xml", "solved", "true", "3.0", "")
+                                     << row("z.xml", "collision", "false", "", quoted);
+    std::ofstream(b / "summary.csv")
+        << header << row("x.xml", "solved", "true", "1.5", "")
+        << row("y.xml", "collision", "false", "", "") << row("z.xml", "solved", "true", "4.0", "");
+    const auto out = dir.path() / "cmp";
+    const auto r = test::run_command(kExe + " summary --compare " + quote(a) + " " + quote(b) +
+                                     " --out " + quote(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "valid in both 1, only in A 1, only in B 1; TR1 (valid in both) lower in B 1, "
+              "higher 0, equal 0\n");
+    const std::string tsv = test::read_text(out / "compare.tsv");
+    EXPECT_NE(tsv.find("x.xml\tsolved\tsolved\ttrue\ttrue\t2.0\t1.5\t-0.500000\n"),
+              std::string::npos)
+        << tsv;
+    const auto m = dir.path() / "m";
+    ASSERT_EQ(test::run_command(kExe + " summary " + quote(a) + " --out " + quote(m)).exit_code, 0);
+    EXPECT_EQ(test::read_text(m / "summary.csv"), test::read_text(a / "summary.csv"));
+    // An unterminated quote is an input error naming the file and line.
+    std::ofstream(b / "summary.csv", std::ios::app) << "w.xml,ID,\"open\n";
+    const auto x = test::run_command(kExe + " summary " + quote(b) + " --out " + quote(m));
+    EXPECT_EQ(x.exit_code, 2);
+    EXPECT_NE(x.err.find("summary.csv:5: a quoted field is not closed"), std::string::npos)
+        << x.err;
+}
+
 // Running out of memory is the machine's or frenetix's limit, not bad input: exit 3 and
 // "internal error", never exit 2. The address-space limit is stepped up from below what the
 // program needs to what it plans with, so some step fails inside the planner whatever the

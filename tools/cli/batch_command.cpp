@@ -24,9 +24,11 @@
 #include <unistd.h>
 
 #include <frenetix/common/spawn.hpp>
+#include <frenetix/scenario/atomic_file.hpp>
 
 #include "batch_util.hpp"
 #include "commands.hpp"
+#include "summary_table.hpp"
 
 namespace frenetix::cli {
 
@@ -51,9 +53,7 @@ struct Job {
     std::string start_error;  ///< why the child process did not start (no pid then)
 };
 
-const char* const kHeader =
-    "file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,lane_center,"
-    "steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message";
+const std::string kHeader(kSummaryHeader);
 
 std::string last_line_of(const fs::path& file) {
     std::ifstream in(file);
@@ -169,8 +169,11 @@ class BatchRun {
     int run();
 
   private:
-    void read_done();         ///< scenarios summary.csv already has (resume)
-    void collect_todo();      ///< the rest, cheapest first with a budget
+    void read_done();     ///< scenarios summary.csv already has (resume)
+    void collect_todo();  ///< the rest, cheapest first with a budget
+    /// DIR/scenarios.txt: "shard K/N" and every scenario of this batch (done or not), for
+    /// `frenetix summary` to tell a complete shard from one cut short.
+    void write_scenario_list() const;
     void start_jobs();        ///< up to --jobs children
     void start(Job j);        ///< one child, or its crash row when it cannot start
     void record_unstarted();  ///< the budget is used up: the rest gets budget rows
@@ -186,6 +189,7 @@ class BatchRun {
     double budget_s_ = 0.0;
     fs::path dir_, csv_, self_;
     std::set<std::string> done_;
+    std::vector<fs::path> mine_;  ///< every scenario of this batch (its shard)
     std::vector<fs::path> todo_;
     std::size_t total_ = 0, next_ = 0, finished_ = 0, finished_here_ = 0, solved_ = 0;
     bool all_valid_ = true;
@@ -227,10 +231,19 @@ void BatchRun::read_done() {
     }
 }
 
+void BatchRun::write_scenario_list() const {
+    std::string text =
+        "shard " + std::to_string(shard_.index) + "/" + std::to_string(shard_.count) + "\n";
+    for (const auto& f : mine_)
+        text += f.string() + "\n";
+    write_file_atomically(dir_ / "scenarios.txt", text);
+}
+
 void BatchRun::collect_todo() {
     for (const auto& f : find_scenarios(o_.paths)) {
         if (shard_.count > 1 && shard_of(scenario_name(f), shard_.count) != shard_.index)
             continue;
+        mine_.push_back(f);
         ++total_;
         if (!done_.contains(f.string()))
             todo_.push_back(f);
@@ -252,6 +265,7 @@ int BatchRun::run() {
     }
     read_done();
     collect_todo();
+    write_scenario_list();
     summary_.open(csv_, std::ios::app);
     if (done_.empty() && fs::file_size(csv_) == 0)
         summary_ << kHeader << "\n" << std::flush;

@@ -23,6 +23,7 @@ void add_check_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 void add_plan_command(CLI::App& app, Action& action);
 void add_batch_command(CLI::App& app, Action& action);
+void add_summary_command(CLI::App& app, Action& action);
 void add_simulate_command(CLI::App& app, Action& action);
 
 }  // namespace frenetix::cli

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     add_render_command(app, action);
     add_plan_command(app, action);
     add_batch_command(app, action);
+    add_summary_command(app, action);
     add_simulate_command(app, action);
     try {
         app.parse(argc, argv);
