@@ -1,6 +1,7 @@
 #include "evaluator_fixture.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <frenetix/common/vehicle.hpp>
@@ -19,6 +20,41 @@ const curvilinear::CurvilinearFrame& arc() {
         return curvilinear::CurvilinearFrame(std::move(pts));
     }();
     return f;
+}
+
+scenario::Scenario parked_car_on_arc(double half_width_m) {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_Select-1_1_T-1";
+    scenario::Lanelet l;
+    l.id = 1;
+    for (std::size_t i = 0; i < arc().size(); i += 10) {
+        const double th = arc().theta()[i];
+        const Vec2 p{arc().x()[i], arc().y()[i]};
+        l.left.points.push_back(p + half_width_m * Vec2{-std::sin(th), std::cos(th)});
+        l.right.points.push_back(p - half_width_m * Vec2{-std::sin(th), std::cos(th)});
+    }
+    l.types = {scenario::LaneletType::urban};
+    d.lanelets.push_back(l);
+    scenario::Obstacle o;
+    o.id = 9;
+    o.role = scenario::ObstacleRole::static_obstacle;
+    o.type = scenario::ObstacleType::parked_vehicle;
+    o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
+    Vec2 at{};
+    if (arc().to_cartesian(35.0, 0.5, at) != curvilinear::FrameStatus::ok)
+        throw std::logic_error("the arc has no point at s = 35, d = 0.5");
+    scenario::State st;
+    st.position = at;
+    st.orientation = scenario::RealRange::of(arc().at(35.0).theta);
+    st.time = scenario::StepRange::of(0);
+    o.initial_state = st;
+    d.obstacles.push_back(o);
+    scenario::PlanningProblem p;
+    p.id = 2;
+    p.initial_state.position = {arc().x()[20], arc().y()[20]};
+    p.initial_state.velocity = scenario::RealRange::of(10.0);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d));
 }
 
 EvaluationRequest request(int nt, int nv, int nd, double v0) {

@@ -28,37 +28,7 @@ using test::request;
 TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     // A car standing on the reference 25 m ahead of the start (s = 35 on the arc, d = 0.5 lane):
     // the cheapest candidates drive into it; the selection must skip exactly those.
-    scenario::ScenarioData d;
-    d.meta.benchmark_id = "ZAM_Select-1_1_T-1";
-    scenario::Lanelet l;
-    l.id = 1;
-    for (std::size_t i = 0; i < arc().size(); i += 10) {
-        const double th = arc().theta()[i];
-        const Vec2 p{arc().x()[i], arc().y()[i]};
-        l.left.points.push_back(p + 6.0 * Vec2{-std::sin(th), std::cos(th)});
-        l.right.points.push_back(p - 6.0 * Vec2{-std::sin(th), std::cos(th)});
-    }
-    l.types = {scenario::LaneletType::urban};
-    d.lanelets.push_back(l);
-    scenario::Obstacle o;
-    o.id = 9;
-    o.role = scenario::ObstacleRole::static_obstacle;
-    o.type = scenario::ObstacleType::parked_vehicle;
-    o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
-    Vec2 at{};
-    ASSERT_EQ(arc().to_cartesian(35.0, 0.5, at), curvilinear::FrameStatus::ok);
-    scenario::State st;
-    st.position = at;
-    st.orientation = scenario::RealRange::of(arc().at(35.0).theta);
-    st.time = scenario::StepRange::of(0);
-    o.initial_state = st;
-    d.obstacles.push_back(o);
-    scenario::PlanningProblem p;
-    p.id = 2;
-    p.initial_state.position = {arc().x()[20], arc().y()[20]};
-    p.initial_state.velocity = scenario::RealRange::of(10.0);
-    d.planning_problems.push_back(p);
-    const auto s = scenario::Scenario::create(std::move(d));
+    const auto s = test::parked_car_on_arc(6.0);
     const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
 
     auto one = evaluator(1), two = evaluator(2);

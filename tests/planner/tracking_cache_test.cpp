@@ -20,44 +20,9 @@ namespace {
 
 using test::arc;
 
-/// A road 2.6 m either side of the arc (passing the car means leaving it), a car parked on the
-/// start's line 25 m ahead (s = 35, d = 0.5).
-scenario::Scenario parked_car_on_narrow_road() {
-    scenario::ScenarioData d;
-    d.meta.benchmark_id = "ZAM_Cache-1_1_T-1";
-    scenario::Lanelet l;
-    l.id = 1;
-    for (std::size_t i = 0; i < arc().size(); i += 10) {
-        const double th = arc().theta()[i];
-        const Vec2 p{arc().x()[i], arc().y()[i]};
-        l.left.points.push_back(p + 2.6 * Vec2{-std::sin(th), std::cos(th)});
-        l.right.points.push_back(p - 2.6 * Vec2{-std::sin(th), std::cos(th)});
-    }
-    l.types = {scenario::LaneletType::urban};
-    d.lanelets.push_back(l);
-    scenario::Obstacle o;
-    o.id = 9;
-    o.role = scenario::ObstacleRole::static_obstacle;
-    o.type = scenario::ObstacleType::parked_vehicle;
-    o.shape = {scenario::Rectangle{4.5, 1.8, {}, 0.0}};
-    Vec2 at{};
-    EXPECT_EQ(arc().to_cartesian(35.0, 0.5, at), curvilinear::FrameStatus::ok);
-    scenario::State st;
-    st.position = at;
-    st.orientation = scenario::RealRange::of(arc().at(35.0).theta);
-    st.time = scenario::StepRange::of(0);
-    o.initial_state = st;
-    d.obstacles.push_back(o);
-    scenario::PlanningProblem p;
-    p.id = 2;
-    p.initial_state.position = {arc().x()[20], arc().y()[20]};
-    p.initial_state.velocity = scenario::RealRange::of(10.0);
-    d.planning_problems.push_back(p);
-    return scenario::Scenario::create(std::move(d));
-}
-
 TEST(TrackingCache, WhatASearchKeepsHoldsAtEverySmallerMargin) {
-    const auto s = parked_car_on_narrow_road();
+    // Passing the car means leaving a road this narrow.
+    const auto s = test::parked_car_on_arc(2.6);
     const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
     const auto road = checks::DrivableArea::build(s, checks::RoadConfig{});
     const VehicleParameters veh = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2);
