@@ -353,8 +353,16 @@ std::vector<int> processes_mentioning(const std::string& needle) {
         const std::string name = e.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos)
             continue;
-        std::ifstream in(e.path() / "cmdline", std::ios::binary);
-        const std::string cmd{std::istreambuf_iterator<char>(in), {}};
+        // POSIX reads: a process that ends between open and read makes the read fail with ESRCH,
+        // which libstdc++'s filebuf turns into an exception; such a process is simply gone.
+        std::string cmd;
+        const int fd = ::open((e.path() / "cmdline").c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0)
+            continue;
+        char buf[4096];
+        for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;)
+            cmd.append(buf, static_cast<std::size_t>(n));
+        ::close(fd);
         if (cmd.find(needle) != std::string::npos && std::stoi(name) != ::getpid())
             found.push_back(std::stoi(name));
     }
