@@ -117,8 +117,10 @@ bool listens(pid_t pid, int port) {
         return false;
     std::error_code ec;
     const std::filesystem::path fds = "/proc/" + std::to_string(pid) + "/fd";
-    for (const auto& e : std::filesystem::directory_iterator(fds, ec)) {
-        const auto target = std::filesystem::read_symlink(e.path(), ec).string();
+    // Non-throwing iteration: SUMO may end while its descriptors are listed.
+    for (std::filesystem::directory_iterator it(fds, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code link_ec;  // a descriptor closed meanwhile: skip it, keep listing
+        const auto target = std::filesystem::read_symlink(it->path(), link_ec).string();
         for (const auto& inode : inodes) {
             if (target == "socket:[" + inode + "]")
                 return true;
