@@ -12,6 +12,7 @@ add_executable(frenetix
   cli/batch_util.cpp
   cli/batch_command.cpp
   cli/summary_table.cpp
+  cli/summary_sweep.cpp
   cli/summary_command.cpp
   cli/config_lookup.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)

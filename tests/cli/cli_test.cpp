@@ -731,6 +731,57 @@ TEST(CliSummary, ComparesTwoSummariesAndKeepsQuotedFields) {
         << x.err;
 }
 
+// Three summaries side by side: per scenario each one's status and TR1 (only where valid) and
+// the lowest; per summary its valid count, TR1 mean and median and how often it is lowest; the
+// medians over the scenarios valid in all; a scenario missing from one summary is shown and
+// counted. Labels come from LABEL=DIR or the folder (its parent's name for "merged").
+TEST(CliSummary, SweepPutsSeveralSummariesSideBySide) {
+    test::TempDir dir;
+    const std::string header =
+        "file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
+        "lane_center,steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message\n";
+    auto row = [](const std::string& file, const std::string& status, const std::string& tr1) {
+        return file + ",ID," + status + "," + (status == "solved" ? "true" : "false") + "," + tr1 +
+               ",1,0,0,0,30,1.5,9.0,2.0,0.5,\n";
+    };
+    const auto a = dir.path() / "a", b = dir.path() / "cfg_b" / "merged", c = dir.path() / "c";
+    for (const auto& d : {a, b, c})
+        std::filesystem::create_directories(d);
+    std::ofstream(a / "summary.csv")
+        << header << row("x.xml", "solved", "2.0") << row("y.xml", "solved", "3.0")
+        << row("z.xml", "collision", "7.0");
+    std::ofstream(b / "summary.csv")
+        << header << row("x.xml", "solved", "1.0") << row("y.xml", "solved", "3.0")
+        << row("z.xml", "solved", "4.0");
+    std::ofstream(c / "summary.csv")
+        << header << row("x.xml", "solved", "5.0") << row("y.xml", "goal_not_reached", "");
+    const auto out = dir.path() / "sweep";
+    const auto r = test::run_command(kExe + " summary --sweep " + quote(a) + " " + quote(b) +
+                                     " third=" + c.string() + " --out " + quote(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "summaries 3, scenarios 3\n"
+              "a: valid 2, TR1 over its valid mean 2.5000 median 2.5000, lowest TR1 in 1\n"
+              "cfg_b: valid 3, TR1 over its valid mean 2.6667 median 3.0000, lowest TR1 in 3\n"
+              "third: valid 1, TR1 over its valid mean 5.0000 median 5.0000, lowest TR1 in 0, "
+              "no row for 1\n"
+              "valid with a TR1 in every summary 1; TR1 median over them: a 2.0000 cfg_b 1.0000 "
+              "third 5.0000\n");
+    EXPECT_EQ(test::read_text(out / "sweep.txt"), r.out);
+    EXPECT_EQ(test::read_text(out / "sweep.tsv"),
+              "file\tstatus a\tTR1 a\tstatus cfg_b\tTR1 cfg_b\tstatus third\tTR1 third\tbest\n"
+              "x.xml\tsolved\t2.0\tsolved\t1.0\tsolved\t5.0\tcfg_b\n"
+              "y.xml\tsolved\t3.0\tsolved\t3.0\tgoal_not_reached\t\ta,cfg_b\n"
+              "z.xml\tcollision\t\tsolved\t4.0\t-\t\tcfg_b\n");
+    // One summary is no sweep; a label twice is refused.
+    for (const std::string& args : {quote(a), "p=" + a.string() + " p=" + c.string()}) {
+        const auto x =
+            test::run_command(kExe + " summary --sweep " + args + " --out " + quote(out / "x"));
+        EXPECT_EQ(x.exit_code, 2) << args;
+        EXPECT_FALSE(x.err.empty());
+    }
+}
+
 // Running out of memory is the machine's or frenetix's limit, not bad input: exit 3 and
 // "internal error", never exit 2. The address-space limit is stepped up from below what the
 // program needs to what it plans with, so some step fails inside the planner whatever the

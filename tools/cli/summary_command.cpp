@@ -19,6 +19,7 @@
 
 #include "batch_util.hpp"
 #include "commands.hpp"
+#include "summary_sweep.hpp"
 #include "summary_table.hpp"
 
 namespace frenetix::cli {
@@ -108,32 +109,6 @@ std::vector<SummaryRow> merge(const std::vector<BatchFolder>& folders) {
     return rows;
 }
 
-std::optional<double> number(const std::string& s) {
-    if (s.empty())
-        return std::nullopt;
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(s, &used);
-        return used == s.size() ? std::optional(v) : std::nullopt;
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
-}
-
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size() / 2;
-    return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-std::string fixed(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
-
 /// Counts by status, validity, TR1 over the valid ones, cycle times and scenario seconds.
 std::string report(const std::vector<SummaryRow>& rows) {
     std::map<std::string, std::size_t> statuses;
@@ -144,14 +119,14 @@ std::string report(const std::vector<SummaryRow>& rows) {
         ++statuses[r[col_status]];
         if (r[col_valid] == "true") {
             ++valid;
-            if (const auto t = number(r[col_tr1]))
+            if (const auto t = field_number(r[col_tr1]))
                 tr1.push_back(*t);
         }
-        if (const auto c = number(r[col_cycle_ms_median]))
+        if (const auto c = field_number(r[col_cycle_ms_median]))
             cycle_median.push_back(*c);
-        if (const auto c = number(r[col_cycle_ms_max]))
+        if (const auto c = field_number(r[col_cycle_ms_max]))
             cycle_max = std::max(cycle_max, *c);
-        if (const auto s = number(r[col_seconds]))
+        if (const auto s = field_number(r[col_seconds]))
             seconds += *s;
     }
     std::ostringstream o;
@@ -194,7 +169,7 @@ std::pair<std::string, std::string> compare(const std::vector<SummaryRow>& a,
         only_a += va && !vb;
         only_b += !va && vb;
         std::string delta;
-        const auto ta = number(ra[col_tr1]), tb = number(rb[col_tr1]);
+        const auto ta = field_number(ra[col_tr1]), tb = field_number(rb[col_tr1]);
         if (va && vb && ta && tb) {
             delta = fixed(*tb - *ta, 6);
             lower += *tb < *ta;
@@ -214,7 +189,36 @@ std::pair<std::string, std::string> compare(const std::vector<SummaryRow>& a,
     return {table, o.str()};
 }
 
-int run_summary(const std::vector<std::string>& dirs, const std::string& out, bool comparing) {
+/// LABEL=DIR, or DIR labelled by its name (its parent's for a folder named "merged", the layout
+/// tools/slurm/submit.sh writes).
+SweepRun sweep_run(const std::string& arg) {
+    const auto eq = arg.find('=');
+    if (eq != std::string::npos && eq > 0 && arg.substr(0, eq).find('/') == std::string::npos)
+        return {arg.substr(0, eq), merge({read_folder(arg.substr(eq + 1))})};
+    fs::path dir = fs::path(arg).lexically_normal();
+    if (!dir.has_filename())
+        dir = dir.parent_path();
+    const std::string label = dir.filename() == "merged" && dir.has_parent_path()
+                                  ? dir.parent_path().filename().string()
+                                  : dir.filename().string();
+    return {label, merge({read_folder(dir)})};
+}
+
+int run_summary(const std::vector<std::string>& dirs, const std::string& out, bool comparing,
+                bool sweeping) {
+    if (comparing && sweeping)
+        throw std::invalid_argument("--compare and --sweep exclude each other");
+    if (sweeping) {
+        std::vector<SweepRun> runs;
+        for (const auto& d : dirs)
+            runs.push_back(sweep_run(d));
+        const auto [table, text] = sweep_table(runs);
+        fs::create_directories(out);
+        write_file_atomically(fs::path(out) / "sweep.tsv", table);
+        write_file_atomically(fs::path(out) / "sweep.txt", text);
+        std::cout << text;
+        return kExitOk;
+    }
     if (comparing) {
         if (dirs.size() != 2)
             throw std::invalid_argument("--compare takes two summary folders, A and B");
@@ -247,6 +251,7 @@ void add_summary_command(CLI::App& app, Action& action) {
     auto dirs = std::make_shared<std::vector<std::string>>();
     auto out = std::make_shared<std::string>();
     auto comparing = std::make_shared<bool>(false);
+    auto sweeping = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand(
         "summary",
         "Merge the summaries of batch folders (e.g. the shards of one batch: --shard K/N) into "
@@ -256,12 +261,20 @@ void add_summary_command(CLI::App& app, Action& action) {
         "it): a scenario in two folders, a shard missing or given twice, a folder whose "
         "scenarios.txt lists a scenario without a row (a batch cut short: run it again, it "
         "resumes). With --compare A B: DIR/compare.tsv, the two summaries scenario by scenario "
-        "(status, validity, TR1 and its change), and the counts of what changed on stdout.");
+        "(status, validity, TR1 and its change), and the counts of what changed on stdout. With "
+        "--sweep [LABEL=]DIR...: DIR/sweep.tsv, two or more summaries (e.g. one per config) side "
+        "by side (each one's status and valid TR1, the label of the lowest TR1) and "
+        "DIR/sweep.txt, printed too (per summary: valid count, TR1 mean and median, how often "
+        "lowest; TR1 medians over the scenarios valid in all). A DIR's label is its name, its "
+        "parent's for a folder named merged.");
     cmd->add_option("DIR", *dirs, "batch folders (each with a summary.csv)")->required();
     cmd->add_option("--out", *out, "output folder")->required();
     cmd->add_flag("--compare", *comparing, "compare two summaries (A B) instead of merging");
-    cmd->callback([&action, dirs, out, comparing] {
-        action = [dirs, out, comparing] { return run_summary(*dirs, *out, *comparing); };
+    cmd->add_flag("--sweep", *sweeping, "put two or more summaries side by side instead");
+    cmd->callback([&action, dirs, out, comparing, sweeping] {
+        action = [dirs, out, comparing, sweeping] {
+            return run_summary(*dirs, *out, *comparing, *sweeping);
+        };
     });
 }
 

@@ -1,5 +1,7 @@
 #include "summary_table.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -89,6 +91,32 @@ std::string csv_row(const SummaryRow& row) {
         out += csv_field(row[k]);
     }
     return out + "\n";
+}
+
+std::optional<double> field_number(const std::string& field) {
+    if (field.empty())
+        return std::nullopt;
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(field, &used);
+        return used == field.size() ? std::optional(v) : std::nullopt;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
 }
 
 }  // namespace frenetix::cli

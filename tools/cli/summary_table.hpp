@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,5 +38,14 @@ using SummaryRow = std::vector<std::string>;
 
 /// One row as CSV text with its line break (csv_field for each field).
 [[nodiscard]] std::string csv_row(const SummaryRow& row);
+
+/// A field's number, or none when it is empty or not wholly a number.
+[[nodiscard]] std::optional<double> field_number(const std::string& field);
+
+/// The median (the mean of the middle two for an even count); 0 for none.
+[[nodiscard]] double median(std::vector<double> v);
+
+/// `v` with `digits` digits after the point.
+[[nodiscard]] std::string fixed(double v, int digits);
 
 }  // namespace frenetix::cli
