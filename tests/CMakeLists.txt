@@ -112,6 +112,13 @@ add_test(NAME Package.DebUnpacksAndRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(Package.DebUnpacksAndRuns PROPERTIES TIMEOUT 600)
 
+# The Slurm scripts against a real one-node Slurm cluster: opt-in (FRENETIX_SLURM_TEST=1; it
+# installs slurm-wlm and munge as root), skipped otherwise.
+add_test(NAME Slurm.ShardedArrayAndSweepMatchThePlainBatch
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/slurm/slurm_test.sh $<TARGET_FILE:frenetix>)
+set_tests_properties(Slurm.ShardedArrayAndSweepMatchThePlainBatch PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
+
 # What clang-format cannot check: the .clang-tidy rules (no function over 80 lines) over the
 # libraries and tools of this build. tools/setup_deps.sh installs clang-tidy.
 find_program(FRENETIX_CLANG_TIDY clang-tidy)
