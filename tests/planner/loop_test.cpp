@@ -119,6 +119,55 @@ TEST(Tracking, ExecutedStatesAreKsFeasibleForRandomTargets) {
     EXPECT_TRUE(v.feasible) << v.reason << " at " << v.first_infeasible_time;
 }
 
+// Property: the tracked ego's rear axle never gets farther from its start than |v0| t +
+// a_max t^2 / 2, whatever the targets (tracking clamps the acceleration to a_max): the bound by
+// which a cycle skips a goal search that cannot reach the goal.
+TEST(Tracking, TrackedEgoMovesNoFartherThanTheReachBound) {
+    const auto p = ford();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> kappa(-0.6, 0.6), speed(0.0, 60.0), start(0.0, 36.0);
+    double tightest = 1e300;
+    for (int run = 0; run < 400; ++run) {
+        const double v0 = run % 10 == 0 ? 0.0 : start(rng);
+        KsState s{0.0, 0.0, 0.0, v0, kappa(rng)};
+        const bool full_throttle = run % 4 == 0;
+        for (int k = 1; k <= 30; ++k) {
+            const TrackingTarget t{0, 0, 0, full_throttle ? 60.0 : speed(rng), kappa(rng)};
+            s = ks_integrate(p, s, tracking_input(p, s, t, 0.1), 0.1);
+            const double time = 0.1 * k;
+            const double bound = v0 * time + 0.5 * p.a_max * time * time;
+            const double moved = std::hypot(s.x, s.y);
+            EXPECT_LE(moved, bound) << "run " << run << " step " << k;
+            tightest = std::min(tightest, bound - moved);
+        }
+    }
+    EXPECT_LT(tightest, 0.05);  // full throttle from standstill comes close: the bound is tight
+}
+
+// A goal the ego cannot reach within the horizon is not searched for; one it can reach is.
+TEST(Planner, SearchesForTheGoalOnlyWhereItCanBeReachedWithinTheHorizon) {
+    for (const double goal_x : {110.0, 50.0}) {
+        auto d = frenetix::test::straight_road_scenario(false).data();
+        auto& g = d.planning_problems[0].goal_states[0];
+        g.time = scenario::StepRange::between(0, 20);  // due within the first cycle's horizon
+        g.position =
+            scenario::GoalRegion{{}, {scenario::Rectangle{20.0, 7.0, {goal_x, 1.75}, 0.0}}, {}};
+        const auto s = scenario::Scenario::create(std::move(d));
+        PlannerSetup cfg = setup();
+        cfg.planner.loop.cycle_budget_ms = 0.0;
+        bool searched = false;
+        auto observe = [&](int step, const PlanningCycle&, const CycleResult& r) {
+            for (const RungLog& log : r.rungs)
+                searched = searched || log.name.find("(goal") != std::string::npos;
+            return step < 0;  // the first cycle only
+        };
+        (void)plan_scenario(s, cfg, observe);
+        // 10 m/s for 3 s at up to a_max = 11.5 m/s^2: at most 81.75 m from the rear axle, which
+        // starts about 11 m behind x = 10 + 81.75 - the goal from x = 100 is out of reach.
+        EXPECT_EQ(searched, goal_x < 100.0) << goal_x;
+    }
+}
+
 /// A goal region from s = 100 to 120 m along the reference, open from step 50 to 100.
 GoalAim region_100_to_120_m_steps_50_to_100() {
     GoalAim aim;

@@ -2,6 +2,7 @@
 // size.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -100,6 +101,52 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     EXPECT_EQ(count(CandidateFate::unchecked), feasible - f.checked);
     for (std::size_t k = 0; k < f.rank; ++k)
         EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;
+}
+
+// A deadline (the cycle budget) cuts the search short: past already, nothing is judged, every
+// feasible candidate stays unchecked and the search says it was cut (goal pass included); far
+// ahead, it changes nothing.
+TEST(Selection, APassedDeadlineJudgesNothingAndAFarOneChangesNothing) {
+    const auto s = test::parked_car_on_arc(6.0);
+    const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
+    auto ev = evaluator(2);
+    ev->evaluate(request(8, 10, 10));
+    SelectionChecks checks;
+    checks.ego = {4.508, 1.610};
+    checks.batch = 16;
+    std::vector<CandidateFate> fates;
+    checks.fates = &fates;
+    const Selection full = select_collision_free(*ev, world, 0, checks);
+    ASSERT_TRUE(full.candidate.has_value());
+    ASSERT_GT(full.colliding, 0u);
+    EXPECT_FALSE(full.cut_short);
+    int goal_tests = 0;
+    for (const bool with_goal : {false, true}) {
+        SelectionChecks cut = checks;
+        if (with_goal) {  // a goal nobody reaches: the goal pass runs first
+            cut.reaches_goal = [&goal_tests](int, double, double, double, double) {
+                ++goal_tests;
+                return false;
+            };
+        }
+        cut.deadline = std::chrono::steady_clock::now();
+        const Selection none = select_collision_free(*ev, world, 0, cut);
+        EXPECT_TRUE(none.cut_short) << with_goal;
+        EXPECT_FALSE(none.candidate.has_value()) << with_goal;
+        EXPECT_EQ(none.checked, 0u) << with_goal;
+        EXPECT_EQ(static_cast<std::size_t>(
+                      std::count(fates.begin(), fates.end(), CandidateFate::unchecked)),
+                  ev->result().feasible)
+            << with_goal;
+        cut.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+        cut.reaches_goal = nullptr;
+        const Selection same = select_collision_free(*ev, world, 0, cut);
+        EXPECT_FALSE(same.cut_short);
+        EXPECT_EQ(same.candidate, full.candidate);
+        EXPECT_EQ(same.checked, full.checked);
+        EXPECT_EQ(same.colliding, full.colliding);
+    }
+    EXPECT_EQ(goal_tests, 0);  // the passed deadline stopped the goal pass before any test
 }
 
 TEST(Selection, RunsInTheEvaluatorsArenaSoItsThreadCountBoundsIt) {

@@ -91,7 +91,7 @@ bool PlanningCycle::try_levels(EvaluationRequest& req, const curvilinear::Frenet
             return false;
         req.grid = sampling::level_grid(grid_config, l, arc.s_dot, arc.d, vehicle_);
         if (try_rung(slot(kind + " " + std::to_string(l), false), req, world, step,
-                     "level " + std::to_string(l) + suffix, out, goal_only))
+                     "level " + std::to_string(l) + suffix, out, {goal_only, true}))
             return true;
     }
     return false;
@@ -128,7 +128,7 @@ void PlanningCycle::locate_obstacles(const prediction::Occupancy& world, int ste
 
 bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
                              const prediction::Occupancy& world, int step, std::string name,
-                             CycleResult& out, bool goal_only) {
+                             CycleResult& out, RungOptions options) {
     Evaluator& ev = *slot.evaluator;
     last_ = &ev;
     if (slot.cycle != cycle_) {  // a slot's request is the same within a cycle
@@ -137,12 +137,19 @@ bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
         slot.cycle = cycle_;
     }
     const EvaluationResult& r = ev.result();
-    checks_.goal_only = goal_only;
+    checks_.goal_only = options.goal_only;
     checks_.cache = &slot.tracked;
+    if (options.budgeted && loop_.cycle_budget_ms > 0.0) {
+        checks_.deadline =
+            started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double, std::milli>(loop_.cycle_budget_ms));
+    }
     const Selection sel = select_collision_free(ev, world, step, checks_);
+    checks_.deadline.reset();
     checks_.cache = nullptr;
     checks_.goal_only = false;
     out.reaches_goal = sel.reaches_goal;
+    out.over_budget = out.over_budget || sel.cut_short;
     RungLog log{
         std::move(name),          r.sampled, r.feasible, sel.colliding, sel.off_road, r.rejections,
         sel.candidate.has_value()};
@@ -215,9 +222,9 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
             break;
         req.grid = sampling::level_grid(sampling_, level, arc.s_dot, arc.d, vehicle_);
         if (try_rung(slot("level " + std::to_string(level), false), req, world, q.step,
-                     "level " + std::to_string(level), out)) {
+                     "level " + std::to_string(level), out, {false, level > sampling_.level_min})) {
             out.rung = level == sampling_.level_min ? Rung::sampling : Rung::densified;
-            if (q.goal_due && !out.reaches_goal && checks_.reaches_goal)
+            if (q.goal_due && !out.reaches_goal && checks_.reaches_goal && goal_within_reach(q))
                 search_goal(req, arc, level, q, world, out);
             return out;
         }
@@ -225,7 +232,7 @@ CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupan
     if (has_relaxed_ && !budget_spent(out)) {
         req.grid =
             sampling::level_grid(sampling_, sampling_.level_min + 1, arc.s_dot, arc.d, vehicle_);
-        if (try_rung(slot("relaxed", true), req, world, q.step, "relaxed", out)) {
+        if (try_rung(slot("relaxed", true), req, world, q.step, "relaxed", out, {false, true})) {
             out.rung = Rung::relaxed;
             return out;
         }
@@ -254,6 +261,20 @@ bool PlanningCycle::start_from(const CycleRequest& q, curvilinear::FrenetStateAr
     start_.d_prime = arc.d_prime;
     start_.d_pprime = arc.d_pprime;
     return true;
+}
+
+bool PlanningCycle::goal_within_reach(const CycleRequest& q) const {
+    if (!checks_.goal_near)
+        return true;
+    // Every path the selection judges is the KS-driven ego's, whose acceleration tracking clamps
+    // to [-a_max, a_max]: its rear axle moves at most |v0| T + a_max T^2 / 2 within the horizon
+    // (RK4 keeps that bound: each step's move is at most the step's mean speed times the step),
+    // and goal_near allows for the box centre ahead of it. Slack for rounding.
+    const int steps = sampling_.horizon_steps();
+    const double T = static_cast<double>(steps) * sampling_.dt;
+    const double reach = std::abs(q.ego.v) * T + 0.5 * vehicle_.a_max * T * T;
+    return checks_.goal_near(q.step, q.step + steps, {q.ego.x, q.ego.y},
+                             reach * (1.0 + 1e-6) + 1e-3);
 }
 
 void PlanningCycle::search_goal(EvaluationRequest& req, const curvilinear::FrenetStateArc& arc,
@@ -322,7 +343,7 @@ bool PlanningCycle::try_emergency(EvaluationRequest& req, const curvilinear::Fre
     for (double f : loop_.emergency_decelerations) {
         req.stop_deceleration = f * vehicle_.a_max;
         if (try_rung(slot("emergency " + std::to_string(f), has_relaxed_), req, world, q.step,
-                     "emergency " + std::to_string(f), out)) {
+                     "emergency " + std::to_string(f), out, {false, false})) {
             out.rung = Rung::emergency;
             return true;
         }

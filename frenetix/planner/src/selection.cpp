@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -51,7 +52,12 @@ bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
 namespace {
 
 /// A candidate's verdict; misses_goal only in the goal pass.
-enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2, misses_goal = 3 };
+/// unjudged: the deadline passed before the candidate's turn.
+enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2, misses_goal = 3, unjudged = 4 };
+
+bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+    return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
 
 /// The states a candidate is judged by: its own, or the simulated tracking of it.
 struct Path {
@@ -328,13 +334,20 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
     for (std::size_t begin = 0; begin < order.size();
          begin += batch, batch = std::min(2 * batch, 64 * first_batch)) {
         const std::size_t end = std::min(order.size(), begin + batch);
+        if (past(checks.deadline)) {
+            sel.cut_short = true;
+            return;
+        }
         verdict.assign(end - begin, pass);
         TsanRegion region;
         e.execute([&] {
             const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
                 const auto task = region.task();
+                // Each task reads the clock itself (a candidate takes microseconds, a clock read
+                // tens of nanoseconds): no flag shared between tasks.
                 for (std::size_t k = r.begin(); k != r.end(); ++k)
-                    verdict[k - begin] = judge(ranking[order[k]]);
+                    verdict[k - begin] =
+                        past(checks.deadline) ? std::uint8_t{unjudged} : judge(ranking[order[k]]);
             };
             region.fork(body);
             tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4), body);
@@ -342,6 +355,10 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
         region.joined();
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint8_t v = verdict[k - begin];
+            if (v == unjudged) {
+                sel.cut_short = true;
+                return;
+            }
             if (v == misses_goal)
                 continue;
             ++sel.checked;
@@ -454,7 +471,7 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
             sel.reaches_goal = true;
             return sel;
         }
-        if (checks.goal_only)
+        if (checks.goal_only || sel.cut_short)
             return sel;
     }
     // The rest in cost order (those of the goal pass were already checked).

@@ -144,8 +144,18 @@ class PlanningCycle {
     /// The slot for `key` (a grid's kind and level, the same request within a cycle), made on
     /// first use with the regular or the relaxed steering-rate bounds.
     Slot& slot(const std::string& key, bool relaxed);
+    /// How a rung searches: only for candidates reaching the goal; whether the cycle budget may
+    /// cut its search short (not the first level, which every cycle searches in full, nor the
+    /// emergency stop, the safety net).
+    struct RungOptions {
+        bool goal_only = false;
+        bool budgeted = true;
+    };
+    /// Whether any path the ego can drive within the horizon may reach the goal (a quick bound;
+    /// true when unsure): when not, the goal search has nothing to find.
+    [[nodiscard]] bool goal_within_reach(const CycleRequest& q) const;
     bool try_rung(Slot& slot, const EvaluationRequest& req, const prediction::Occupancy& world,
-                  int step, std::string name, CycleResult& out, bool goal_only = false);
+                  int step, std::string name, CycleResult& out, RungOptions options);
 
     const curvilinear::CurvilinearFrame& frame_;
     VehicleParameters vehicle_;

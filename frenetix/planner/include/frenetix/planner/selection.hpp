@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -30,6 +31,9 @@ struct Selection {
     std::size_t colliding = 0;             ///< of those, how many collided
     std::size_t off_road = 0;              ///< of those, how many left the road (collision-free)
     bool reaches_goal = false;             ///< the candidate reaches the goal within the horizon
+    /// SelectionChecks::deadline passed before every candidate was judged: the choice (if any) is
+    /// the cheapest valid one among those judged, in cost order before the first left unjudged.
+    bool cut_short = false;
 };
 
 /// The tracked paths of one evaluation's candidates, as far as a search simulated them: the
@@ -107,6 +111,9 @@ struct SelectionChecks {
     TrackingCache* cache = nullptr;
     /// When set, receives every evaluated candidate's fate (indexed by candidate).
     std::vector<CandidateFate>* fates = nullptr;
+    /// When set, the search judges no candidate once this time has passed (the cycle budget):
+    /// it returns what the candidates judged before the first unjudged one (in cost order) gave.
+    std::optional<std::chrono::steady_clock::time_point> deadline;
     /// The reference search, for tests: the goal test on every feasible candidate first, then the
     /// checks in cost order. The lazy search (false) gives the same result with less work.
     bool exhaustive = false;
