@@ -14,6 +14,7 @@ add_executable(frenetix
   cli/summary_table.cpp
   cli/summary_sweep.cpp
   cli/summary_command.cpp
+  cli/make_interactive_command.cpp
   cli/config_lookup.cpp)
 target_include_directories(frenetix PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(frenetix PRIVATE frenetix::scenario frenetix::curvilinear frenetix::checks

@@ -4,8 +4,11 @@
 frenetix_add_library(sim
   src/cosimulation.cpp
   src/interactive_scenario.cpp
-  src/traffic_record.cpp)
-target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario)
+  src/traffic_record.cpp
+  src/scenario_generator.cpp
+  src/highway_template.cpp)
+target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
+                                   PRIVATE tinyxml2::tinyxml2)
 if(FRENETIX_WITH_SUMO)
   target_sources(frenetix_sim PRIVATE src/sumo_simulator.cpp)
   target_link_libraries(frenetix_sim PRIVATE SUMO::libtracicpp)

@@ -25,5 +25,6 @@ void add_plan_command(CLI::App& app, Action& action);
 void add_batch_command(CLI::App& app, Action& action);
 void add_summary_command(CLI::App& app, Action& action);
 void add_simulate_command(CLI::App& app, Action& action);
+void add_make_interactive_command(CLI::App& app, Action& action);
 
 }  // namespace frenetix::cli

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     add_batch_command(app, action);
     add_summary_command(app, action);
     add_simulate_command(app, action);
+    add_make_interactive_command(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

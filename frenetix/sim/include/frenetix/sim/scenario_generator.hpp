@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <frenetix/scenario/scenario.hpp>
+
+namespace frenetix::sim {
+
+/// The road layouts the generator draws interactive scenarios from.
+enum class ScenarioTemplate {
+    highway,  ///< a multi-lane highway, the goal on the far lane: lane changes are needed
+};
+
+[[nodiscard]] std::string_view to_string(ScenarioTemplate t);
+/// The template called `name` ("highway"), or none.
+[[nodiscard]] std::optional<ScenarioTemplate> template_named(std::string_view name);
+
+/// A generated scenario's benchmark ID: ZAM_<Template>-<seed>_1_I-1 (template capitalised).
+[[nodiscard]] std::string generated_id(ScenarioTemplate t, std::uint64_t seed);
+
+/// What the seed drew (for the report and the tests).
+struct DrawnParameters {
+    int lanes = 0;
+    double length_m = 0.0;
+    double radius_m = 0.0;  ///< of the one curve (0: straight)
+    double speed_limit_mps = 0.0;
+    double density_veh_per_km_lane = 0.0;
+    int vehicles = 0;
+    double ego_speed_mps = 0.0;
+    double goal_s_m = 0.0;
+    int goal_first_step = 0, goal_last_step = 0;
+};
+
+/// The files of one scenario before netconvert: the CommonRoad scenario (lanelets, speed limit,
+/// planning problem; no obstacles, SUMO drives the traffic) and SUMO's plain network and routes.
+struct ScenarioDraft {
+    std::string id;
+    std::uint64_t seed = 0;
+    std::optional<scenario::Scenario> scenario;  ///< always set by draft_scenario
+    std::string nodes_xml, edges_xml, routes_xml;  ///< SUMO plain XML (netconvert input) and routes
+    int presimulation_steps = 0;
+    int simulation_steps = 0;
+    double dt = 0.1;
+    DrawnParameters drawn;
+};
+
+/// Draws a scenario of template `t` from `seed` (the same seed gives the same draft everywhere:
+/// the generator maps mt19937_64's standardised output itself).
+[[nodiscard]] ScenarioDraft draft_scenario(ScenarioTemplate t, std::uint64_t seed);
+
+/// Writes the complete folder `out`/<id>/ in the layout of CommonRoad's interactive scenarios:
+/// <id>.cr.xml (2020a), <id>.net.xml (built by `netconvert` from the plain XML, which is not
+/// kept), <id>.vehicle.rou.xml, <id>.sumo.cfg, simulation_config.yaml. Returns the folder. Throws
+/// std::runtime_error naming the step when netconvert cannot be run or fails.
+std::filesystem::path write_interactive(const ScenarioDraft& draft,
+                                        const std::filesystem::path& out,
+                                        const std::string& netconvert = "netconvert");
+
+/// A written folder checked before use.
+struct FolderCheck {
+    bool ok = false;
+    std::vector<std::string> problems;    ///< empty when ok
+    double max_centre_deviation_m = 0.0;  ///< SUMO lane shapes against the lanelet centre lines
+    int teleports = -1;                   ///< reported by SUMO over the scenario's duration
+    int inserted = -1;                    ///< vehicles SUMO inserted
+};
+
+/// Reads the folder back (the project's reader and validator), compares every SUMO lane's shape
+/// with the centre line of its lanelet (within `tolerance_m`), and runs `sumo` over the
+/// presimulation and simulation steps, which must insert traffic and teleport none.
+[[nodiscard]] FolderCheck check_interactive(const std::filesystem::path& folder,
+                                            double tolerance_m = 0.05,
+                                            const std::string& sumo = "sumo");
+
+}  // namespace frenetix::sim

@@ -1,0 +1,209 @@
+// The highway template: one straight-curve-straight carriageway of 2 to 4 lanes, traffic entering
+// at its start, the ego on the right lane and the goal on the left one further on.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include <frenetix/scenario/obstacle_builder.hpp>
+
+#include "generator_draw.hpp"
+
+namespace frenetix::sim {
+
+namespace {
+
+constexpr double kLaneWidth = 3.5;
+constexpr double kSpacing = 2.0;  // lanelet bound vertex spacing
+constexpr int kSpeedSignId = 900;
+
+/// The carriageway's middle line: straight, one circular arc (signed radius, 0: none), straight.
+struct Road {
+    double straight1 = 0.0, arc = 0.0, radius = 0.0, length = 0.0;
+    [[nodiscard]] double heading(double s) const {
+        if (radius == 0.0 || s <= straight1)
+            return 0.0;
+        return (std::min(s, straight1 + arc) - straight1) / radius;
+    }
+    [[nodiscard]] Vec2 centre(double s) const {
+        if (radius == 0.0 || s <= straight1)
+            return {s, 0.0};
+        const double phi = heading(s);
+        const Vec2 end{straight1 + radius * std::sin(phi), radius - radius * std::cos(phi)};
+        if (s <= straight1 + arc)
+            return end;
+        return end + (s - straight1 - arc) * Vec2{std::cos(phi), std::sin(phi)};
+    }
+    /// Point at arc length s and lateral offset d (to the left).
+    [[nodiscard]] Vec2 at(double s, double d) const {
+        const double th = heading(s);
+        return centre(s) + d * Vec2{-std::sin(th), std::cos(th)};
+    }
+    [[nodiscard]] std::vector<Vec2> line(double d, double spacing) const {
+        const int n = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+        std::vector<Vec2> pts;
+        for (int i = 0; i <= n; ++i)
+            pts.push_back(at(length * i / n, d));
+        return pts;
+    }
+};
+
+/// Lane k's centre offset from the middle line (lane 0 rightmost, as SUMO numbers them).
+double lane_offset(int k, int lanes) {
+    return (static_cast<double>(k) - 0.5 * (lanes - 1)) * kLaneWidth;
+}
+
+std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return buf;
+}
+
+scenario::Lanelet lanelet(const Road& road, int k, int lanes) {
+    scenario::Lanelet l;
+    l.id = k + 1;
+    const double d = lane_offset(k, lanes);
+    l.right = {road.line(d - kLaneWidth / 2, kSpacing),
+               k == 0 ? scenario::LineMarking::solid : scenario::LineMarking::dashed};
+    l.left = {road.line(d + kLaneWidth / 2, kSpacing),
+              k == lanes - 1 ? scenario::LineMarking::solid : scenario::LineMarking::dashed};
+    if (k > 0)
+        l.adjacent_right = scenario::Adjacent{k, scenario::DrivingDirection::same};
+    if (k + 1 < lanes)
+        l.adjacent_left = scenario::Adjacent{k + 2, scenario::DrivingDirection::same};
+    l.types = {scenario::LaneletType::highway};
+    l.user_one_way = {scenario::RoadUser::vehicle};
+    l.traffic_sign_refs = {kSpeedSignId};
+    return l;
+}
+
+/// SUMO's plain network: two dead-end nodes and one edge along the middle line (spreadType
+/// center: the lanes lie symmetrically about it, as the lanelets do).
+void plain_network(const Road& road, int lanes, double speed, ScenarioDraft& d) {
+    const Vec2 a = road.centre(0.0), b = road.centre(road.length);
+    d.nodes_xml = "<nodes>\n  <node id=\"start\" x=\"" + fmt(a.x) + "\" y=\"" + fmt(a.y) +
+                  "\" type=\"dead_end\"/>\n  <node id=\"end\" x=\"" + fmt(b.x) + "\" y=\"" +
+                  fmt(b.y) + "\" type=\"dead_end\"/>\n</nodes>\n";
+    std::string shape;
+    for (const Vec2& p : road.line(0.0, 5.0))
+        shape += (shape.empty() ? "" : " ") + fmt(p.x) + "," + fmt(p.y);
+    d.edges_xml = "<edges>\n  <edge id=\"road\" from=\"start\" to=\"end\" numLanes=\"" +
+                  std::to_string(lanes) + "\" speed=\"" + fmt(speed) + "\" width=\"" +
+                  fmt(kLaneWidth) + "\" spreadType=\"center\" shape=\"" + shape +
+                  "\"/>\n</edges>\n";
+}
+
+/// Cars (and a few trucks) entering at the start on random lanes, Poisson arrivals at the
+/// density's flow, drivers drawn within CommonRoad's interactive defaults.
+void traffic(Draw& r, int lanes, double speed, double density, double duration_s,
+             ScenarioDraft& d) {
+    const double sigma = r.uniform(0.5, 0.7), impatience = r.uniform(0.05, 0.2);
+    const double coop = r.uniform(1.0, 3.0), gain = r.uniform(3.0, 20.0);
+    std::string out = "<routes>\n";
+    out += "  <vType id=\"car\" vClass=\"passenger\" length=\"" + fmt(r.uniform(4.0, 5.0)) +
+           "\" width=\"1.8\" minGap=\"" + fmt(r.uniform(2.5, 4.0)) + "\" accel=\"" +
+           fmt(r.uniform(2.0, 2.9)) + "\" decel=\"" + fmt(r.uniform(4.0, 7.5)) + "\" sigma=\"" +
+           fmt(sigma) + "\" impatience=\"" + fmt(impatience) + "\" lcCooperative=\"" + fmt(coop) +
+           "\" lcSpeedGain=\"" + fmt(gain) +
+           "\" speedFactor=\"normc(1.0,0.1,0.8,1.2)\" maxSpeed=\"50\"/>\n";
+    out +=
+        "  <vType id=\"truck\" vClass=\"truck\" length=\"7.5\" width=\"2.6\" minGap=\"4.5\" "
+        "accel=\"1.2\" decel=\"4.0\" sigma=\"" +
+        fmt(sigma) + "\" maxSpeed=\"25\"/>\n";
+    out += "  <route id=\"through\" edges=\"road\"/>\n";
+    // Flow = density x speed per lane (vehicles per second), drawn as exponential gaps.
+    const double rate = lanes * density / 1000.0 * 0.8 * speed;
+    double t = 0.0;
+    int n = 0;
+    while (true) {
+        t += -std::log(1.0 - r.uniform(0.0, 1.0)) / rate;
+        if (t >= duration_s)
+            break;
+        const bool truck = r.uniform(0.0, 1.0) < 0.1;
+        out += "  <vehicle id=\"" + std::to_string(n++) + "\" type=\"" + (truck ? "truck" : "car") +
+               "\" route=\"through\" depart=\"" + fmt(t) +
+               "\" departLane=\"random\" departPos=\"base\" departSpeed=\"desired\"/>\n";
+    }
+    out += "</routes>\n";
+    d.routes_xml = out;
+    d.drawn.vehicles = n;
+}
+
+}  // namespace
+
+ScenarioDraft draft_highway(std::uint64_t seed) {
+    Draw r(seed);
+    ScenarioDraft d;
+    d.id = generated_id(ScenarioTemplate::highway, seed);
+    d.seed = seed;
+    d.dt = 0.1;
+    const int lanes = r.integer(2, 4);
+    Road road;
+    road.length = r.uniform(500.0, 900.0);
+    road.straight1 = r.uniform(0.15, 0.35) * road.length;
+    road.arc = r.uniform(0.2, 0.4) * road.length;
+    if (r.uniform(0.0, 1.0) < 0.7)
+        road.radius = r.uniform(400.0, 2000.0) * (r.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0);
+    const double limits[] = {80.0 / 3.6, 100.0 / 3.6, 120.0 / 3.6};
+    const double speed = limits[r.integer(0, 2)];
+    const double density = r.uniform(8.0, 25.0);
+
+    // The ego on the right lane near the start; the goal on the left lane, far enough on for the
+    // lane changes, within a window a driver at 60 to 110 % of the limit meets.
+    const double s0 = 60.0, v0 = r.uniform(0.6, 0.9) * speed;
+    const double goal_s = r.uniform(0.55, 0.8) * road.length;
+    const double goal_length = 30.0;
+    const double travel = goal_s - s0;
+    const int first = static_cast<int>(std::ceil(travel / (1.1 * speed) / d.dt));
+    const int last = static_cast<int>(std::floor((travel + goal_length) / (0.6 * speed) / d.dt));
+    d.presimulation_steps = static_cast<int>(std::ceil(1.2 * s0 / speed / d.dt)) + 50;
+    d.simulation_steps = last + 10;
+    d.drawn = {lanes, road.length, std::abs(road.radius), speed, density, 0, v0, goal_s,
+               first, last};
+
+    scenario::ScenarioData data;
+    data.meta.benchmark_id = d.id;
+    data.meta.format_version = scenario::FormatVersion::v2020a;
+    data.meta.dt = d.dt;
+    data.meta.date = "2026-12-17";
+    data.meta.author = "frenetix";
+    data.meta.affiliation = "frenetix project";
+    data.meta.source = "generated by frenetix make-interactive (template highway, seed " +
+                       std::to_string(seed) + ")";
+    data.meta.tags = {"interstate", "multi_lane", "parallel_lanes", "lane_change"};
+    data.meta.location = scenario::Location{};
+    for (int k = 0; k < lanes; ++k)
+        data.lanelets.push_back(lanelet(road, k, lanes));
+    scenario::TrafficSign sign;
+    sign.id = kSpeedSignId;
+    sign.elements = {{"274", {fmt(speed)}}};
+    sign.position = road.at(1.0, lane_offset(0, lanes) - kLaneWidth);
+    data.traffic_signs.push_back(sign);
+
+    scenario::PlanningProblem p;
+    p.id = 1;
+    p.initial_state =
+        scenario::exact_state(road.at(s0, lane_offset(0, lanes)), road.heading(s0), v0, 0);
+    p.initial_state.acceleration.reset();
+    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
+    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(first, last);
+    const double mid = goal_s + goal_length / 2;
+    g.position = scenario::GoalRegion{
+        {},
+        {scenario::Rectangle{goal_length, kLaneWidth - 1.0,
+                             road.at(mid, lane_offset(lanes - 1, lanes)), road.heading(mid)}},
+        {}};
+    p.goal_states.push_back(g);
+    data.planning_problems.push_back(std::move(p));
+    d.scenario = scenario::Scenario::create(std::move(data), d.id);
+
+    plain_network(road, lanes, speed, d);
+    traffic(r, lanes, speed, density, (d.presimulation_steps + d.simulation_steps) * d.dt, d);
+    return d;
+}
+
+}  // namespace frenetix::sim

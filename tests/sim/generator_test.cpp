@@ -1,0 +1,154 @@
+// Generated interactive scenarios: deterministic drafts, consistent geometry, folders that pass
+// their checks (SUMO's lanes on the lanelets, traffic inserted, no teleport) and that the planner
+// simulates to valid solutions; a folder whose network is off is caught.
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <frenetix/scenario/xml_writer.hpp>
+#include <frenetix/sim/scenario_generator.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::sim {
+namespace {
+
+const std::string kExe = FRENETIX_CLI_PATH;
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(Generator, TheSameSeedGivesTheSameScenarioAndAnotherSeedAnother) {
+    EXPECT_EQ(template_named("highway"), ScenarioTemplate::highway);
+    EXPECT_FALSE(template_named("motorway").has_value());
+    EXPECT_EQ(generated_id(ScenarioTemplate::highway, 17), "ZAM_Highway-17_1_I-1");
+    const auto a = draft_scenario(ScenarioTemplate::highway, 5);
+    const auto b = draft_scenario(ScenarioTemplate::highway, 5);
+    const auto c = draft_scenario(ScenarioTemplate::highway, 6);
+    EXPECT_EQ(scenario::to_xml_string(*a.scenario), scenario::to_xml_string(*b.scenario));
+    EXPECT_EQ(a.edges_xml, b.edges_xml);
+    EXPECT_EQ(a.routes_xml, b.routes_xml);
+    EXPECT_NE(a.routes_xml, c.routes_xml);
+    EXPECT_NE(scenario::to_xml_string(*a.scenario), scenario::to_xml_string(*c.scenario));
+}
+
+// Over many seeds: the drawn ranges hold, neighbouring lanelets share their bound point for
+// point, the goal lies on the far lane only and its window inside the simulated steps.
+TEST(Generator, HighwayDraftsAreConsistentOverManySeeds) {
+    std::set<int> lane_counts;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        const auto d = draft_scenario(ScenarioTemplate::highway, seed);
+        const auto& s = *d.scenario;
+        const int n = d.drawn.lanes;
+        lane_counts.insert(n);
+        ASSERT_GE(n, 2);
+        ASSERT_LE(n, 4);
+        ASSERT_EQ(s.lanelets().size(), static_cast<std::size_t>(n));
+        for (int k = 0; k + 1 < n; ++k) {
+            const auto& right = s.lanelets()[static_cast<std::size_t>(k)];
+            const auto& left = s.lanelets()[static_cast<std::size_t>(k + 1)];
+            ASSERT_EQ(right.left.points.size(), left.right.points.size());
+            for (std::size_t i = 0; i < right.left.points.size(); ++i) {
+                EXPECT_EQ(right.left.points[i].x, left.right.points[i].x) << seed;
+                EXPECT_EQ(right.left.points[i].y, left.right.points[i].y) << seed;
+            }
+            EXPECT_EQ(right.adjacent_left->ref, left.id);
+        }
+        const auto& p = s.planning_problems().front();
+        const auto& goal = p.goal_states.front();
+        EXPECT_LT(d.drawn.goal_first_step, d.drawn.goal_last_step) << seed;
+        EXPECT_LT(goal.time.end, d.simulation_steps) << seed;
+        EXPECT_GT(d.drawn.vehicles, 0) << seed;
+        // The goal's centre on the far lane's centre line, its box narrower than that lane.
+        const auto& far = s.lanelets().back();
+        const auto& rect = std::get<scenario::Rectangle>(goal.position->shapes.front());
+        double nearest = 1e300;
+        for (const Vec2& c : far.center)
+            nearest = std::min(nearest, std::hypot(c.x - rect.center.x, c.y - rect.center.y));
+        EXPECT_LT(nearest, 1.5) << seed;  // centre-line vertices every 2 m
+        EXPECT_LT(rect.width, 3.5);
+    }
+    EXPECT_EQ(lane_counts.size(), 3u);  // 2, 3 and 4 lanes all drawn
+}
+
+class GeneratedFolder : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (std::system("command -v netconvert > /dev/null && command -v sumo > /dev/null") != 0)
+            GTEST_SKIP() << "netconvert or sumo not on PATH (Debian package sumo)";
+    }
+    test::TempDir dir;
+};
+
+// Written folders pass their checks, and frenetix simulate and batch take them unchanged: the
+// planner's solutions are valid against the simulated traffic.
+TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
+    for (const std::uint64_t seed : {1u, 2u}) {
+        const auto draft = draft_scenario(ScenarioTemplate::highway, seed);
+        const auto folder = write_interactive(draft, dir.path() / "gen");
+        for (const char* ext : {".cr.xml", ".net.xml", ".vehicle.rou.xml", ".sumo.cfg"})
+            EXPECT_TRUE(std::filesystem::exists(folder / (draft.id + ext))) << ext;
+        EXPECT_TRUE(std::filesystem::exists(folder / "simulation_config.yaml"));
+        EXPECT_FALSE(std::filesystem::exists(folder / ".plain"));
+        const FolderCheck c = check_interactive(folder);
+        EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
+        EXPECT_LT(c.max_centre_deviation_m, 0.05);
+        EXPECT_EQ(c.inserted, draft.drawn.vehicles);
+        EXPECT_EQ(c.teleports, 0);
+        const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                                         (dir.path() / "sim" / draft.id).string() + "'");
+        EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+        EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
+    }
+    const auto b = test::run_command(kExe + " batch '" + (dir.path() / "gen").string() +
+                                     "' --out '" + (dir.path() / "batch").string() + "' --jobs 2");
+    EXPECT_EQ(b.exit_code, 0) << b.err;
+    const std::string csv = slurp(dir.path() / "batch" / "summary.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
+    EXPECT_EQ(csv.find(",false,"), std::string::npos) << csv;
+}
+
+// A network whose lanes are shifted 0.5 m off the lanelets fails the check, naming the lane.
+TEST_F(GeneratedFolder, ALaneOffItsLaneletFailsTheCheck) {
+    const auto draft = draft_scenario(ScenarioTemplate::highway, 3);
+    const auto folder = write_interactive(draft, dir.path());
+    const auto net = folder / (draft.id + ".net.xml");
+    std::string text = slurp(net);
+    // Shift every lane shape's y coordinates by 0.5 m.
+    const std::regex shape("(<lane [^>]*shape=\")([^\"]*)\"");
+    std::string shifted;
+    auto it = std::sregex_iterator(text.begin(), text.end(), shape);
+    std::size_t last = 0;
+    for (; it != std::sregex_iterator(); ++it) {
+        shifted += text.substr(last, static_cast<std::size_t>(it->position(2)) - last);
+        std::istringstream pts(it->str(2));
+        std::string xy, out;
+        while (pts >> xy) {
+            const auto comma = xy.find(',');
+            out += (out.empty() ? "" : " ") + xy.substr(0, comma) + "," +
+                   std::to_string(std::stod(xy.substr(comma + 1)) + 0.5);
+        }
+        shifted += out;
+        last = static_cast<std::size_t>(it->position(2) + it->length(2));
+    }
+    shifted += text.substr(last);
+    ASSERT_NE(shifted, text);
+    std::ofstream(net, std::ios::trunc) << shifted;
+    const FolderCheck c = check_interactive(folder);
+    EXPECT_FALSE(c.ok);
+    ASSERT_FALSE(c.problems.empty());
+    EXPECT_NE(c.problems.front().find("off every lanelet's centre line"), std::string::npos)
+        << c.problems.front();
+    EXPECT_GT(c.max_centre_deviation_m, 0.4);
+}
+
+}  // namespace
+}  // namespace frenetix::sim

@@ -1,0 +1,92 @@
+// `frenetix make-interactive`: a generated interactive scenario folder, checked before it is
+// reported as made.
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/sim/scenario_generator.hpp>
+
+#include "commands.hpp"
+#include "config_lookup.hpp"
+#include "json.hpp"
+
+namespace frenetix::cli {
+
+namespace {
+
+int make_interactive(const std::string& name, std::uint64_t seed, const std::string& out,
+                     const std::string& route_config) {
+    const auto t = sim::template_named(name);
+    if (!t)
+        throw std::invalid_argument("--template: unknown template '" + name + "' (highway)");
+    const sim::ScenarioDraft draft = sim::draft_scenario(*t, seed);
+    const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
+    const auto folder = sim::write_interactive(draft, out);
+    const sim::FolderCheck check = sim::check_interactive(folder);
+    // The goal reachable along a route of the lanelet graph, in the planner's frame.
+    const auto& s = *draft.scenario;
+    const auto route = curvilinear::analyze_route(s, s.planning_problems().front(), settings);
+    bool ok = check.ok;
+    std::string problems;
+    for (const auto& p : check.problems)
+        problems += (problems.empty() ? "" : "; ") + p;
+    if (!route.route.found || !route.frame || !route.goal_covered) {
+        ok = false;
+        problems +=
+            (problems.empty() ? "" : "; ") + std::string("no route to the goal: ") + route.reason;
+    }
+    const auto& d = draft.drawn;
+    std::cout << "{\"benchmark_id\": " << json_string(draft.id)
+              << ", \"folder\": " << json_string(folder.string())
+              << ", \"ok\": " << (ok ? "true" : "false")
+              << ", \"problems\": " << json_string(problems) << ", \"lanes\": " << d.lanes
+              << ", \"length_m\": " << json_number(d.length_m)
+              << ", \"radius_m\": " << json_number(d.radius_m)
+              << ", \"speed_limit_mps\": " << json_number(d.speed_limit_mps)
+              << ", \"vehicles\": " << d.vehicles << ", \"inserted\": " << check.inserted
+              << ", \"teleports\": " << check.teleports
+              << ", \"lane_changes\": " << route.route.lane_changes()
+              << ", \"max_centre_deviation_m\": " << json_number(check.max_centre_deviation_m)
+              << ", \"goal_steps\": [" << d.goal_first_step << ", " << d.goal_last_step << "]}\n";
+    if (!ok)
+        std::cerr << "error: " << draft.id
+                  << ": the generated scenario fails its checks: " << problems << "\n";
+    return ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void add_make_interactive_command(CLI::App& app, Action& action) {
+    auto name = std::make_shared<std::string>();
+    auto seed = std::make_shared<std::uint64_t>(0);
+    auto out = std::make_shared<std::string>();
+    auto config = std::make_shared<std::string>();
+    CLI::App* cmd = app.add_subcommand(
+        "make-interactive",
+        "Generate an interactive scenario folder OUT/ZAM_<Template>-<seed>_1_I-1/ in the layout of "
+        "CommonRoad's (<id>.cr.xml 2020a with lanelets, speed limit and planning problem; "
+        "<id>.net.xml built by SUMO's netconvert; <id>.vehicle.rou.xml; <id>.sumo.cfg; "
+        "simulation_config.yaml), the same for the same seed. Then checks it: read back by the "
+        "project's reader and validator, every SUMO lane within 5 cm of its lanelet's centre "
+        "line, a route to the goal, SUMO inserting the traffic with no teleport (after 60 s "
+        "stuck) over the scenario's duration. Prints one JSON line (what the seed drew and the "
+        "checks); exit 0 when every check passes, 1 when one fails (named on stderr), 2 on "
+        "bad input. Templates: highway (2-4 lanes, one curve, the goal on the far lane).");
+    cmd->add_option("--template", *name, "scenario template")->required();
+    cmd->add_option("--seed", *seed, "seed (a whole number)")->required();
+    cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();
+    cmd->add_option("--route-config", *config,
+                    config_help("YAML with the route settings of the goal check", "route.yaml"));
+    cmd->callback([&action, name, seed, out, config] {
+        action = [name, seed, out, config] {
+            return make_interactive(*name, *seed, *out, *config);
+        };
+    });
+}
+
+}  // namespace frenetix::cli
