@@ -101,7 +101,16 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
         const FolderCheck c = check_interactive(folder);
         EXPECT_TRUE(c.ok) << (c.problems.empty() ? "" : c.problems.front());
         EXPECT_LT(c.max_centre_deviation_m, 0.05);
-        EXPECT_EQ(c.inserted, draft.drawn.vehicles);
+        // Every vehicle of the routes inserted (those in the ego's way at its start were taken
+        // out of them).
+        const std::string routes = slurp(folder / (draft.id + ".vehicle.rou.xml"));
+        int vehicles = 0;
+        for (auto at = routes.find("<vehicle "); at != std::string::npos;
+             at = routes.find("<vehicle ", at + 1))
+            ++vehicles;
+        EXPECT_EQ(c.inserted, vehicles);
+        EXPECT_LE(vehicles, draft.drawn.vehicles);
+        EXPECT_GT(vehicles, 0);
         EXPECT_EQ(c.teleports, 0);
         const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
                                          (dir.path() / "sim" / draft.id).string() + "'");

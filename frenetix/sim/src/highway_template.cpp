@@ -201,6 +201,9 @@ ScenarioDraft draft_highway(std::uint64_t seed) {
     data.planning_problems.push_back(std::move(p));
     d.scenario = scenario::Scenario::create(std::move(data), d.id);
 
+    d.ego_lane = "road_0";
+    d.ego_lane_pos_m = s0;
+    d.neighbour_lanes = {"road_1"};
     plain_network(road, lanes, speed, d);
     traffic(r, lanes, speed, density, (d.presimulation_steps + d.simulation_steps) * d.dt, d);
     return d;

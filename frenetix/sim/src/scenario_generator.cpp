@@ -1,6 +1,7 @@
 // Generated interactive scenarios: the template's draft written as a CommonRoad interactive
 // folder (netconvert builds the SUMO network from the plain XML), and the checks a generated
 // folder passes before it is used.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -111,8 +112,70 @@ std::string simulation_yaml(const ScenarioDraft& d) {
 
 }  // namespace
 
+namespace {
+
+/// A vehicle of SUMO's floating-car output at one time.
+struct FcdVehicle {
+    std::string id, lane;
+    double pos = 0.0, speed = 0.0;
+};
+
+/// The vehicles at the last time step of an --fcd-output file.
+std::vector<FcdVehicle> last_fcd_step(const fs::path& fcd) {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(fcd.c_str()) != tinyxml2::XML_SUCCESS)
+        throw std::runtime_error(fcd.string() + ": SUMO wrote no readable floating-car output");
+    const auto* root = doc.FirstChildElement("fcd-export");
+    const tinyxml2::XMLElement* last = nullptr;
+    for (const auto* t = root ? root->FirstChildElement("timestep") : nullptr; t;
+         t = t->NextSiblingElement("timestep"))
+        last = t;
+    std::vector<FcdVehicle> out;
+    for (const auto* v = last ? last->FirstChildElement("vehicle") : nullptr; v;
+         v = v->NextSiblingElement("vehicle")) {
+        out.push_back({v->Attribute("id") ? v->Attribute("id") : "",
+                       v->Attribute("lane") ? v->Attribute("lane") : "", v->DoubleAttribute("pos"),
+                       v->DoubleAttribute("speed")});
+    }
+    return out;
+}
+
+/// Vehicles too close to where the ego enters: behind it in its lane within 2 s at their speed
+/// plus 8 m (they could not brake for it), or level with it (front within 8 m of its box) in
+/// its lane or a neighbouring one. SUMO's pos is a vehicle's front.
+std::vector<std::string> in_the_way(const ScenarioDraft& d, const std::vector<FcdVehicle>& vs) {
+    constexpr double kEgoHalf = 2.5;
+    std::vector<std::string> ids;
+    for (const auto& v : vs) {
+        const double s = d.ego_lane_pos_m;
+        const bool own = v.lane == d.ego_lane;
+        const bool beside = std::find(d.neighbour_lanes.begin(), d.neighbour_lanes.end(), v.lane) !=
+                            d.neighbour_lanes.end();
+        const double behind = own ? 2.0 * v.speed + 8.0 : 8.0;
+        if ((own || beside) && v.pos > s - kEgoHalf - behind && v.pos < s + kEgoHalf + 8.0 + 12.0)
+            ids.push_back(v.id);
+    }
+    return ids;
+}
+
+/// The routes without the given vehicles.
+std::string without(std::string routes, const std::vector<std::string>& ids) {
+    for (const auto& id : ids) {
+        const std::string key = "<vehicle id=\"" + id + "\"";
+        const auto at = routes.find(key);
+        if (at == std::string::npos)
+            continue;
+        const auto line_start = routes.rfind('\n', at);
+        const auto line_end = routes.find('\n', at);
+        routes.erase(line_start + 1, line_end - line_start);
+    }
+    return routes;
+}
+
+}  // namespace
+
 fs::path write_interactive(const ScenarioDraft& d, const fs::path& out,
-                           const std::string& netconvert) {
+                           const std::string& netconvert, const std::string& sumo) {
     const fs::path folder = out / d.id;
     fs::create_directories(folder);
     const fs::path plain = folder / ".plain";
@@ -129,10 +192,27 @@ fs::path write_interactive(const ScenarioDraft& d, const fs::path& out,
         throw std::runtime_error(d.id + ": netconvert failed (exit " + std::to_string(rc) +
                                  "): " + read_text(plain / "netconvert.log"));
     }
-    fs::remove_all(plain);
     scenario::write_scenario(d.scenario.value(), folder / (d.id + ".cr.xml"));
-    write_file_atomically(folder / (d.id + ".vehicle.rou.xml"), d.routes_xml);
     write_file_atomically(folder / (d.id + ".sumo.cfg"), sumo_config(d.id));
+    // Clear the ego's entry: SUMO to the end of the presimulation, the vehicles in the way out.
+    std::string routes = d.routes_xml;
+    const fs::path rou = folder / (d.id + ".vehicle.rou.xml"), fcd = plain / "fcd.xml";
+    for (int round = 0;; ++round) {
+        write_file_atomically(rou, routes);
+        const int src =
+            run_tool({sumo, "-c", (folder / (d.id + ".sumo.cfg")).string(), "--end",
+                      std::to_string(d.presimulation_steps * d.dt), "--fcd-output", fcd.string(),
+                      "--no-step-log", "true", "--seed", std::to_string(d.seed % 100000)},
+                     plain / "sumo.log");
+        if (src != 0)
+            throw std::runtime_error(d.id + ": sumo failed over the presimulation (exit " +
+                                     std::to_string(src) + "): " + read_text(plain / "sumo.log"));
+        const auto ids = in_the_way(d, last_fcd_step(fcd));
+        if (ids.empty() || round == 6)
+            break;
+        routes = without(routes, ids);
+    }
+    fs::remove_all(plain);
     write_file_atomically(folder / "simulation_config.yaml", simulation_yaml(d));
     return folder;
 }

@@ -41,12 +41,17 @@ struct DrawnParameters {
 struct ScenarioDraft {
     std::string id;
     std::uint64_t seed = 0;
-    std::optional<scenario::Scenario> scenario;  ///< always set by draft_scenario
+    std::optional<scenario::Scenario> scenario;    ///< always set by draft_scenario
     std::string nodes_xml, edges_xml, routes_xml;  ///< SUMO plain XML (netconvert input) and routes
     int presimulation_steps = 0;
     int simulation_steps = 0;
     double dt = 0.1;
     DrawnParameters drawn;
+    /// Where the ego enters SUMO's traffic (its SUMO lane, the ego centre's distance along it,
+    /// the lanes beside it): write_interactive keeps that stretch clear.
+    std::string ego_lane;
+    double ego_lane_pos_m = 0.0;
+    std::vector<std::string> neighbour_lanes;
 };
 
 /// Draws a scenario of template `t` from `seed` (the same seed gives the same draft everywhere:
@@ -55,11 +60,15 @@ struct ScenarioDraft {
 
 /// Writes the complete folder `out`/<id>/ in the layout of CommonRoad's interactive scenarios:
 /// <id>.cr.xml (2020a), <id>.net.xml (built by `netconvert` from the plain XML, which is not
-/// kept), <id>.vehicle.rou.xml, <id>.sumo.cfg, simulation_config.yaml. Returns the folder. Throws
-/// std::runtime_error naming the step when netconvert cannot be run or fails.
+/// kept), <id>.vehicle.rou.xml, <id>.sumo.cfg, simulation_config.yaml. The ego enters the traffic
+/// at the end of the presimulation: vehicles that would then be too close behind it in its lane
+/// (less than 2 s at their speed plus 8 m) or level with it are taken out of the routes (SUMO
+/// run again until none is, at most 6 times). Returns the folder. Throws std::runtime_error
+/// naming the step when netconvert or sumo cannot be run or fails.
 std::filesystem::path write_interactive(const ScenarioDraft& draft,
                                         const std::filesystem::path& out,
-                                        const std::string& netconvert = "netconvert");
+                                        const std::string& netconvert = "netconvert",
+                                        const std::string& sumo = "sumo");
 
 /// A written folder checked before use.
 struct FolderCheck {
