@@ -6,7 +6,7 @@ frenetix_add_library(sim
   src/interactive_scenario.cpp
   src/traffic_record.cpp
   src/scenario_generator.cpp
-  src/highway_template.cpp)
+  src/carriageway_templates.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
                                    PRIVATE tinyxml2::tinyxml2)
 if(FRENETIX_WITH_SUMO)

@@ -42,10 +42,12 @@ TEST(Generator, TheSameSeedGivesTheSameScenarioAndAnotherSeedAnother) {
 
 // Over many seeds: the drawn ranges hold, neighbouring lanelets share their bound point for
 // point, the goal lies on the far lane only and its window inside the simulated steps.
-TEST(Generator, HighwayDraftsAreConsistentOverManySeeds) {
+TEST(Generator, CarriagewayDraftsAreConsistentOverManySeeds) {
     std::set<int> lane_counts;
-    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-        const auto d = draft_scenario(ScenarioTemplate::highway, seed);
+    for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+        const bool overtake = seed % 2 == 0;
+        const auto d =
+            draft_scenario(overtake ? ScenarioTemplate::overtake : ScenarioTemplate::highway, seed);
         const auto& s = *d.scenario;
         const int n = d.drawn.lanes;
         lane_counts.insert(n);
@@ -67,8 +69,10 @@ TEST(Generator, HighwayDraftsAreConsistentOverManySeeds) {
         EXPECT_LT(d.drawn.goal_first_step, d.drawn.goal_last_step) << seed;
         EXPECT_LT(goal.time.end, d.simulation_steps) << seed;
         EXPECT_GT(d.drawn.vehicles, 0) << seed;
-        // The goal's centre on the far lane's centre line, its box narrower than that lane.
-        const auto& far = s.lanelets().back();
+        // The goal's centre on its lane's centre line (the far lane; the ego's for overtake, with
+        // the slow leader ahead of the ego there), its box narrower than that lane.
+        const auto& far = overtake ? s.lanelets().front() : s.lanelets().back();
+        EXPECT_EQ(d.routes_xml.find("id=\"leader\"") != std::string::npos, overtake) << seed;
         const auto& rect = std::get<scenario::Rectangle>(goal.position->shapes.front());
         double nearest = 1e300;
         for (const Vec2& c : far.center)
@@ -77,6 +81,7 @@ TEST(Generator, HighwayDraftsAreConsistentOverManySeeds) {
         EXPECT_LT(rect.width, 3.5);
     }
     EXPECT_EQ(lane_counts.size(), 3u);  // 2, 3 and 4 lanes all drawn
+    EXPECT_EQ(generated_id(ScenarioTemplate::overtake, 4), "ZAM_Overtake-4_1_I-1");
 }
 
 class GeneratedFolder : public ::testing::Test {
@@ -117,6 +122,13 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
         EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
         EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     }
+    // An overtake folder passes its checks too (the planner does not yet overtake the truck in
+    // time: those runs end with the goal missed, so they are not asserted valid here).
+    const auto overtake =
+        write_interactive(draft_scenario(ScenarioTemplate::overtake, 1), dir.path() / "overtake");
+    const FolderCheck oc = check_interactive(overtake);
+    EXPECT_TRUE(oc.ok) << (oc.problems.empty() ? "" : oc.problems.front());
+    EXPECT_LT(oc.max_centre_deviation_m, 0.05);
     const auto b = test::run_command(kExe + " batch '" + (dir.path() / "gen").string() +
                                      "' --out '" + (dir.path() / "batch").string() + "' --jobs 2");
     EXPECT_EQ(b.exit_code, 0) << b.err;

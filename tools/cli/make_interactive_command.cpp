@@ -23,7 +23,8 @@ int make_interactive(const std::string& name, std::uint64_t seed, const std::str
                      const std::string& route_config) {
     const auto t = sim::template_named(name);
     if (!t)
-        throw std::invalid_argument("--template: unknown template '" + name + "' (highway)");
+        throw std::invalid_argument("--template: unknown template '" + name +
+                                    "' (highway, overtake)");
     const sim::ScenarioDraft draft = sim::draft_scenario(*t, seed);
     const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
     const auto folder = sim::write_interactive(draft, out);
@@ -76,7 +77,9 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
         "line, a route to the goal, SUMO inserting the traffic with no teleport (after 60 s "
         "stuck) over the scenario's duration. Prints one JSON line (what the seed drew and the "
         "checks); exit 0 when every check passes, 1 when one fails (named on stderr), 2 on "
-        "bad input. Templates: highway (2-4 lanes, one curve, the goal on the far lane).");
+        "bad input. Templates: highway (2-4 lanes, one curve, the goal on the far lane), overtake "
+        "(a slow truck ahead on the ego's lane, the goal due before the ego could reach it "
+        "behind the truck).");
     cmd->add_option("--template", *name, "scenario template")->required();
     cmd->add_option("--seed", *seed, "seed (a whole number)")->required();
     cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();

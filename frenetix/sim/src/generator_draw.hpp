@@ -26,7 +26,7 @@ class Draw {
     std::mt19937_64 engine_;
 };
 
-/// The templates' drafts.
-[[nodiscard]] ScenarioDraft draft_highway(std::uint64_t seed);
+/// The drafts of the templates on one carriageway (highway, overtake).
+[[nodiscard]] ScenarioDraft draft_carriageway(ScenarioTemplate t, std::uint64_t seed);
 
 }  // namespace frenetix::sim

@@ -33,6 +33,8 @@ std::string_view to_string(ScenarioTemplate t) {
     switch (t) {
         case ScenarioTemplate::highway:
             return "highway";
+        case ScenarioTemplate::overtake:
+            return "overtake";
     }
     return "?";
 }
@@ -40,6 +42,8 @@ std::string_view to_string(ScenarioTemplate t) {
 std::optional<ScenarioTemplate> template_named(std::string_view name) {
     if (name == "highway")
         return ScenarioTemplate::highway;
+    if (name == "overtake")
+        return ScenarioTemplate::overtake;
     return std::nullopt;
 }
 
@@ -50,11 +54,7 @@ std::string generated_id(ScenarioTemplate t, std::uint64_t seed) {
 }
 
 ScenarioDraft draft_scenario(ScenarioTemplate t, std::uint64_t seed) {
-    switch (t) {
-        case ScenarioTemplate::highway:
-            return draft_highway(seed);
-    }
-    throw std::invalid_argument("unknown scenario template");
+    return draft_carriageway(t, seed);
 }
 
 namespace {

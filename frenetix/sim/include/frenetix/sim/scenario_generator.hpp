@@ -13,11 +13,12 @@ namespace frenetix::sim {
 
 /// The road layouts the generator draws interactive scenarios from.
 enum class ScenarioTemplate {
-    highway,  ///< a multi-lane highway, the goal on the far lane: lane changes are needed
+    highway,   ///< a multi-lane highway, the goal on the far lane: lane changes are needed
+    overtake,  ///< a slow truck ahead on the ego's lane, the goal due before it gets there
 };
 
 [[nodiscard]] std::string_view to_string(ScenarioTemplate t);
-/// The template called `name` ("highway"), or none.
+/// The template called `name` ("highway", "overtake"), or none.
 [[nodiscard]] std::optional<ScenarioTemplate> template_named(std::string_view name);
 
 /// A generated scenario's benchmark ID: ZAM_<Template>-<seed>_1_I-1 (template capitalised).

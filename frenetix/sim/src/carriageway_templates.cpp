@@ -1,9 +1,10 @@
-// The highway template: one straight-curve-straight carriageway of 2 to 4 lanes, traffic entering
-// at its start, the ego on the right lane and the goal on the left one further on.
+// The templates on one carriageway (straight, one curve, straight; traffic entering at its start):
+// highway (2 to 4 lanes, the goal on the far lane) and overtake (a slow truck ahead of the ego).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -97,8 +98,13 @@ void plain_network(const Road& road, int lanes, double speed, ScenarioDraft& d) 
 
 /// Cars (and a few trucks) entering at the start on random lanes, Poisson arrivals at the
 /// density's flow, drivers drawn within CommonRoad's interactive defaults.
+/// The slow vehicle of the overtake template: on the ego's lane, ahead of it when the ego enters.
+struct Leader {
+    double pos = 0.0, speed = 0.0;
+};
+
 void traffic(Draw& r, int lanes, double speed, double density, double duration_s,
-             ScenarioDraft& d) {
+             const std::optional<Leader>& leader, ScenarioDraft& d) {
     const double sigma = r.uniform(0.5, 0.7), impatience = r.uniform(0.05, 0.2);
     const double coop = r.uniform(1.0, 3.0), gain = r.uniform(3.0, 20.0);
     std::string out = "<routes>\n";
@@ -113,12 +119,30 @@ void traffic(Draw& r, int lanes, double speed, double density, double duration_s
         "accel=\"1.2\" decel=\"4.0\" sigma=\"" +
         fmt(sigma) + "\" maxSpeed=\"25\"/>\n";
     out += "  <route id=\"through\" edges=\"road\"/>\n";
+    // The slow leader enters just before the ego, where it is, and keeps its speed; its vehicle
+    // goes where its departure falls (SUMO ignores vehicles listed out of departure order).
+    const double leader_depart = (d.presimulation_steps - 5) * d.dt;
+    bool leader_written = !leader;
+    if (leader) {
+        out +=
+            "  <vType id=\"slow\" vClass=\"truck\" length=\"7.5\" width=\"2.5\" minGap=\"3\" "
+            "accel=\"1.0\" decel=\"4.0\" sigma=\"0\" speedFactor=\"1\" maxSpeed=\"" +
+            fmt(leader->speed) + "\" lcStrategic=\"0\" lcSpeedGain=\"0\" lcKeepRight=\"0\"/>\n";
+    }
+    auto write_leader = [&] {
+        out += "  <vehicle id=\"leader\" type=\"slow\" route=\"through\" depart=\"" +
+               fmt(leader_depart) + "\" departLane=\"0\" departPos=\"" + fmt(leader->pos) +
+               "\" departSpeed=\"" + fmt(leader->speed) + "\"/>\n";
+        leader_written = true;
+    };
     // Flow = density x speed per lane (vehicles per second), drawn as exponential gaps.
     const double rate = lanes * density / 1000.0 * 0.8 * speed;
     double t = 0.0;
     int n = 0;
     while (true) {
         t += -std::log(1.0 - r.uniform(0.0, 1.0)) / rate;
+        if (!leader_written && t >= leader_depart)
+            write_leader();
         if (t >= duration_s)
             break;
         const bool truck = r.uniform(0.0, 1.0) < 0.1;
@@ -131,37 +155,90 @@ void traffic(Draw& r, int lanes, double speed, double density, double duration_s
     d.drawn.vehicles = n;
 }
 
-}  // namespace
-
-ScenarioDraft draft_highway(std::uint64_t seed) {
-    Draw r(seed);
-    ScenarioDraft d;
-    d.id = generated_id(ScenarioTemplate::highway, seed);
-    d.seed = seed;
-    d.dt = 0.1;
-    const int lanes = r.integer(2, 4);
+/// What a template draws: the road, its traffic, the ego's start and its goal.
+struct Layout {
+    int lanes = 2;
     Road road;
-    road.length = r.uniform(500.0, 900.0);
+    double speed = 0.0, density = 0.0;
+    double s0 = 60.0, v0 = 0.0;
+    double goal_s = 0.0, goal_length = 30.0;
+    int goal_lane = 0;
+    int first = 0, last = 0;  ///< goal window, steps
+    std::optional<Leader> leader;
+    std::vector<std::string> tags;
+};
+
+Road draw_road(Draw& r, double min_length, double max_length) {
+    Road road;
+    road.length = r.uniform(min_length, max_length);
     road.straight1 = r.uniform(0.15, 0.35) * road.length;
     road.arc = r.uniform(0.2, 0.4) * road.length;
     if (r.uniform(0.0, 1.0) < 0.7)
         road.radius = r.uniform(400.0, 2000.0) * (r.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0);
-    const double limits[] = {80.0 / 3.6, 100.0 / 3.6, 120.0 / 3.6};
-    const double speed = limits[r.integer(0, 2)];
-    const double density = r.uniform(8.0, 25.0);
+    return road;
+}
 
-    // The ego on the right lane near the start; the goal on the left lane, far enough on for the
-    // lane changes, within a window a driver at 60 to 110 % of the limit meets.
-    const double s0 = 60.0, v0 = r.uniform(0.6, 0.9) * speed;
-    const double goal_s = r.uniform(0.55, 0.8) * road.length;
-    const double goal_length = 30.0;
-    const double travel = goal_s - s0;
-    const int first = static_cast<int>(std::ceil(travel / (1.1 * speed) / d.dt));
-    const int last = static_cast<int>(std::floor((travel + goal_length) / (0.6 * speed) / d.dt));
-    d.presimulation_steps = static_cast<int>(std::ceil(1.2 * s0 / speed / d.dt)) + 50;
-    d.simulation_steps = last + 10;
-    d.drawn = {lanes, road.length, std::abs(road.radius), speed, density, 0, v0, goal_s,
-               first, last};
+double draw_limit(Draw& r) {
+    const double limits[] = {80.0 / 3.6, 100.0 / 3.6, 120.0 / 3.6};
+    return limits[r.integer(0, 2)];
+}
+
+/// Highway: the ego on the right lane near the start, the goal on the left lane far enough on for
+/// the lane changes, within a window a driver at 60 to 110 % of the limit meets.
+Layout highway(Draw& r, double dt) {
+    Layout l;
+    l.lanes = r.integer(2, 4);
+    l.road = draw_road(r, 500.0, 900.0);
+    l.speed = draw_limit(r);
+    l.density = r.uniform(8.0, 25.0);
+    l.v0 = r.uniform(0.6, 0.9) * l.speed;
+    l.goal_s = r.uniform(0.55, 0.8) * l.road.length;
+    l.goal_lane = l.lanes - 1;
+    const double travel = l.goal_s - l.s0;
+    l.first = static_cast<int>(std::ceil(travel / (1.1 * l.speed) / dt));
+    l.last = static_cast<int>(std::floor((travel + l.goal_length) / (0.6 * l.speed) / dt));
+    l.tags = {"interstate", "multi_lane", "parallel_lanes", "lane_change"};
+    return l;
+}
+
+/// Overtake: a slow truck (40 to 60 % of the limit) 30 to 60 m ahead on the ego's lane, the goal
+/// on that lane, due before the ego could get there behind the truck.
+Layout overtake(Draw& r, double dt) {
+    Layout l;
+    l.lanes = r.integer(2, 3);
+    l.road = draw_road(r, 600.0, 900.0);
+    l.speed = draw_limit(r);
+    l.density = r.uniform(4.0, 10.0);
+    const double slow = r.uniform(0.4, 0.6) * l.speed;
+    l.leader = Leader{l.s0 + r.uniform(30.0, 60.0), slow};
+    l.v0 = slow + r.uniform(0.1, 0.3) * (l.speed - slow);
+    l.goal_s = r.uniform(0.65, 0.85) * l.road.length;
+    l.goal_lane = 0;
+    const double travel = l.goal_s - l.s0;
+    l.first = static_cast<int>(std::ceil(travel / (1.1 * l.speed) / dt));
+    // Behind the truck the ego's box would enter the goal about when the truck's does, plus the
+    // gap: the window closes well before that.
+    const double behind = (l.goal_s - (l.leader->pos - 7.5 - 8.0) + 2.5) / slow;
+    l.last = std::max(l.first + 20, static_cast<int>(std::floor(0.8 * behind / dt)));
+    l.tags = {"interstate", "multi_lane", "parallel_lanes", "lane_change", "slow_vehicle"};
+    return l;
+}
+
+}  // namespace
+
+ScenarioDraft draft_carriageway(ScenarioTemplate t, std::uint64_t seed) {
+    Draw r(seed);
+    ScenarioDraft d;
+    d.id = generated_id(t, seed);
+    d.seed = seed;
+    d.dt = 0.1;
+    const Layout l = t == ScenarioTemplate::overtake ? overtake(r, d.dt) : highway(r, d.dt);
+    const Road& road = l.road;
+    const int lanes = l.lanes;
+    d.presimulation_steps = static_cast<int>(std::ceil(1.2 * l.s0 / l.speed / d.dt)) + 50;
+    d.simulation_steps = l.last + 10;
+    d.drawn = {lanes,   road.length, std::abs(road.radius), l.speed, l.density, 0, l.v0, l.goal_s,
+               l.first, l.last};
 
     scenario::ScenarioData data;
     data.meta.benchmark_id = d.id;
@@ -170,42 +247,44 @@ ScenarioDraft draft_highway(std::uint64_t seed) {
     data.meta.date = "2026-12-17";
     data.meta.author = "frenetix";
     data.meta.affiliation = "frenetix project";
-    data.meta.source = "generated by frenetix make-interactive (template highway, seed " +
-                       std::to_string(seed) + ")";
-    data.meta.tags = {"interstate", "multi_lane", "parallel_lanes", "lane_change"};
+    data.meta.source = "generated by frenetix make-interactive (template " +
+                       std::string(to_string(t)) + ", seed " + std::to_string(seed) + ")";
+    data.meta.tags = l.tags;
     data.meta.location = scenario::Location{};
     for (int k = 0; k < lanes; ++k)
         data.lanelets.push_back(lanelet(road, k, lanes));
     scenario::TrafficSign sign;
     sign.id = kSpeedSignId;
-    sign.elements = {{"274", {fmt(speed)}}};
+    sign.elements = {{"274", {fmt(l.speed)}}};
     sign.position = road.at(1.0, lane_offset(0, lanes) - kLaneWidth);
     data.traffic_signs.push_back(sign);
 
     scenario::PlanningProblem p;
     p.id = 1;
     p.initial_state =
-        scenario::exact_state(road.at(s0, lane_offset(0, lanes)), road.heading(s0), v0, 0);
+        scenario::exact_state(road.at(l.s0, lane_offset(0, lanes)), road.heading(l.s0), l.v0, 0);
     p.initial_state.acceleration.reset();
     p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
     p.initial_state.slip_angle = scenario::RealRange::of(0.0);
     scenario::GoalState g;
-    g.time = scenario::StepRange::between(first, last);
-    const double mid = goal_s + goal_length / 2;
+    g.time = scenario::StepRange::between(l.first, l.last);
+    const double mid = l.goal_s + l.goal_length / 2;
+    // Narrower than the lane, so that the goal lies on that lane only.
     g.position = scenario::GoalRegion{
         {},
-        {scenario::Rectangle{goal_length, kLaneWidth - 1.0,
-                             road.at(mid, lane_offset(lanes - 1, lanes)), road.heading(mid)}},
+        {scenario::Rectangle{l.goal_length, kLaneWidth - 1.0,
+                             road.at(mid, lane_offset(l.goal_lane, lanes)), road.heading(mid)}},
         {}};
     p.goal_states.push_back(g);
     data.planning_problems.push_back(std::move(p));
     d.scenario = scenario::Scenario::create(std::move(data), d.id);
 
     d.ego_lane = "road_0";
-    d.ego_lane_pos_m = s0;
+    d.ego_lane_pos_m = l.s0;
     d.neighbour_lanes = {"road_1"};
-    plain_network(road, lanes, speed, d);
-    traffic(r, lanes, speed, density, (d.presimulation_steps + d.simulation_steps) * d.dt, d);
+    plain_network(road, lanes, l.speed, d);
+    traffic(r, lanes, l.speed, l.density, (d.presimulation_steps + d.simulation_steps) * d.dt,
+            l.leader, d);
     return d;
 }
 
