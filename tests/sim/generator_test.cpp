@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -144,13 +143,17 @@ TEST_F(GeneratedFolder, ALaneOffItsLaneletFailsTheCheck) {
     const auto net = folder / (draft.id + ".net.xml");
     std::string text = slurp(net);
     // Shift every lane shape's y coordinates by 0.5 m.
-    const std::regex shape("(<lane [^>]*shape=\")([^\"]*)\"");
+    const std::string marker = "<lane ";
     std::string shifted;
-    auto it = std::sregex_iterator(text.begin(), text.end(), shape);
     std::size_t last = 0;
-    for (; it != std::sregex_iterator(); ++it) {
-        shifted += text.substr(last, static_cast<std::size_t>(it->position(2)) - last);
-        std::istringstream pts(it->str(2));
+    for (auto lane = text.find(marker); lane != std::string::npos;
+         lane = text.find(marker, lane + 1)) {
+        const auto open = text.find("shape=\"", lane);
+        if (open == std::string::npos || open > text.find('>', lane))
+            continue;
+        const auto begin = open + 7, end = text.find('"', begin);
+        shifted += text.substr(last, begin - last);
+        std::istringstream pts(text.substr(begin, end - begin));
         std::string xy, out;
         while (pts >> xy) {
             const auto comma = xy.find(',');
@@ -158,7 +161,7 @@ TEST_F(GeneratedFolder, ALaneOffItsLaneletFailsTheCheck) {
                    std::to_string(std::stod(xy.substr(comma + 1)) + 0.5);
         }
         shifted += out;
-        last = static_cast<std::size_t>(it->position(2) + it->length(2));
+        last = end;
     }
     shifted += text.substr(last);
     ASSERT_NE(shifted, text);

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -257,10 +256,20 @@ double distance_to_polyline(Vec2 p, const std::vector<Vec2>& line) {
     return best;
 }
 
+/// The whole number after `name="` in SUMO's statistics XML, or -1.
 int statistic(const std::string& text, const std::string& name) {
-    const std::regex re(name + "=\"([0-9]+)\"");
-    std::smatch m;
-    return std::regex_search(text, m, re) ? std::stoi(m[1]) : -1;
+    const std::string key = name + "=\"";
+    const auto at = text.find(key);
+    if (at == std::string::npos)
+        return -1;
+    std::size_t i = at + key.size();
+    int value = 0;
+    bool digits = false;
+    for (; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
+        value = value * 10 + (text[i] - '0');
+        digits = true;
+    }
+    return digits && i < text.size() && text[i] == '"' ? value : -1;
 }
 
 }  // namespace
