@@ -782,6 +782,26 @@ TEST(CliSummary, SweepPutsSeveralSummariesSideBySide) {
     }
 }
 
+// make-interactive takes a seed of digits only: a sign, a fraction or too many digits is an input
+// error naming the value (a negative seed would otherwise wrap to a huge one); so is a template
+// it does not know. Nothing is written.
+TEST(CliMakeInteractive, RefusesASeedThatIsNoWholeNumberAndAnUnknownTemplate) {
+    test::TempDir dir;
+    for (const std::string seed : {"-3", "1.5", "abc", "", "12345678901234567890"}) {
+        const auto r = test::run_command(kExe + " make-interactive --template highway --seed '" +
+                                         seed + "' --out " + quote(dir.path()));
+        EXPECT_EQ(r.exit_code, 2) << seed;
+        EXPECT_NE(r.err.find("--seed: '" + seed + "' is not a whole number"), std::string::npos)
+            << seed << ": " << r.err;
+    }
+    const auto t = test::run_command(
+        kExe + " make-interactive --template motorway --seed 1 --out " + quote(dir.path()));
+    EXPECT_EQ(t.exit_code, 2);
+    EXPECT_NE(t.err.find("unknown template 'motorway' (highway, overtake)"), std::string::npos)
+        << t.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
 // Running out of memory is the machine's or frenetix's limit, not bad input: exit 3 and
 // "internal error", never exit 2. The address-space limit is stepped up from below what the
 // program needs to what it plans with, so some step fails inside the planner whatever the

@@ -19,8 +19,19 @@ namespace frenetix::cli {
 
 namespace {
 
-int make_interactive(const std::string& name, std::uint64_t seed, const std::string& out,
+/// The seed: digits only (a sign or a fraction would otherwise wrap or truncate silently).
+std::uint64_t parse_seed(const std::string& text) {
+    const bool digits = !text.empty() && text.size() <= 19 &&
+                        text.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits)
+        throw std::invalid_argument("--seed: '" + text +
+                                    "' is not a whole number of at most 19 digits");
+    return std::stoull(text);
+}
+
+int make_interactive(const std::string& name, const std::string& seed_text, const std::string& out,
                      const std::string& route_config) {
+    const std::uint64_t seed = parse_seed(seed_text);
     const auto t = sim::template_named(name);
     if (!t)
         throw std::invalid_argument("--template: unknown template '" + name +
@@ -64,7 +75,7 @@ int make_interactive(const std::string& name, std::uint64_t seed, const std::str
 
 void add_make_interactive_command(CLI::App& app, Action& action) {
     auto name = std::make_shared<std::string>();
-    auto seed = std::make_shared<std::uint64_t>(0);
+    auto seed = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto config = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
