@@ -101,7 +101,11 @@ frenetix_target_defaults(corpus_regression_tests)
 target_compile_definitions(corpus_regression_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(corpus_regression_tests frenetix)
-gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
+# Alone (RUN_SERIAL): the planner runs under the shipped cycle budget, and beside another test
+# (clang-tidy, say) its cycles take twice as long, so the budget cuts more of them and a scenario
+# solved only within it (DEU_Muc-2) came out unsolved once in CI.
+gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600
+                     RUN_SERIAL TRUE)
 
 # The installed package as a library user sees it (tests/consumer, its own CMake project) and
 # the relocated install tree.
