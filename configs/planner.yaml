@@ -36,7 +36,11 @@ loop:
   last_resort_margins_m: [0.1, 0.05, 0.0]  # tried in order when nothing clears with safety_margin_m
   steering_rate_factor: 4.0         # sampling levels check against the steering-rate bounds x this
   relaxed_steering_rate_factor: 16.0 # rung after the densest level: steering-rate bounds x this
-  goal_search_level_max: 4          # goal due within the horizon: denser levels searched up to this
+  # Goal due within the horizon and the choice misses it: levels searched for a way into the goal
+  # up to this one (at the first level only with the smaller margins when it is level_min). The
+  # dense search is the retry's last variant: in runs that fail, every cycle near the deadline
+  # climbed to level 4 in vain (corpus with 4 here: 189 CPU s; with 2 and the retry: see README).
+  goal_search_level_max: 2
   emergency_decelerations: [0.5, 0.8, 1.0]   # stopping profiles, fractions of a_max, in order
   # Last rung before keeping the previous plan: open-loop KS manoeuvres (constant acceleration,
   # steering driven to a target and held), for starts the Frenet bundle cannot leave.
@@ -65,9 +69,11 @@ road:
   excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker
 retry:
   # Only when no run of loop.approach_speed_factors is valid: `plan` plans again with each variant
-  # (acceleration, span, both, then the delays with the span), keeping the first valid solution. Session 6 on the corpus failures:
+  # (acceleration, span, both, the delays with the span, the initial steering, then the acceleration
+  # with the dense goal search), keeping the first valid solution. Session 6 on the corpus failures:
   # 0.5 solves DEU_Lohmar-58 (a deadline needing a quicker start), a 5 m span USA_US101-15.
   accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
   lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)
   lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)
   initial_steering: true            # then start steered as the reference curves (no angle given)
+  goal_search_level_max: 4          # last: the acceleration with the deadline's goal search this dense (0: off)

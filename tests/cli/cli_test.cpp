@@ -305,6 +305,22 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     }
     EXPECT_EQ(decided, json["cycles"].get<std::size_t>());
     EXPECT_GT(json["rungs"]["sampling"].get<std::size_t>(), 0u);
+    // Every run made is listed: one per approach factor here (solved without a retry), each with
+    // its status and time; the kept run's TR1 is the reported one and no other valid run's is
+    // lower.
+    ASSERT_EQ(json["runs"].size(), 2u) << r.out;
+    bool kept_listed = false;
+    for (const auto& run : json["runs"]) {
+        EXPECT_EQ(run["retry"], "none");
+        EXPECT_GT(run["seconds"].get<double>(), 0.0);
+        EXPECT_GT(run["steps"].get<std::size_t>(), 0u);
+        if (run["status"] != "solved")
+            continue;
+        EXPECT_GE(run["TR1"].get<double>(), json["cost"]["TR1"].get<double>());
+        kept_listed |= run["approach_speed_factor"].get<double>() == factor &&
+                       run["TR1"].get<double>() == json["cost"]["TR1"].get<double>();
+    }
+    EXPECT_TRUE(kept_listed) << r.out;
     const auto sol = dir.path() / "out" / "solution_KS1:TR1:ZAM_FrenetixDemo-1_1_T-1:2020a.xml";
     ASSERT_TRUE(std::filesystem::exists(sol));
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "ZAM_FrenetixDemo-1_1_T-1.svg"));

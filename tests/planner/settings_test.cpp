@@ -93,8 +93,8 @@ TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
 
 TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
-    const auto v = s.retry.variants(s.sampling);
-    ASSERT_EQ(v.size(), 5u);
+    const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max);
+    ASSERT_EQ(v.size(), 6u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
     EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
@@ -113,11 +113,29 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_EQ(v[4].name, "initial_steering");
     EXPECT_TRUE(v[4].initial_steering_from_reference);
     EXPECT_DOUBLE_EQ(v[4].sampling.d_max, s.sampling.d_max);
+    EXPECT_FALSE(v[4].goal_search_level_max.has_value());
     EXPECT_FALSE(s.loop.initial_steering_from_reference);
+    // Last, the acceleration with the dense goal search; none while the regular runs search as
+    // densely already.
+    EXPECT_EQ(v[5].name, "accel_up_fraction 0.5, goal_search_level_max 4");
+    EXPECT_DOUBLE_EQ(v[5].sampling.accel_up_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(v[5].sampling.d_max, s.sampling.d_max);
+    EXPECT_EQ(v[5].goal_search_level_max, 4);
+    EXPECT_FALSE(v[5].initial_steering_from_reference);
+    for (std::size_t i = 0; i < 5; ++i)
+        EXPECT_FALSE(v[i].goal_search_level_max.has_value()) << i;
+    EXPECT_EQ(s.retry.variants(s.sampling, 4).size(), 5u);
+    RetryConfig goal_only{0.0, 0.0, {}, false, 3};
+    const auto g = goal_only.variants(s.sampling, 2);
+    ASSERT_EQ(g.size(), 1u);
+    EXPECT_EQ(g[0].name, "goal_search_level_max 3");
+    EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}, false};
-    EXPECT_TRUE(narrow.variants(s.sampling).empty());
+    RetryConfig narrow{0.0, 2.0, {}, false, 2};
+    EXPECT_TRUE(narrow.variants(s.sampling, 2).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
+    expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
+                        "goal_search_level_max");
     expect_config_error("  accel_up_fraction: 0.5 ", "  accel_up_fraction: 1.5 ",
                         "accel_up_fraction");
     expect_config_error("lateral_delays_s: [0.5, 1.0, 1.5]", "lateral_delays_s: [0.0]",

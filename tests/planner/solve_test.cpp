@@ -19,13 +19,33 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
         runs += q.step == first ? 1 : 0;
     };
     out = solve(s, cfg);
+    // Every run made is recorded, in order: the approach factors, then the retry variants.
+    EXPECT_EQ(out.runs.size(), runs);
+    const auto variants = cfg.setup.planner.retry.variants(
+        cfg.setup.planner.sampling, cfg.setup.planner.loop.goal_search_level_max);
+    const auto& factors = cfg.setup.planner.loop.approach_speed_factors;
+    for (std::size_t i = 0; i < out.runs.size(); ++i) {
+        const RunRecord& r = out.runs[i];
+        EXPECT_GE(r.seconds, 0.0);
+        EXPECT_EQ(r.tr1.has_value(), r.status == "solved") << i;
+        if (i < factors.size()) {
+            EXPECT_EQ(r.retry, "none") << i;
+            EXPECT_EQ(r.approach_speed_factor, factors[i]) << i;
+        } else {
+            const std::size_t v = i - factors.size();
+            EXPECT_LT(v, variants.size());
+            EXPECT_EQ(r.retry, v < variants.size() ? variants[v].name : "") << i;
+        }
+    }
     return runs;
 }
 
 std::size_t all_runs() {
     const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
     return cfg.setup.planner.loop.approach_speed_factors.size() +
-           cfg.setup.planner.retry.variants(cfg.setup.planner.sampling).size();
+           cfg.setup.planner.retry
+               .variants(cfg.setup.planner.sampling, cfg.setup.planner.loop.goal_search_level_max)
+               .size();
 }
 
 TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
@@ -41,6 +61,9 @@ TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
     EXPECT_FALSE(got.judgement.verdict.valid());
     EXPECT_FALSE(got.judgement.verdict.collision_free);
     EXPECT_EQ(got.retry, "none");
+    ASSERT_EQ(got.runs.size(), 1u);
+    EXPECT_EQ(got.runs[0].status, "collision");
+    EXPECT_EQ(got.runs[0].steps + 1, got.run.problems.front().states.size());
 }
 
 TEST(Solve, AnUnsolvableButNotDoomedScenarioTriesEveryVariant) {

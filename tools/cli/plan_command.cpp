@@ -22,13 +22,18 @@ namespace frenetix::cli {
 
 namespace {
 
-/// The run's status, or the first failed rule of the checker when the run itself ended well.
-std::string status_of(const planner::ScenarioRun& run, const Judgement& j) {
-    for (const auto& p : run.problems) {
-        if (p.status != planner::RunStatus::goal_reached)
-            return std::string(planner::to_string(p.status));
+/// "runs": every run solve() made, in order, as a JSON array.
+std::string runs_json(const std::vector<planner::RunRecord>& runs) {
+    std::string out = "[";
+    for (const auto& r : runs) {
+        out += (out.size() > 1 ? ", " : "") + std::string("{\"approach_speed_factor\": ") +
+               json_number(r.approach_speed_factor) + ", \"retry\": " + json_string(r.retry) +
+               ", \"status\": " + json_string(r.status) +
+               ", \"TR1\": " + (r.tr1 ? json_number(*r.tr1) : std::string("null")) +
+               ", \"steps\": " + std::to_string(r.steps) +
+               ", \"seconds\": " + json_number(r.seconds) + "}";
     }
-    return verdict_status(j);
+    return out + "]";
 }
 
 }  // namespace
@@ -49,7 +54,8 @@ void add_plan_command(CLI::App& app, Action& action) {
         "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
         "\"over_budget\", \"rungs\": {\"sampling\", \"densified\", \"reduced_margin\", "
         "\"relaxed\", \"emergency\", \"manoeuvre\", \"previous_plan\", \"brake\"}, "
-        "\"approach_speed_factor\", \"retry\"}\n"
+        "\"approach_speed_factor\", \"retry\", \"runs\": [{\"approach_speed_factor\", \"retry\", "
+        "\"status\", \"TR1\", \"steps\", \"seconds\"}]}\n"
         "rungs: cycles decided by each rung of the fallback ladder.\n"
         "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
         "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
@@ -85,7 +91,7 @@ void add_plan_command(CLI::App& app, Action& action) {
                                   render_svg(s, &run.solution, 0, cfg.vehicles));
             RunLine line;
             line.benchmark_id = run.solution.benchmark_id();
-            line.status = status_of(run, j);
+            line.status = planner::run_status(run, j);
             for (const auto& p : run.problems) {
                 line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
                 line.steps = std::max(line.steps, p.states.size() - 1);
@@ -98,7 +104,8 @@ void add_plan_command(CLI::App& app, Action& action) {
             for (const auto& r : j.reasons)
                 line.message += (line.message.empty() ? "" : "; ") + r;
             line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
-                         ", \"retry\": \"" + best.retry + "\"";
+                         ", \"retry\": " + json_string(best.retry) +
+                         ", \"runs\": " + runs_json(best.runs);
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

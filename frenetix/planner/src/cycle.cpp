@@ -133,7 +133,14 @@ bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
     last_ = &ev;
     if (slot.cycle != cycle_) {  // a slot's request is the same within a cycle
         ev.evaluate(req);
-        slot.tracked.reset(ev.candidate_count(), ev.steps());
+        const double grown =
+            ev.growth_seconds() + slot.tracked.reset(ev.candidate_count(), ev.steps());
+        // Fresh buffers cost page faults once per process and size, however the cycle searches:
+        // not counted against its budget, so that the same search is cut the same way whatever
+        // ran before it (a retry run whose dense goal search was the process's first failed
+        // where the same run later in the process succeeded).
+        started_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(grown));
         slot.cycle = cycle_;
     }
     const EvaluationResult& r = ev.result();

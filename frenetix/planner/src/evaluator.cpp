@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -85,9 +86,13 @@ void Evaluator::generate(const EvaluationRequest& req) {
     build_lateral_set(times);
     pair_profiles(times.size(), n_lon_per_T);
     const std::size_t need = pairs_.size() * steps_;
-    for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_}) {
-        if (ch->size() < need)
+    growth_seconds_ = 0.0;
+    if (x_.size() < need) {
+        const auto grow_start = std::chrono::steady_clock::now();
+        for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_})
             ch->resize(need);
+        growth_seconds_ =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - grow_start).count();
     }
     cost_.resize(pairs_.size());
     reason_.resize(pairs_.size());

@@ -15,6 +15,9 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
             n.fail("lateral_delays_s", "each delay must be in (0, 30) s");
     }
     c.initial_steering = n.boolean("initial_steering");
+    c.goal_search_level_max = n.integer("goal_search_level_max");
+    if (c.goal_search_level_max < 0 || c.goal_search_level_max > 8)  // sampling's densest level
+        n.fail("goal_search_level_max", "must be 0 (off) or a sampling level up to 8");
     n.finish();
     return c;
 }
@@ -27,7 +30,8 @@ std::string number(double v) {
 }
 }  // namespace
 
-std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& base) const {
+std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& base,
+                                                int regular_goal_search_level_max) const {
     std::vector<RetryVariant> out;
     const bool accel = accel_up_fraction > base.accel_up_fraction;
     const bool lateral = lateral_span_m > std::max(-base.d_min, base.d_max);
@@ -43,21 +47,26 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
     const std::string a = "accel_up_fraction " + number(accel_up_fraction);
     const std::string l = "lateral_span_m " + number(lateral_span_m);
     if (accel)
-        out.push_back({a, with_accel(base)});
+        out.push_back({a, with_accel(base), false, std::nullopt});
     if (lateral)
-        out.push_back({l, with_lateral(base)});
+        out.push_back({l, with_lateral(base), false, std::nullopt});
     if (accel && lateral)
-        out.push_back({a + ", " + l, with_accel(with_lateral(base))});
+        out.push_back({a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt});
     if (!lateral_delays_s.empty()) {
         sampling::SamplingConfig c = lateral ? with_lateral(base) : base;
         c.lateral_delays = lateral_delays_s;
         std::string name = "lateral_delays_s";
         for (double d : lateral_delays_s)
             name += " " + number(d);
-        out.push_back({lateral ? name + ", " + l : name, c});
+        out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt});
     }
     if (initial_steering)
-        out.push_back({"initial_steering", base, true});
+        out.push_back({"initial_steering", base, true, std::nullopt});
+    if (goal_search_level_max > regular_goal_search_level_max) {
+        const std::string g = "goal_search_level_max " + std::to_string(goal_search_level_max);
+        out.push_back({accel ? a + ", " + g : g, accel ? with_accel(base) : base, false,
+                       goal_search_level_max});
+    }
     return out;
 }
 

@@ -13,16 +13,18 @@
 
 namespace frenetix::planner {
 
-void TrackingCache::reset(std::size_t candidates, std::size_t steps) {
+double TrackingCache::reset(std::size_t candidates, std::size_t steps) {
     steps_ = steps;
     done_.assign(candidates, 0);
     state_.resize(candidates);
     memo_.assign(candidates, Memo{});
     clear_box_ = {};
-    for (auto* ch : {&x_, &y_, &psi_, &v_}) {
-        if (ch->size() < candidates * steps)
-            ch->resize(candidates * steps);
-    }
+    if (x_.size() >= candidates * steps)
+        return 0.0;
+    const auto grow_start = std::chrono::steady_clock::now();
+    for (auto* ch : {&x_, &y_, &psi_, &v_})
+        ch->resize(candidates * steps);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - grow_start).count();
 }
 
 void TrackingCache::use_box(const checks::EgoFootprint& ego) {

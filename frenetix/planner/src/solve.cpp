@@ -36,7 +36,26 @@ bool doomed_from_start(const scenario::Scenario& s, const scenario::Solution& so
     return !v.collision_free || !v.on_road;
 }
 
+/// The record of one run made by solve().
+RunRecord record_of(const ScenarioRun& r, const Judgement& j, double factor, std::string retry,
+                    double seconds) {
+    RunRecord rec{factor, std::move(retry), run_status(r, j), std::nullopt, 0, seconds};
+    if (j.verdict.valid() && j.cost_computed)
+        rec.tr1 = j.cost.total;
+    for (const auto& p : r.problems)
+        rec.steps = std::max(rec.steps, p.states.empty() ? 0 : p.states.size() - 1);
+    return rec;
+}
+
 }  // namespace
+
+std::string run_status(const ScenarioRun& run, const Judgement& j) {
+    for (const auto& p : run.problems) {
+        if (p.status != RunStatus::goal_reached)
+            return std::string(to_string(p.status));
+    }
+    return verdict_status(j);
+}
 
 Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
              std::optional<double> time_limit_s) {
@@ -55,6 +74,10 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         return std::min(configured, std::max(0.0, *time_limit_s - used));
     };
     std::optional<Solved> best;
+    std::vector<RunRecord> runs;
+    auto since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    };
     bool doomed = false;
     for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
         if (best && ((time_limit_s && left() <= 0.0) || doomed))
@@ -62,19 +85,23 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         PlannerSetup setup = cfg.setup;
         setup.planner.loop.approach_speed_factor = f;
         setup.planner.loop.wall_time_limit_s = left();
+        const auto run_started = Clock::now();
         ScenarioRun r = plan_scenario(s, setup);
         Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+        runs.push_back(record_of(r, j, f, "none", since(run_started)));
         if (!best) {
             doomed = !j.verdict.valid() && doomed_from_start(s, r.solution, cfg);
-            best = Solved{std::move(r), std::move(j), f, "none", {}};
+            best = Solved{std::move(r), std::move(j), f, "none", {}, {}};
         } else if (better(j, best->judgement)) {
-            best = Solved{std::move(r), std::move(j), f, "none", {}};
+            best = Solved{std::move(r), std::move(j), f, "none", {}, {}};
         }
     }
     if (!best)
         throw InternalError("loop.approach_speed_factors is empty (the loader refuses that)");
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
-    for (const auto& variant : cfg.setup.planner.retry.variants(cfg.setup.planner.sampling)) {
+    const LoopConfig& loop = cfg.setup.planner.loop;
+    for (const auto& variant :
+         cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max)) {
         if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
             break;
         PlannerSetup setup = cfg.setup;
@@ -82,17 +109,20 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         setup.planner.sampling = variant.sampling;
         setup.planner.loop.initial_steering_from_reference =
             variant.initial_steering_from_reference;
+        setup.planner.loop.goal_search_level_max =
+            variant.goal_search_level_max.value_or(loop.goal_search_level_max);
+        const auto run_started = Clock::now();
         ScenarioRun r = plan_scenario(s, setup);
         Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
+        runs.push_back(record_of(r, j, setup.planner.loop.approach_speed_factor, variant.name,
+                                 since(run_started)));
         if (j.verdict.valid()) {
-            best = Solved{std::move(r),
-                          std::move(j),
-                          setup.planner.loop.approach_speed_factor,
-                          variant.name,
-                          {}};
+            best = Solved{std::move(r), std::move(j), setup.planner.loop.approach_speed_factor,
+                          variant.name, {},           {}};
         }
     }
     best->warnings = s.warnings();
+    best->runs = std::move(runs);
     return std::move(*best);
 }
 

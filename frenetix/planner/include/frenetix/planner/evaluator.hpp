@@ -99,6 +99,10 @@ class Evaluator {
 
     [[nodiscard]] std::size_t steps() const { return steps_; }
     [[nodiscard]] std::size_t candidate_count() const { return pairs_.size(); }
+    /// Wall time the last generate() spent growing the candidate channels (0 when they were
+    /// large enough): first-touch page faults of fresh memory, a one-off that the cycle budget
+    /// does not count against the search (it depends on what the process ran before).
+    [[nodiscard]] double growth_seconds() const { return growth_seconds_; }
 
     /// Channels of evaluated candidate c, one value per step (t = i dt).
     [[nodiscard]] std::span<const double> x(std::size_t c) const { return channel(x_, c); }
@@ -129,6 +133,7 @@ class Evaluator {
     [[nodiscard]] curvilinear::FrenetStateArc frenet_at(std::size_t c, std::size_t i) const;
 
   private:
+    double growth_seconds_ = 0.0;
     struct Pair {
         std::uint32_t lon, lat;
     };

@@ -24,7 +24,7 @@ struct LoopConfig {
     double relaxed_steering_rate_factor = 16.0;
     /// Densest sampling level searched for a goal-reaching candidate when the goal's deadline
     /// lies within the horizon and the regular choice misses the goal.
-    int goal_search_level_max = 4;
+    int goal_search_level_max = 2;
     /// Emergency rung: stopping profiles braking at these fractions of a_max, tried in order.
     std::vector<double> emergency_decelerations = {0.5, 0.8, 1.0};
     /// Input-space rung, after the emergency profiles: open-loop KS manoeuvres, every

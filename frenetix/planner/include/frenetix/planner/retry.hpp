@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ struct RetryVariant {
     std::string name;  ///< e.g. "accel_up_fraction 0.5", reported by `plan`
     sampling::SamplingConfig sampling;
     bool initial_steering_from_reference = false;  ///< LoopConfig's, for this variant
+    /// LoopConfig::goal_search_level_max for this variant (none: the regular one).
+    std::optional<int> goal_search_level_max;
 };
 
 /// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
@@ -33,12 +36,20 @@ struct RetryConfig {
     /// reference curves (LoopConfig::initial_steering_from_reference): the problem gives no
     /// steering angle and the checker compares none.
     bool initial_steering = true;
+    /// A last variant for goals missed by their deadline: the acceleration variant (or the
+    /// regular sampling without one) with the deadline's goal search reaching this denser level
+    /// (0: no such retry). The goal search is what costs most in a run that fails, every cycle
+    /// near the deadline climbing the levels in vain, so regular runs search only sparsely
+    /// (loop.goal_search_level_max) and this variant searches densely once the others failed.
+    int goal_search_level_max = 4;
 
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
-    /// the delays (with the span when set), then the initial steering.
-    [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base) const;
+    /// the delays (with the span when set), then the initial steering, then the dense goal
+    /// search when it is denser than the regular runs' (`regular_goal_search_level_max`).
+    [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base,
+                                                     int regular_goal_search_level_max) const;
 };
 
 }  // namespace frenetix::planner

@@ -42,7 +42,8 @@ struct Selection {
 /// Each candidate is touched by one task at a time (a batch's candidates are distinct).
 class TrackingCache {
   public:
-    void reset(std::size_t candidates, std::size_t steps);
+    /// Returns the wall time spent growing its arrays (0 when they were large enough).
+    double reset(std::size_t candidates, std::size_t steps);
     [[nodiscard]] std::size_t steps() const { return steps_; }
     [[nodiscard]] std::size_t candidates() const { return done_.size(); }
     /// Steps of candidate c simulated so far, and its arrays (steps() values each).

@@ -13,6 +13,17 @@
 
 namespace frenetix::planner {
 
+/// One receding-horizon run that solve() made, in the order made: which approach factor or
+/// retry variant, how it ended and what it cost in wall time (where a scenario's time goes).
+struct RunRecord {
+    double approach_speed_factor = 0.0;
+    std::string retry = "none";  ///< the retry variant ("none": a regular run)
+    std::string status;          ///< run_status of this run
+    std::optional<double> tr1;   ///< when valid and computed
+    std::size_t steps = 0;       ///< the longest problem's executed steps
+    double seconds = 0.0;        ///< planning and judging
+};
+
 /// What solve() keeps: the run, the public checker's judgement of its solution, and which
 /// variant produced it.
 struct Solved {
@@ -21,7 +32,12 @@ struct Solved {
     double approach_speed_factor = 0.0;
     std::string retry = "none";  ///< the retry variant that produced it ("none": a regular run)
     std::vector<std::string> warnings;  ///< what the scenario reader ignored
+    std::vector<RunRecord> runs;        ///< every run made, the kept one among them
 };
+
+/// A run's status word: the first problem's run status that is not goal_reached (collision,
+/// time_limit, ...), else the checker's first failed rule (verdict_status).
+[[nodiscard]] std::string run_status(const ScenarioRun& run, const Judgement& j);
 
 /// Plans every planning problem of a scenario as `frenetix plan` does: one receding-horizon run
 /// per loop.approach_speed_factors entry, the valid one with the lowest TR1 kept (the first
