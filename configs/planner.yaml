@@ -58,7 +58,7 @@ loop:
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
   cycle_budget_ms: 100.0            # per planning cycle: once spent, no denser rung is tried (0: none)
-  selection_batch: 64               # candidates checked per parallel batch (speed only)
+  selection_batch: 1                # candidates per thread in selection's first parallel batch (speed only)
   obstacle_band_m: 3.0              # lane band beyond the widest offset for the distance term
   steps_without_goal_time: 200      # how long a problem without a goal time runs
   reach_margin_m: 2.0               # added to a cycle's reach when filtering obstacles

@@ -44,7 +44,14 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     const Selection b = select_collision_free(*two, world, 0, large_batches);
     ASSERT_TRUE(a.candidate.has_value());
     EXPECT_EQ(a.candidate, b.candidate);  // independent of threads and batch size
-    EXPECT_GT(a.colliding, 0u);           // the cheapest ones hit the car
+    EXPECT_EQ(a.colliding, b.colliding);
+    SelectionChecks single = small_batches;  // the shipped first batch on one thread
+    single.batch = 1;
+    const Selection one_by_one = select_collision_free(*one, world, 0, single);
+    EXPECT_EQ(one_by_one.candidate, a.candidate);
+    EXPECT_EQ(one_by_one.colliding, a.colliding);
+    EXPECT_EQ(one_by_one.checked, a.checked);
+    EXPECT_GT(a.colliding, 0u);  // the cheapest ones hit the car
     // Everything ranked before the choice collides; the choice itself does not.
     for (std::size_t k = 0; k < a.rank; ++k) {
         const auto c = one->result().ranking[k];

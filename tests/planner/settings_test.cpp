@@ -60,12 +60,12 @@ void expect_config_error(const std::string& from, const std::string& to, const s
 
 TEST(PlannerSettings, FormerlyHardCodedLoopSettingsComeFromTheFileAndAreChecked) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
-    EXPECT_EQ(s.loop.selection_batch, 64);
+    EXPECT_EQ(s.loop.selection_batch, 1);
     EXPECT_DOUBLE_EQ(s.loop.obstacle_band_m, 3.0);
     EXPECT_EQ(s.loop.steps_without_goal_time, 200);
     EXPECT_DOUBLE_EQ(s.loop.reach_margin_m, 2.0);
     // Checks beyond one getter name the file too.
-    expect_config_error("  selection_batch: 64 ", "  selection_batch: 0 ",
+    expect_config_error("  selection_batch: 1 ", "  selection_batch: 0 ",
                         "bad.yaml: loop.selection_batch: must be at least 1");
     expect_config_error("  steps_without_goal_time: 200 ", "  steps_without_goal_time: 0 ",
                         "bad.yaml: loop.steps_without_goal_time");

@@ -62,7 +62,8 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     set_margin(loop.safety_margin_m);
     checks_.road = road;
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
-    checks_.batch = static_cast<std::size_t>(loop.selection_batch);
+    checks_.batch = static_cast<std::size_t>(loop.selection_batch) *
+                    static_cast<std::size_t>(std::max(evaluator.threads, 1));
     checks_.fates = &fates_;
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
     manoeuvres_ = manoeuvre_grid(loop.manoeuvre_accelerations, loop.manoeuvre_steering_angles);

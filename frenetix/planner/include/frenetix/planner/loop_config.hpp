@@ -59,9 +59,12 @@ struct LoopConfig {
     /// valid plan found so far is kept, else the cheap rungs decide (emergency stop,
     /// manoeuvres, previous plan, brake). Cycles that hit it depend on the machine's speed.
     double cycle_budget_ms = 100.0;
-    /// Candidates checked for collision and road per parallel batch in selection (a batch's
-    /// lowest-ranked pass wins, so the choice does not depend on it; the speed does).
-    int selection_batch = 64;
+    /// Candidates per evaluator thread in selection's first parallel batch of collision and road
+    /// checks (batches then double, up to 64 times the first). A batch's lowest-ranked pass
+    /// wins, so the choice does not depend on it; the speed does: whatever a batch judges past
+    /// its winner is wasted, and most cycles' cheapest candidates pass (64 a batch on one thread:
+    /// corpus CPU 149 s; 1: 126 s).
+    int selection_batch = 1;
     /// Obstacles count for the planner's TR1 distance term when their centre lies within the
     /// widest sampled lateral offset plus this band (TR1 itself counts |d_e - d_o| < 2.8 m).
     double obstacle_band_m = 3.0;
