@@ -58,7 +58,7 @@ struct LoopConfig {
     /// climbs no further (no denser level, goal search, relaxed or reduced-margin rung): a
     /// valid plan found so far is kept, else the cheap rungs decide (emergency stop,
     /// manoeuvres, previous plan, brake). Cycles that hit it depend on the machine's speed.
-    double cycle_budget_ms = 100.0;
+    double cycle_budget_ms = 50.0;
     /// Candidates per evaluator thread in selection's first parallel batch of collision and road
     /// checks (batches then double, up to 64 times the first). A batch's lowest-ranked pass
     /// wins, so the choice does not depend on it; the speed does: whatever a batch judges past
