@@ -30,6 +30,10 @@ costs:
   acceleration: 0.0
   distance_to_obstacles: 60.0       # TR1's D term (nearest obstacle ahead in the lane band); tuned
   goal_miss: 5.0                    # per m^2 short of the goal region at its deadline (or past it before it opens)
+  # Per m^2 short of it at a deadline beyond the horizon, at the candidate's end speed: following a
+  # slow leader that would arrive too late costs, overtaking less (generated overtake scenarios:
+  # 2 of 4 solved with 0.1, none with 0; corpus: same 175 valid and median, TR1 mean 9.05 -> 8.93).
+  goal_miss_beyond_horizon: 0.1
 loop:
   replan_every_steps: 1             # replan from the executed state after every step
   safety_margin_m: 0.2              # added to the ego box's length and width for collision checks

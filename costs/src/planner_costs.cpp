@@ -26,6 +26,7 @@ CostWeights CostWeights::from_config(ConfigNode n) {
     w.acceleration = n.real_in("acceleration", 0.0, 1e6);
     w.distance_to_obstacles = n.real_in("distance_to_obstacles", 0.0, 1e6);
     w.goal_miss = n.real_in("goal_miss", 0.0, 1e6);
+    w.goal_miss_beyond_horizon = n.real_in("goal_miss_beyond_horizon", 0.0, 1e6);
     n.finish();
     return w;
 }
@@ -74,6 +75,10 @@ double goal_short_by(const GoalWindow& g, double horizon, double s_at_late) {
     return within_horizon(g.t_late, horizon) ? std::max(0.0, g.s_lo - s_at_late) : 0.0;
 }
 
+double goal_short_by_beyond(const GoalWindow& g, double horizon, double s_at_late) {
+    return g.t_late > horizon ? std::max(0.0, g.s_lo - s_at_late) : 0.0;
+}
+
 double goal_past_by(const GoalWindow& g, double horizon, double s_at_early) {
     return within_horizon(g.t_early, horizon) ? std::max(0.0, s_at_early - g.s_hi) : 0.0;
 }
@@ -100,6 +105,8 @@ CostBreakdown evaluate_costs(const CostWeights& w, const CostInputs& in) {
     c.goal_past_by = goal_past_by(in.goal, in.horizon, in.s_at_early);
     c.total += w.goal_miss * c.goal_short_by * c.goal_short_by;
     c.total += w.goal_miss * c.goal_past_by * c.goal_past_by;
+    c.goal_short_by_beyond = goal_short_by_beyond(in.goal, in.horizon, in.s_at_late);
+    c.total += w.goal_miss_beyond_horizon * c.goal_short_by_beyond * c.goal_short_by_beyond;
     return c;
 }
 

@@ -36,7 +36,8 @@ TEST(PlannerCosts, ConfigRequiresEveryWeight) {
     ConfigNode neg = ConfigNode::load_text(
         "lateral_jerk: -1\nlongitudinal_jerk: 0\nvelocity_offset: 0\ndistance_to_reference_path: "
         "0\n"
-        "orientation_offset: 0\nacceleration: 0\ndistance_to_obstacles: 0\ngoal_miss: 0\n",
+        "orientation_offset: 0\nacceleration: 0\ndistance_to_obstacles: 0\ngoal_miss: 0\n"
+        "goal_miss_beyond_horizon: 0\n",
         "c.yaml");
     EXPECT_THROW((void)CostWeights::from_config(std::move(neg)), ConfigError);
 }
@@ -85,6 +86,11 @@ TEST(PlannerCosts, GoalWindowCountsMetresMissedOnlyWithinTheHorizon) {
     EXPECT_DOUBLE_EQ(goal_past_by(g, 3.0, 119.0), 0.0);
     EXPECT_DOUBLE_EQ(goal_past_by(GoalWindow{}, 3.0, 1e9), 0.0);  // the default checks nothing
     EXPECT_DOUBLE_EQ(goal_short_by(GoalWindow{}, 3.0, -1e9), 0.0);
+    // Beyond the horizon the other term counts, and only there.
+    EXPECT_DOUBLE_EQ(goal_short_by_beyond(g, 2.0, 96.5), 3.5);
+    EXPECT_DOUBLE_EQ(goal_short_by_beyond(g, 2.0, 100.5), 0.0);
+    EXPECT_DOUBLE_EQ(goal_short_by_beyond(g, 3.0, 96.5), 0.0);  // within: goal_short_by's
+    EXPECT_DOUBLE_EQ(goal_short_by_beyond(GoalWindow{}, 3.0, -1e9), 0.0);
 }
 
 TEST(PlannerCosts, TotalAddsTheObstacleAndGoalTermsWithTheirWeights) {
@@ -105,7 +111,7 @@ TEST(PlannerCosts, TotalAddsTheObstacleAndGoalTermsWithTheirWeights) {
     in.horizon = 0.1;
     in.s_at_late = 198.0;   // 2 m short
     in.s_at_early = 301.0;  // 1 m past
-    CostWeights w{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.0, 3.0};
+    CostWeights w{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.0, 3.0, 0.5};
     const CostBreakdown c = evaluate_costs(w, in);
     const double d_term = 0.1 * (std::exp(-0.2 * 10.0) + std::exp(-0.2 * 9.0));
     EXPECT_NEAR(c.distance_to_obstacles, d_term, 1e-15);
@@ -118,6 +124,14 @@ TEST(PlannerCosts, TotalAddsTheObstacleAndGoalTermsWithTheirWeights) {
     w.distance_to_obstacles = 7.0;
     in.obstacles = nullptr;
     EXPECT_NEAR(evaluate_costs(w, in).total, 15.0, 1e-12);
+    // A deadline 20 s out, reached 6 m short at the end speed: 0.5 * 6^2 beyond the horizon,
+    // nothing from the in-horizon goal terms.
+    in.goal = GoalWindow{200.0, 300.0, -1.0, 20.0};
+    in.s_at_late = 194.0;
+    const CostBreakdown far = evaluate_costs(w, in);
+    EXPECT_DOUBLE_EQ(far.goal_short_by, 0.0);
+    EXPECT_DOUBLE_EQ(far.goal_short_by_beyond, 6.0);
+    EXPECT_NEAR(far.total, 0.5 * 36.0, 1e-12);
 }
 
 }  // namespace

@@ -20,6 +20,9 @@ struct CostWeights {
     double acceleration = 0.0;
     double distance_to_obstacles = 60.0;  ///< distance_to_obstacles(), per unit of the term
     double goal_miss = 5.0;               ///< goal_short_by() and goal_past_by(), per m^2
+    /// goal_short_by_beyond(), per m^2: a deadline beyond the horizon, the candidate's end speed
+    /// held until it (a lane kept behind a slow leader ends at the leader's speed).
+    double goal_miss_beyond_horizon = 0.1;
 
     friend bool operator==(const CostWeights&, const CostWeights&) = default;
     /// Reads the `costs` mapping; every key required, each weight >= 0.
@@ -98,6 +101,7 @@ struct CostBreakdown {
     double distance_to_obstacles = 0.0;       ///< see distance_to_obstacles()
     double goal_short_by = 0.0;               ///< metres (the term is its square)
     double goal_past_by = 0.0;                ///< metres (the term is its square)
+    double goal_short_by_beyond = 0.0;        ///< metres (the term is its square)
     double total = 0.0;
 };
 
@@ -117,6 +121,11 @@ struct CostBreakdown {
                                            double gap_offset, double dt);
 /// Metres short of the window's s_lo at t_late (0 when t_late is outside [0, horizon]).
 [[nodiscard]] double goal_short_by(const GoalWindow& g, double horizon, double s_at_late);
+/// Metres short of the window's s_lo at t_late when t_late lies beyond the horizon (0 otherwise):
+/// `s_at_late` is then the candidate extrapolated at its end speed, so a candidate that keeps its
+/// lane behind a slow leader and would arrive too late at that speed pays for it, where one that
+/// overtakes and ends faster pays less (within the horizon goal_short_by() counts instead).
+[[nodiscard]] double goal_short_by_beyond(const GoalWindow& g, double horizon, double s_at_late);
 /// Metres past the window's s_hi at t_early (0 when t_early is outside [0, horizon]).
 [[nodiscard]] double goal_past_by(const GoalWindow& g, double horizon, double s_at_early);
 
