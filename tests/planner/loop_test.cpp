@@ -371,6 +371,36 @@ TEST(Planner, AvoidsARearEndCollisionWithAFasterFollower) {
     EXPECT_TRUE(v.valid()) << reasons(v);
 }
 
+// In a co-simulation the world of a step predicts where the traffic will be; the executed state
+// is judged against where it went. Here every step's world predicts a wide car standing on the
+// ego from the next step on, which the next step's world (the traffic as it went) does not have:
+// the run must not stop on that predicted collision (it stopped after the first step before).
+TEST(Planner, JudgesTheExecutedStateAgainstTheWorldOfItsStepNotThePrediction) {
+    const auto s = frenetix::test::straight_road_scenario(true);
+    const auto& p = s.planning_problems().front();
+    const PlannerSetup cfg = setup();
+    const auto road = checks::DrivableArea::build(s, cfg.planner.road);
+    const WorldSource phantom = [&](int step, int steps, const prediction::ReachFilter& reach) {
+        const std::vector<scenario::Obstacle> ahead{scenario::rectangle_obstacle(
+            99, scenario::ObstacleRole::dynamic_obstacle, scenario::ObstacleType::car, 30.0, 20.0,
+            {scenario::exact_state(reach.center, 0.0, 0.0, step + 1)})};
+        return prediction::Occupancy::build(ahead, s.dt(), step, steps, cfg.planner.prediction);
+    };
+    const ProblemRun run = run_problem(s, p, cfg, road, phantom);
+    EXPECT_NE(run.status, RunStatus::collision) << run.message;
+    EXPECT_GT(run.states.size(), 10u) << run.message;
+    // The same world as it went, with the car there at the step itself: that is a collision.
+    const WorldSource there = [&](int step, int steps, const prediction::ReachFilter& reach) {
+        const std::vector<scenario::Obstacle> on{scenario::rectangle_obstacle(
+            99, scenario::ObstacleRole::dynamic_obstacle, scenario::ObstacleType::car, 30.0, 20.0,
+            {scenario::exact_state(reach.center, 0.0, 0.0, step)})};
+        return prediction::Occupancy::build(on, s.dt(), step, steps, cfg.planner.prediction);
+    };
+    const ProblemRun hit = run_problem(s, p, cfg, road, there);
+    EXPECT_EQ(hit.status, RunStatus::collision) << hit.message;
+    EXPECT_EQ(hit.states.size(), 2u);  // the initial state and the first executed one
+}
+
 // A few corpus scenarios of different kinds (urban junction, highway, cooperative, a lane change
 // into the goal lanelet within 1 s: the goal search over denser levels); each solution
 // must be valid by the checker. Skipped without the corpus.

@@ -211,7 +211,10 @@ bool stopped_by_simulation(const ExecutionHook& executed, ProblemRun& run) {
     return true;
 }
 
-/// The executed state against the world at its time step (the bare box).
+/// The executed state against the world at its time step (the bare box). The loop asks the
+/// world of that step, not the last step's prediction of it: in a co-simulation that is where
+/// the traffic went (SUMO's state after the step); a car that braked or changed lanes made runs
+/// stop on a predicted collision that never happened. With ground truth the two are the same.
 bool collides(const prediction::Occupancy& world, int step, const KsState& ego,
               const checks::EgoFootprint& bare, ProblemRun& run) {
     const double xs[1] = {ego.x}, ys[1] = {ego.y}, th[1] = {ego.psi};
@@ -260,7 +263,6 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     sampling.dt = s.dt();  // plan on the scenario's time grid
     const double dt = s.dt();
     const int horizon = sampling.horizon_steps();
-
     ProblemRun run;
     run.planning_problem_id = p.id;
     KsState ego = initial_ego(veh, p, run);
@@ -291,12 +293,13 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     for (int step = p.initial_state.time.start;; ++step) {
         double cx = 0.0, cy = 0.0;
         rear_to_centre(veh, ego, cx, cy);
-        if (run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step,
+        const prediction::Occupancy occupancy =
+            world(step, horizon + 1, reach_of({cx, cy}, ego.v, horizon, dt, veh, loop));
+        if ((step > p.initial_state.time.start && collides(occupancy, step, ego, bare, run)) ||
+            run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step,
                      std::chrono::duration<double>(Clock::now() - started).count(),
                      loop.wall_time_limit_s, run))
             break;
-        const prediction::Occupancy occupancy =
-            world(step, horizon + 1, reach_of({cx, cy}, ego.v, horizon, dt, veh, loop));
         if (since_replan >= loop.replan_every_steps || plan_index + 1 >= plan.size()) {
             const auto cycle_start = Clock::now();
             const auto f = frame.to_frenet({cx, cy});
@@ -328,7 +331,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         ++plan_index;
         ++since_replan;
         run.states.push_back(scenario::solution_state_of(veh, ego, step + 1));
-        if (stopped_by_simulation(executed, run) || collides(occupancy, step + 1, ego, bare, run))
+        if (stopped_by_simulation(executed, run))
             break;
     }
     return run;
