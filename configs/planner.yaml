@@ -50,7 +50,6 @@ loop:
   # steering driven to a target and held), for starts the Frenet bundle cannot leave.
   manoeuvre_accelerations: [-1.0, -0.6, -0.3, 0.0, 0.3]   # fractions of a_max
   manoeuvre_steering_angles: 9      # steering targets across [-delta_max, delta_max] (0: no rung)
-  initial_steering_from_reference: false  # start steered as the reference curves (see retry)
   default_speed_mps: 13.9           # where no speed limit applies (at least the initial speed)
   goal_time_margin_s: 1.0           # be in the goal region this long inside its time interval
   # Desired speed = factor x current speed, raised to what the goal's deadline needs. `plan` runs
@@ -58,6 +57,9 @@ loop:
   # gaps (TR1's D), a quicker one a shorter run (less lane-centre offset integrated). Corpus: TR1
   # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note).
   approach_speed_factors: [1.0, 0.5]
+  # The factors whose run starts steered as the reference curves where the problem gives no
+  # steering angle (the checker compares none); the others start with straight wheels.
+  initial_steering_factors: [1.0]
   goal_position_margin_m: 5.0       # aim this far inside the goal region (capped at a quarter of it; 2.0 -> 5.0: USA_Peach-3_4 solved, no loss)
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
@@ -79,5 +81,5 @@ retry:
   accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
   lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)
   lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)
-  initial_steering: true            # then start steered as the reference curves (no angle given)
+  initial_steering: true            # then start steered (unless the first factor's run did)
   goal_search_level_max: 4          # last: the acceleration with the deadline's goal search this dense (0: off)

@@ -447,7 +447,9 @@ TEST(Planner, StartsSteeredAsTheReferenceCurvesWhenAsked) {
     EXPECT_GT(wanted, 0.3);  // a left curve, radius about 7 m where the ego stands
     ASSERT_FALSE(run.problems[0].states.empty());
     EXPECT_NEAR(run.problems[0].states[0].steering_angle, std::min(wanted, friction), 1e-9);
-    const ScenarioRun straight = plan_scenario(s, setup());
+    PlannerSetup unsteered = setup();
+    unsteered.planner.loop.initial_steering_from_reference = false;
+    const ScenarioRun straight = plan_scenario(s, unsteered);
     EXPECT_DOUBLE_EQ(straight.problems[0].states[0].steering_angle, 0.0);
     EXPECT_FALSE(judge(s, straight).on_road);
 }

@@ -58,6 +58,13 @@ void expect_config_error(const std::string& from, const std::string& to, const s
     }
 }
 
+/// The shipped settings with one text replaced.
+PlannerSettings parse_with(const std::string& from, const std::string& to) {
+    test::TempDir dir;
+    const std::string good = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    return load_planner_settings(dir.write("changed.yaml", test::replace_once(good, from, to)));
+}
+
 TEST(PlannerSettings, FormerlyHardCodedLoopSettingsComeFromTheFileAndAreChecked) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.selection_batch, 1);
@@ -84,6 +91,25 @@ TEST(PlannerSettings, ApproachSpeedFactorsAreFractionsAndTheFirstIsTheLoops) {
     }
 }
 
+TEST(PlannerSettings, InitialSteeringFactorsAreApproachFactorsAndSteerTheirRuns) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_EQ(s.loop.initial_steering_factors, (std::vector<double>{1.0}));
+    EXPECT_TRUE(s.loop.steered(1.0));
+    EXPECT_FALSE(s.loop.steered(0.5));
+    // The loop's own setting is the first factor's (what `simulate` runs).
+    EXPECT_TRUE(s.loop.initial_steering_from_reference);
+    expect_config_error("initial_steering_factors: [1.0]", "initial_steering_factors: [0.7]",
+                        "bad.yaml: loop.initial_steering_factors: each must be one of "
+                        "approach_speed_factors");
+    const auto none = parse_with("initial_steering_factors: [1.0]", "initial_steering_factors: []");
+    EXPECT_FALSE(none.loop.initial_steering_from_reference);
+    EXPECT_FALSE(none.loop.steered(1.0));
+    const auto both =
+        parse_with("initial_steering_factors: [1.0]", "initial_steering_factors: [0.5, 1.0]");
+    EXPECT_TRUE(both.loop.steered(0.5));
+    EXPECT_TRUE(both.loop.steered(1.0));
+}
+
 TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.last_resort_margins_m, (std::vector<double>{0.1, 0.05, 0.0}));
@@ -93,7 +119,8 @@ TEST(PlannerSettings, LastResortMarginsAreSmallerThanTheSafetyMargin) {
 
 TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
-    const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max);
+    // As when the first factor's run starts with straight wheels.
+    const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max, false);
     ASSERT_EQ(v.size(), 6u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
@@ -114,7 +141,6 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_TRUE(v[4].initial_steering_from_reference);
     EXPECT_DOUBLE_EQ(v[4].sampling.d_max, s.sampling.d_max);
     EXPECT_FALSE(v[4].goal_search_level_max.has_value());
-    EXPECT_FALSE(s.loop.initial_steering_from_reference);
     // Last, the acceleration with the dense goal search; none while the regular runs search as
     // densely already.
     EXPECT_EQ(v[5].name, "accel_up_fraction 0.5, goal_search_level_max 4");
@@ -124,15 +150,23 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_FALSE(v[5].initial_steering_from_reference);
     for (std::size_t i = 0; i < 5; ++i)
         EXPECT_FALSE(v[i].goal_search_level_max.has_value()) << i;
-    EXPECT_EQ(s.retry.variants(s.sampling, 4).size(), 5u);
+    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 5u);
+    // The first factor's run started steered: the same variants but the steered one, each
+    // with straight wheels.
+    const auto w = s.retry.variants(s.sampling, s.loop.goal_search_level_max, true);
+    ASSERT_EQ(w.size(), 5u);
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        EXPECT_EQ(w[i].name, v[i < 4 ? i : i + 1].name) << i;
+        EXPECT_FALSE(w[i].initial_steering_from_reference) << i;
+    }
     RetryConfig goal_only{0.0, 0.0, {}, false, 3};
-    const auto g = goal_only.variants(s.sampling, 2);
+    const auto g = goal_only.variants(s.sampling, 2, false);
     ASSERT_EQ(g.size(), 1u);
     EXPECT_EQ(g[0].name, "goal_search_level_max 3");
     EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
     RetryConfig narrow{0.0, 2.0, {}, false, 2};
-    EXPECT_TRUE(narrow.variants(s.sampling, 2).empty());
+    EXPECT_TRUE(narrow.variants(s.sampling, 2, false).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
                         "goal_search_level_max");

@@ -21,8 +21,10 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
     out = solve(s, cfg);
     // Every run made is recorded, in order: the approach factors, then the retry variants.
     EXPECT_EQ(out.runs.size(), runs);
-    const auto variants = cfg.setup.planner.retry.variants(
-        cfg.setup.planner.sampling, cfg.setup.planner.loop.goal_search_level_max);
+    const auto& loop = cfg.setup.planner.loop;
+    const auto variants =
+        cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
+                                         loop.steered(loop.approach_speed_factors.front()));
     const auto& factors = cfg.setup.planner.loop.approach_speed_factors;
     for (std::size_t i = 0; i < out.runs.size(); ++i) {
         const RunRecord& r = out.runs[i];
@@ -42,9 +44,11 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
 
 std::size_t all_runs() {
     const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
-    return cfg.setup.planner.loop.approach_speed_factors.size() +
+    const auto& loop = cfg.setup.planner.loop;
+    return loop.approach_speed_factors.size() +
            cfg.setup.planner.retry
-               .variants(cfg.setup.planner.sampling, cfg.setup.planner.loop.goal_search_level_max)
+               .variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
+                         loop.steered(loop.approach_speed_factors.front()))
                .size();
 }
 

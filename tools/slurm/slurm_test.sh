@@ -150,7 +150,8 @@ cp -r "$configs" "$work/budget_off"
 sed -i 's/^\(  cycle_budget_ms:\) *[0-9.]*/\1 0.0/' "$work/budget_off/planner.yaml"
 grep -q '^  cycle_budget_ms: 0.0' "$work/budget_off/planner.yaml" || fail "could not turn the budget off"
 cp -r "$work/budget_off" "$work/slow_approach"
-sed -i 's/^\(  approach_speed_factors:\).*/\1 [0.5]/' "$work/slow_approach/planner.yaml"
+sed -i -e 's/^\(  approach_speed_factors:\).*/\1 [0.5]/' \
+    -e 's/^\(  initial_steering_factors:\).*/\1 [0.5]/' "$work/slow_approach/planner.yaml"
 mv "$work/budget_off/planner.yaml" "$work/budget_off/off.yaml"
 mv "$work/slow_approach/planner.yaml" "$work/slow_approach/slow.yaml"
 

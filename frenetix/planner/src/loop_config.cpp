@@ -1,6 +1,13 @@
+#include <algorithm>
+
 #include <frenetix/planner/loop_config.hpp>
 
 namespace frenetix::planner {
+
+bool LoopConfig::steered(double f) const {
+    return std::find(initial_steering_factors.begin(), initial_steering_factors.end(), f) !=
+           initial_steering_factors.end();
+}
 
 LoopConfig LoopConfig::from_config(ConfigNode n) {
     LoopConfig c;
@@ -27,7 +34,6 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.manoeuvre_steering_angles = n.integer("manoeuvre_steering_angles");
     if (c.manoeuvre_steering_angles < 0)
         n.fail("manoeuvre_steering_angles", "must be >= 0");
-    c.initial_steering_from_reference = n.boolean("initial_steering_from_reference");
     c.default_speed_mps = n.real_in("default_speed_mps", 0.0, 100.0);
     c.goal_time_margin_s = n.real_in("goal_time_margin_s", 0.0, 100.0);
     c.approach_speed_factors = n.reals("approach_speed_factors");
@@ -38,6 +44,13 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
             n.fail("approach_speed_factors", "each factor must be in [0, 1]");
     }
     c.approach_speed_factor = c.approach_speed_factors.front();
+    c.initial_steering_factors = n.reals("initial_steering_factors");
+    for (double f : c.initial_steering_factors) {
+        if (std::find(c.approach_speed_factors.begin(), c.approach_speed_factors.end(), f) ==
+            c.approach_speed_factors.end())
+            n.fail("initial_steering_factors", "each must be one of approach_speed_factors");
+    }
+    c.initial_steering_from_reference = c.steered(c.approach_speed_factor);
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);

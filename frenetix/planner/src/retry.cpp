@@ -31,7 +31,8 @@ std::string number(double v) {
 }  // namespace
 
 std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& base,
-                                                int regular_goal_search_level_max) const {
+                                                int regular_goal_search_level_max,
+                                                bool regular_steered) const {
     std::vector<RetryVariant> out;
     const bool accel = accel_up_fraction > base.accel_up_fraction;
     const bool lateral = lateral_span_m > std::max(-base.d_min, base.d_max);
@@ -60,7 +61,7 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
             name += " " + number(d);
         out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt});
     }
-    if (initial_steering)
+    if (initial_steering && !regular_steered)
         out.push_back({"initial_steering", base, true, std::nullopt});
     if (goal_search_level_max > regular_goal_search_level_max) {
         const std::string g = "goal_search_level_max " + std::to_string(goal_search_level_max);

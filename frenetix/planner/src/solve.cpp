@@ -84,6 +84,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
             break;
         PlannerSetup setup = cfg.setup;
         setup.planner.loop.approach_speed_factor = f;
+        setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
         setup.planner.loop.wall_time_limit_s = left();
         const auto run_started = Clock::now();
         ScenarioRun r = plan_scenario(s, setup);
@@ -101,7 +102,8 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
     const LoopConfig& loop = cfg.setup.planner.loop;
     for (const auto& variant :
-         cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max)) {
+         cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
+                                          loop.steered(loop.approach_speed_factors.front()))) {
         if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
             break;
         PlannerSetup setup = cfg.setup;

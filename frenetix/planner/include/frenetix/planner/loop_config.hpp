@@ -34,8 +34,9 @@ struct LoopConfig {
     std::vector<double> manoeuvre_accelerations = {-1.0, -0.6, -0.3, 0.0, 0.3};
     int manoeuvre_steering_angles = 9;
     /// Start with the steering angle the reference's curvature under the ego asks (within the
-    /// friction circle) where the problem gives none, instead of 0 (a retry variant).
-    bool initial_steering_from_reference = false;
+    /// friction circle) where the problem gives none, instead of 0. One run's setting: true for
+    /// the runs of initial_steering_factors (from_config sets it for the first factor's).
+    bool initial_steering_from_reference = true;
     double default_speed_mps = 13.9;  ///< desired speed where the route has no speed limit
     /// Goal timing: arrive no later than this long before the goal's last time step and leave the
     /// region no earlier than this long after its first (seconds).
@@ -46,6 +47,12 @@ struct LoopConfig {
     /// `frenetix plan` runs the loop once per factor and keeps the valid solution with the lowest
     /// TR1 (the first factor's when none is valid). The first is approach_speed_factor.
     std::vector<double> approach_speed_factors = {1.0, 0.5};
+    /// The approach_speed_factors whose runs start steered (initial_steering_from_reference):
+    /// a start in a curve with straight wheels fails where a steered one drives on, and the
+    /// other runs keep the straight start, which a few scenarios need (best of both kept).
+    std::vector<double> initial_steering_factors = {1.0};
+    /// Whether the run of approach factor f starts steered.
+    [[nodiscard]] bool steered(double f) const;
     /// Goal position: aim this far inside the region along the reference (metres, capped at a
     /// quarter of the region's length).
     double goal_position_margin_m = 5.0;

@@ -32,9 +32,10 @@ struct RetryConfig {
     /// Lateral moves that may also begin after these delays (s; empty: no such retry): a lane
     /// change into a gap that opens only after a car has passed.
     std::vector<double> lateral_delays_s = {0.5, 1.0, 1.5};
-    /// A last variant with the regular sampling that starts with the wheels turned as the
-    /// reference curves (LoopConfig::initial_steering_from_reference): the problem gives no
-    /// steering angle and the checker compares none.
+    /// A variant with the regular sampling that starts with the wheels turned as the reference
+    /// curves (LoopConfig::initial_steering_from_reference): the problem gives no steering angle
+    /// and the checker compares none. Not tried when the first factor's run started so already.
+    /// The other variants start with straight wheels.
     bool initial_steering = true;
     /// A last variant for goals missed by their deadline: the acceleration variant (or the
     /// regular sampling without one) with the deadline's goal search reaching this denser level
@@ -46,10 +47,12 @@ struct RetryConfig {
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
-    /// the delays (with the span when set), then the initial steering, then the dense goal
-    /// search when it is denser than the regular runs' (`regular_goal_search_level_max`).
+    /// the delays (with the span when set), then the initial steering (unless the first
+    /// factor's run was `regular_steered`), then the dense goal search when it is denser than
+    /// the regular runs' (`regular_goal_search_level_max`).
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base,
-                                                     int regular_goal_search_level_max) const;
+                                                     int regular_goal_search_level_max,
+                                                     bool regular_steered) const;
 };
 
 }  // namespace frenetix::planner
