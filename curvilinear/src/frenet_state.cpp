@@ -76,7 +76,9 @@ StateStatus frenet_to_cartesian(const CurvilinearFrame& frame, const Station& st
         ((in.d_pprime * q + A * in.d_prime) * inv_root * inv_root + r.kappa) * inv_root;
     out.x = p.x;
     out.y = p.y;
-    out.theta = r.theta + std::atan2(in.d_prime, q);
+    // d' = 0 (no lateral motion: every candidate's tail after its end time, the straight ones
+    // throughout) gives atan2(0, q > 0) = 0: the call, the costliest of the conversion, skipped.
+    out.theta = in.d_prime == 0.0 ? r.theta : r.theta + std::atan2(in.d_prime, q);
     out.kappa = kappa;
     out.v = in.s_dot * root;  // s_dot q / cos delta
     out.a = in.s_ddot * root +
