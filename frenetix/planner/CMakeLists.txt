@@ -9,6 +9,7 @@ frenetix_add_library(planner
   src/plan_config.cpp
   src/receding_horizon.cpp
   src/retry.cpp
+  src/run_cache.cpp
   src/rollout.cpp
   src/selection.cpp
   src/settings.cpp

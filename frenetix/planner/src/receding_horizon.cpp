@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -250,6 +252,16 @@ prediction::ReachFilter reach_of(Vec2 centre, double v, int horizon, double dt,
     return {centre, reach + veh.length + loop.reach_margin_m};
 }
 
+/// Problem p's route, reference path and frame: the runs' shared ones, else its own.
+std::shared_ptr<const curvilinear::RouteReport> route_of(const scenario::Scenario& s,
+                                                         const scenario::PlanningProblem& p,
+                                                         const PlannerSetup& setup) {
+    if (setup.cache)
+        return setup.cache->route(s, p, setup.route);
+    return std::make_shared<const curvilinear::RouteReport>(
+        curvilinear::analyze_route(s, p, setup.route));
+}
+
 }  // namespace
 
 ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProblem& p,
@@ -267,18 +279,18 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     run.planning_problem_id = p.id;
     KsState ego = initial_ego(veh, p, run);
     double accel = p.initial_state.acceleration ? p.initial_state.acceleration->value() : 0.0;
-    const auto report = curvilinear::analyze_route(s, p, setup.route);
-    if (!report.route.found || !report.frame) {
+    const auto report = route_of(s, p, setup);
+    if (!report->route.found || !report->frame) {
         run.status = RunStatus::no_route;
-        run.message = report.reason;
+        run.message = report->reason;
         return run;
     }
-    const curvilinear::CurvilinearFrame& frame = *report.frame;
+    const curvilinear::CurvilinearFrame& frame = *report->frame;
     if (loop.initial_steering_from_reference && !p.initial_state.steering_angle)
         steer_as_reference(veh, frame, ego, run);
     const GoalAim aim = make_goal_aim(s, p, frame);
     const int last_step = last_time_step(p, loop);
-    SpeedLimits limits(s, report.route, std::max(loop.default_speed_mps, ego.v));
+    SpeedLimits limits(s, report->route, std::max(loop.default_speed_mps, ego.v));
     const checks::PreparedGoal goal(p, s);  // before the cycle: its goal test refers to it
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
                         &road);
@@ -344,8 +356,11 @@ ScenarioRun plan_scenario(const scenario::Scenario& scenario, const PlannerSetup
     scenario::Scenario world_scenario = scenario;
     int next_id = scenario.max_id() + 1;
     for (const auto& p : scenario.planning_problems()) {
-        const checks::DrivableArea road =
-            checks::DrivableArea::build(world_scenario, setup.planner.road);
+        std::optional<checks::DrivableArea> own;
+        const checks::DrivableArea& road =
+            setup.cache
+                ? setup.cache->road(world_scenario, setup.planner.road)
+                : own.emplace(checks::DrivableArea::build(world_scenario, setup.planner.road));
         ProblemRun run =
             run_problem(world_scenario, p, setup, road,
                         ground_truth_world(world_scenario, setup.planner.prediction), observer);

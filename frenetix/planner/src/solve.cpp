@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -79,10 +80,13 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         return std::chrono::duration<double>(Clock::now() - t).count();
     };
     bool doomed = false;
+    // Every run plans the same routes on the same road: built once.
+    PlannerSetup shared = cfg.setup;
+    shared.cache = std::make_shared<RunCache>();
     for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
         if (best && ((time_limit_s && left() <= 0.0) || doomed))
             break;
-        PlannerSetup setup = cfg.setup;
+        PlannerSetup setup = shared;
         setup.planner.loop.approach_speed_factor = f;
         setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
         setup.planner.loop.wall_time_limit_s = left();
@@ -106,7 +110,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
                                           loop.steered(loop.approach_speed_factors.front()))) {
         if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
             break;
-        PlannerSetup setup = cfg.setup;
+        PlannerSetup setup = shared;
         setup.planner.loop.wall_time_limit_s = left();
         setup.planner.sampling = variant.sampling;
         setup.planner.loop.initial_steering_from_reference =

@@ -11,6 +11,7 @@
 #include <frenetix/common/vehicle.hpp>
 #include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/planner/cycle.hpp>
+#include <frenetix/planner/run_cache.hpp>
 #include <frenetix/planner/settings.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 #include <frenetix/scenario/scenario.hpp>
@@ -36,6 +37,9 @@ struct PlannerSetup {
     /// spdlog's default logger. Give each run its own to keep parallel runs apart.
     std::shared_ptr<spdlog::logger> logger;
     CycleProbe probe;  ///< none: no call
+    /// Routes and road shared by the runs of one scenario (solve sets it); none: each run
+    /// builds its own.
+    std::shared_ptr<RunCache> cache;
 };
 
 /// How a planning problem's run ended.

@@ -1,0 +1,44 @@
+#include <stdexcept>
+
+#include <frenetix/planner/run_cache.hpp>
+
+namespace frenetix::planner {
+
+void RunCache::check_scenario(const scenario::Scenario& s) {
+    const std::string id = s.meta().benchmark_id + " (" + s.origin() + ")";
+    if (!scenario_)
+        scenario_ = id;
+    else if (*scenario_ != id)
+        throw std::logic_error("RunCache of " + *scenario_ + " asked for " + id);
+}
+
+std::shared_ptr<const curvilinear::RouteReport> RunCache::route(
+    const scenario::Scenario& s, const scenario::PlanningProblem& p,
+    const curvilinear::RouteSettings& settings) {
+    check_scenario(s);
+    if (!route_settings_)
+        route_settings_ = settings;
+    else if (!(*route_settings_ == settings))
+        throw std::logic_error("RunCache of " + *scenario_ + " asked with other route settings");
+    auto it = routes_.find(p.id);
+    if (it == routes_.end())
+        it = routes_
+                 .emplace(p.id, std::make_shared<const curvilinear::RouteReport>(
+                                    curvilinear::analyze_route(s, p, settings)))
+                 .first;
+    return it->second;
+}
+
+const checks::DrivableArea& RunCache::road(const scenario::Scenario& s,
+                                           const checks::RoadConfig& config) {
+    check_scenario(s);
+    if (!road_config_) {
+        road_config_ = config;
+        road_.emplace(checks::DrivableArea::build(s, config));
+    } else if (!(*road_config_ == config)) {
+        throw std::logic_error("RunCache of " + *scenario_ + " asked with other road settings");
+    }
+    return *road_;
+}
+
+}  // namespace frenetix::planner
