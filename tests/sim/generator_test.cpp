@@ -121,13 +121,20 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
         EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
         EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     }
-    // An overtake folder passes its checks too (the planner does not yet overtake the truck in
-    // time: those runs end with the goal missed, so they are not asserted valid here).
+    // An overtake folder: the ego must pass the slow truck to reach the goal in time (seed 6
+    // draws one the planner passes; the cycle budget off, so that a slow build plans the same).
     const auto overtake =
-        write_interactive(draft_scenario(ScenarioTemplate::overtake, 1), dir.path() / "overtake");
+        write_interactive(draft_scenario(ScenarioTemplate::overtake, 6), dir.path() / "overtake");
     const FolderCheck oc = check_interactive(overtake);
     EXPECT_TRUE(oc.ok) << (oc.problems.empty() ? "" : oc.problems.front());
     EXPECT_LT(oc.max_centre_deviation_m, 0.05);
+    const auto config =
+        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, dir.path() / "configs");
+    const auto o = test::run_command(kExe + " simulate '" + overtake.string() + "' --out '" +
+                                     (dir.path() / "sim" / "overtake").string() + "' --config '" +
+                                     config.string() + "'");
+    EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
+    EXPECT_NE(o.out.find("\"valid\": true"), std::string::npos) << o.out;
     const auto b = test::run_command(kExe + " batch '" + (dir.path() / "gen").string() +
                                      "' --out '" + (dir.path() / "batch").string() + "' --jobs 2");
     EXPECT_EQ(b.exit_code, 0) << b.err;

@@ -345,20 +345,13 @@ TEST(Simulate, CorpusInteractiveScenariosRun) {
     test::TempDir out;
     // The shipped configuration with the cycle budget off: planning is then the same however
     // loaded the machine is (beside other tests DEU_Aachen-2 had cycles cut and missed its goal).
-    const auto configs = out.path() / "configs";
-    std::filesystem::copy(FRENETIX_TEST_CONFIG_DIR, configs,
-                          std::filesystem::copy_options::recursive);
-    std::string yaml = test::read_text(configs / "planner.yaml");
-    const auto key = yaml.find("  cycle_budget_ms:");
-    ASSERT_NE(key, std::string::npos);
-    yaml.replace(key, yaml.find('\n', key) - key, "  cycle_budget_ms: 0.0");
-    std::ofstream(configs / "planner.yaml") << yaml;
+    const auto config =
+        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, out.path() / "configs");
     for (const char* id :
          {"DEU_Aachen-2_1_I-1", "DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
-        const auto r =
-            test::run_command(kExe + " simulate '" + (*dir / "interactive" / id).string() +
-                              "' --out '" + (out.path() / id).string() + "' --config '" +
-                              (configs / "planner.yaml").string() + "'");
+        const auto r = test::run_command(
+            kExe + " simulate '" + (*dir / "interactive" / id).string() + "' --out '" +
+            (out.path() / id).string() + "' --config '" + config.string() + "'");
         EXPECT_EQ(r.exit_code, 0) << id << ": " << r.out << r.err;
     }
 }

@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <array>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -39,6 +40,19 @@ fs::path TempDir::write(const std::string& name, std::string_view content) const
         throw std::runtime_error("cannot write " + p.string());
     }
     return p;
+}
+
+fs::path configs_without_cycle_budget(const fs::path& from, const fs::path& to) {
+    fs::copy(from, to, fs::copy_options::recursive);
+    const fs::path planner = to / "planner.yaml";
+    std::string yaml = read_text(planner);
+    const auto key = yaml.find("\n  cycle_budget_ms:");
+    if (key == std::string::npos)
+        throw std::runtime_error(planner.string() + ": no loop.cycle_budget_ms");
+    const auto end = yaml.find('\n', key + 1);
+    yaml.replace(key, end - key, "\n  cycle_budget_ms: 0.0");
+    std::ofstream(planner, std::ios::binary | std::ios::trunc) << yaml;
+    return planner;
 }
 
 std::string read_text(const fs::path& file) {
