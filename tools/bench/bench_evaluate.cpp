@@ -75,14 +75,15 @@ BENCHMARK(BM_Evaluate)
 
 void BM_Stage_Generate(benchmark::State& state) {
     const auto request = request_for(90000);
-    auto evaluator = make_evaluator(1);
+    auto evaluator = make_evaluator(static_cast<int>(state.range(0)));
     evaluator->generate(request);  // warm-up: the arena is allocated once
     for (auto _ : state) {
         evaluator->generate(request);
         benchmark::ClobberMemory();
     }
+    state.counters["threads"] = static_cast<double>(state.range(0));
 }
-BENCHMARK(BM_Stage_Generate)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Stage_Generate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Stage_ConvertCheckCost(benchmark::State& state) {
     const auto request = request_for(90000);
