@@ -44,6 +44,35 @@ planner::PlannerSetup setup() {
     return test::shipped_setup();
 }
 
+/// A car far ahead that leaves after step 2, then from step 3 on a car exactly where the ego is:
+/// the second vehicle of the run is the first of the list when it hits.
+class Rammer : public TrafficSimulator {
+  public:
+    void insert_ego(const EgoPose& e, double, double) override { ego_ = e; }
+    void move_ego(const EgoPose& e) override { ego_ = e; }
+    void step() override { ++steps_; }
+    std::vector<VehicleState> vehicles() override {
+        VehicleState v;
+        v.v = 8.0;
+        v.length = 4.5;
+        v.width = 1.8;
+        v.vehicle_class = "passenger";
+        if (steps_ < 3) {
+            v.id = "gone";
+            v.center = {180.0, 3.5};
+        } else {
+            v.id = "hit";
+            v.center = ego_.center;
+            v.theta = ego_.theta;
+        }
+        return {v};
+    }
+
+  private:
+    EgoPose ego_{};
+    int steps_ = 0;
+};
+
 TEST(Cosimulation, RecordsTheTrafficItDroveAmong) {
     const auto scenario = test::straight_road_scenario(false);
     ScriptedTraffic traffic(std::numeric_limits<int>::max());
@@ -57,6 +86,23 @@ TEST(Cosimulation, RecordsTheTrafficItDroveAmong) {
     EXPECT_EQ(lead.trajectory.size() + 1, r.run.states.size());
     EXPECT_DOUBLE_EQ(lead.trajectory.back().position.x,
                      40.0 + 0.8 * static_cast<double>(lead.trajectory.size()));
+}
+
+// The loop names a collision's obstacle by the simulated scenario's ID, the one `frenetix check`
+// names (it used to count the vehicles of each step: here it said the first vehicle's ID).
+TEST(Cosimulation, ACollisionNamesTheObstacleAsTheSimulatedScenarioHasIt) {
+    const auto scenario = frenetix::test::straight_road_scenario(false);
+    Rammer traffic;
+    const CosimResult r = cosimulate(scenario, traffic, setup(), SimulationConfig{});
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ(r.run.status, planner::RunStatus::collision) << r.run.message;
+    ASSERT_TRUE(r.simulated.has_value());
+    ASSERT_EQ(r.simulated->obstacles().size(), 2u);
+    const int gone = r.simulated->obstacles()[0].id, hit = r.simulated->obstacles()[1].id;
+    EXPECT_NE(gone, hit);
+    EXPECT_NE(r.run.message.find("collision with obstacle " + std::to_string(hit) + " "),
+              std::string::npos)
+        << r.run.message << " (the recorded IDs: " << gone << ", " << hit << ")";
 }
 
 TEST(Cosimulation, ImplausibleNumbersFromTheSimulatorAreRefusedNamingTheVehicle) {

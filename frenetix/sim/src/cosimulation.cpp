@@ -27,9 +27,7 @@ class Cosimulation {
     void start(const EgoPose& ego, int t0, CosimResult& out) {
         try {
             sim_.insert_ego(ego, config_.ego_length, config_.ego_width);
-            current_ = sim_.vehicles();
-            require_plausible(current_);
-            recorder_.record(t0, current_);
+            adopt(t0);
         } catch (const SimulationError& e) {
             out.error = e.what();
         }
@@ -39,9 +37,9 @@ class Cosimulation {
     prediction::Occupancy world(int step, int steps, const prediction::ReachFilter& reach) {
         step_start_ = Clock::now();
         obstacles_.clear();
-        int id = s_.max_id() + 1;
         for (const auto& v : current_) {
-            scenario::Obstacle o = traffic_obstacle(v, id++, step);
+            // The recording's ID (one per vehicle for the whole run), not a per-step count.
+            scenario::Obstacle o = traffic_obstacle(v, recorder_.id_of(v.id), step);
             // The turn rate from the last two headings: a vehicle turning at a junction is
             // predicted along its arc (CTRV), not straight across the neighbouring lanes.
             if (const auto it = previous_heading_.find(v.id); it != previous_heading_.end()) {
@@ -64,9 +62,7 @@ class Cosimulation {
             previous_heading_.clear();
             for (const auto& v : current_)
                 previous_heading_[v.id] = v.theta;
-            current_ = sim_.vehicles();
-            require_plausible(current_);
-            recorder_.record(st.time, current_);
+            adopt(st.time);
         } catch (const SimulationError& e) {
             out.error = e.what();
             return false;
@@ -74,6 +70,15 @@ class Cosimulation {
         out.step_ms.push_back(
             std::chrono::duration<double, std::milli>(Clock::now() - step_start_).count());
         return true;
+    }
+
+    /// The simulator's vehicles become the current ones once plausible and recorded (so that
+    /// every current vehicle has its recorded ID).
+    void adopt(int step) {
+        std::vector<VehicleState> now = sim_.vehicles();
+        require_plausible(now);
+        recorder_.record(step, now);
+        current_ = std::move(now);
     }
 
     [[nodiscard]] const std::vector<scenario::Obstacle>& recorded() const {

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <stdexcept>
 
 #include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/sim/traffic_record.hpp>
@@ -48,6 +49,13 @@ void require_plausible(const std::vector<VehicleState>& vehicles) {
                                   "out of range)");
         }
     }
+}
+
+int TrafficRecorder::id_of(const std::string& vehicle) const {
+    const auto it = open_.find(vehicle);
+    if (it == open_.end())
+        throw std::logic_error("traffic recorder: vehicle '" + vehicle + "' was never recorded");
+    return obstacles_[it->second].id;
 }
 
 void TrafficRecorder::record(int step, const std::vector<VehicleState>& vehicles) {

@@ -26,6 +26,11 @@ class TrafficRecorder {
     explicit TrafficRecorder(int first_id) : next_id_(first_id) {}
     void record(int step, const std::vector<VehicleState>& vehicles);
     [[nodiscard]] const std::vector<scenario::Obstacle>& obstacles() const { return obstacles_; }
+    /// The obstacle ID the recording gives SUMO vehicle `vehicle` now (its last recorded stretch):
+    /// the planner's world uses it too, so that what the loop reports (a collision with obstacle
+    /// N) names the obstacle the simulated scenario has. Throws std::logic_error for a vehicle
+    /// never recorded.
+    [[nodiscard]] int id_of(const std::string& vehicle) const;
 
   private:
     int next_id_;
