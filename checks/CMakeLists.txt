@@ -2,6 +2,7 @@
 # curvilinear frame and the prediction, never costs or the planner.
 frenetix_add_library(checks
   src/collision.cpp
+  src/collision_kind.cpp
   src/goal.cpp
   src/kinematic.cpp
   src/ks_feasibility.cpp

@@ -49,7 +49,7 @@ target_compile_definitions(curvilinear_tests PRIVATE
 
 frenetix_add_test(checks_tests checks/goal_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
   checks/ks_feasibility_test.cpp
-  checks/collision_test.cpp
+  checks/collision_test.cpp checks/collision_kind_test.cpp
   checks/solution_checker_test.cpp
   checks/checker_verdicts_test.cpp
   checks/unsolvable_test.cpp checks/non_finite_test.cpp)

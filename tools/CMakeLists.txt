@@ -12,6 +12,7 @@ add_executable(frenetix
   cli/batch_util.cpp
   cli/batch_command.cpp
   cli/summary_table.cpp
+  cli/summary_ladder.cpp
   cli/summary_sweep.cpp
   cli/summary_command.cpp
   cli/make_interactive_command.cpp

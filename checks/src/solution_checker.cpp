@@ -117,6 +117,8 @@ void check_trajectory(const CheckContext& ctx, const scenario::PlanningProblemSo
     const EgoFootprint box{veh.length, veh.width};
     if (const auto hit = first_collision(ctx.world, first.time, x, y, th, box)) {
         fail(v, v.collision_free, who + hit->describe());
+        if (!v.first_collision)
+            v.first_collision = hit;
     }
     if (const auto gap = min_clearance(ctx.world, first.time, x, y, th, box))
         v.min_clearance_m = v.min_clearance_m ? std::min(*v.min_clearance_m, *gap) : *gap;

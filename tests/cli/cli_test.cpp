@@ -677,6 +677,13 @@ TEST(CliSummary, MergedShardsEqualThePlainBatchAndGapsAreRefused) {
     EXPECT_NE(r.out.find("scenarios 6\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("valid 6 (100.0 %)"), std::string::npos) << r.out;
     EXPECT_EQ(test::read_text(merged / "report.txt"), r.out);
+    // Each scenario's JSON line kept beside its log; the report sums their ladder counts.
+    const std::string json = test::read_text(plain / "a" / "result.json");
+    EXPECT_EQ(json.rfind("{\"benchmark_id\": ", 0), 0u) << json;
+    EXPECT_NE(json.find("\"collision\": null"), std::string::npos) << json;
+    EXPECT_NE(r.out.find("cycles decided by rung ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" cycles of 6 results): sampling "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("collisions 0: from behind"), std::string::npos) << r.out;
 
     const auto s1 = quote(dir.path() / "s1"), s2 = quote(dir.path() / "s2");
     const auto s3 = quote(dir.path() / "s3"), bad = quote(dir.path() / "bad");

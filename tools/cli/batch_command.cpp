@@ -304,6 +304,7 @@ void BatchRun::start_jobs() {
         const fs::path sub = dir_ / (interactive ? name : j.file.stem());
         fs::create_directories(sub);
         remove_temporaries(sub);
+        fs::remove(sub / "result.json");  // a result of an earlier run must not stand for this one
         j.log = sub / (interactive ? "simulate.log" : "plan.log");
         const auto args = child_arguments(j, sub, share);
         try {
@@ -380,6 +381,9 @@ void BatchRun::finish(Job& j, int wait_status) {
                             : 0.0;
     bool valid = false;
     summary_ << summary_row(j, wait_status, secs, valid) << "\n" << std::flush;
+    // The child's whole JSON line (rungs, collision, runs) next to its log, for reports.
+    if (const std::string json = last_json_line(j.output); !json.empty() && !j.log.empty())
+        write_file_atomically(j.log.parent_path() / "result.json", json + "\n");
     solved_ += valid ? 1 : 0;
     all_valid_ = all_valid_ && valid;
     ++finished_;
@@ -426,7 +430,8 @@ void add_batch_command(CLI::App& app, Action& action) {
         "  file,benchmark_id,status,valid,TR1,jerk_lon,steering_rate,distance_obstacles,"
         "lane_center,steps,cycle_ms_median,cycle_ms_max,min_clearance_m,seconds,message\n"
         "status is plan's, or timeout, crash, input_error, internal_error (the planner's exit 3). "
-        "Scenarios already in summary.csv are "
+        "The process's whole JSON line (ladder rungs, collision) is kept as "
+        "DIR/<name>/result.json. Scenarios already in summary.csv are "
         "skipped (resume). Progress on stderr. Exit 0 when every scenario is valid, 1 otherwise, "
         "2 on usage error.");
     cmd->add_option("PATH", *paths, "scenario files or folders")->required();

@@ -105,7 +105,8 @@ void add_plan_command(CLI::App& app, Action& action) {
                 line.message += (line.message.empty() ? "" : "; ") + r;
             line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
                          ", \"retry\": " + json_string(best.retry) +
-                         ", \"runs\": " + runs_json(best.runs);
+                         ", \"runs\": " + runs_json(best.runs) + ", " +
+                         collision_json(s, j, run.solution);
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include <frenetix/checks/collision_kind.hpp>
+
 #include "json.hpp"
 
 namespace frenetix::cli {
@@ -36,6 +38,26 @@ void RunLine::add_counts(const planner::ProblemRun& run) {
     over_budget += run.over_budget;
     for (std::size_t k = 0; k < planner::kRungCount; ++k)
         rungs[k] += run.decided[k];
+}
+
+std::string collision_json(const scenario::Scenario& s, const Judgement& j,
+                           const scenario::Solution& solution) {
+    const auto& hit = j.verdict.first_collision;
+    if (!hit)
+        return "\"collision\": null";
+    std::optional<checks::CollisionKind> kind;
+    for (const auto& p : solution.problems) {
+        for (const auto& st : p.states) {
+            if (st.time == hit->step && !kind)
+                kind = checks::classify_collision(s, *hit, st);
+        }
+    }
+    std::ostringstream os;
+    os << "\"collision\": {\"obstacle\": " << hit->obstacle_id << ", \"step\": " << hit->step
+       << ", \"from_behind\": " << (kind ? (kind->from_behind ? "true" : "false") : "null")
+       << ", \"closing_speed_mps\": " << (kind ? json_number(kind->closing_speed_mps) : "null")
+       << "}";
+    return os.str();
 }
 
 std::string cost_json(const Judgement& j) {

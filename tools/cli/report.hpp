@@ -29,4 +29,10 @@ struct RunLine {
 };
 [[nodiscard]] std::string run_json(const RunLine& r, const Judgement& j);
 
+/// `"collision": null`, or the checker's first collision on `s` classified:
+/// `{"obstacle", "step", "from_behind", "closing_speed_mps"}` (from_behind: a follower drove
+/// into the ego; null where the obstacle's state at that step is unknown).
+[[nodiscard]] std::string collision_json(const scenario::Scenario& s, const Judgement& j,
+                                         const scenario::Solution& solution);
+
 }  // namespace frenetix::cli

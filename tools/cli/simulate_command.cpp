@@ -132,7 +132,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
                 planner::judge(*r.simulated, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
             write_file_atomically(dir / (id + ".svg"),
                                   render_svg(*r.simulated, &r.solution, 0, cfg.vehicles));
-            const RunLine line = run_line(r, j, error, simulated_file);
+            RunLine line = run_line(r, j, error, simulated_file);
+            line.extra += ", " + collision_json(*r.simulated, j, r.solution);
             std::cout << run_json(line, j) << std::endl;
             if (!error.empty()) {
                 std::cerr << "error: " << error << "\n";

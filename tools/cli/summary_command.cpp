@@ -19,6 +19,7 @@
 
 #include "batch_util.hpp"
 #include "commands.hpp"
+#include "summary_ladder.hpp"
 #include "summary_sweep.hpp"
 #include "summary_table.hpp"
 
@@ -237,7 +238,10 @@ int run_summary(const std::vector<std::string>& dirs, const std::string& out, bo
     std::string csv = std::string(kSummaryHeader) + "\n";
     for (const auto& r : rows)
         csv += csv_row(r);
-    const std::string text = report(rows);
+    std::vector<fs::path> where;
+    for (const auto& f : folders)
+        where.push_back(f.dir);
+    const std::string text = report(rows) + ladder_report(where, rows);
     fs::create_directories(out);
     write_file_atomically(fs::path(out) / "summary.csv", csv);
     write_file_atomically(fs::path(out) / "report.txt", text);
@@ -257,7 +261,10 @@ void add_summary_command(CLI::App& app, Action& action) {
         "Merge the summaries of batch folders (e.g. the shards of one batch: --shard K/N) into "
         "DIR/summary.csv (a batch's columns, one row per scenario, sorted by file) and "
         "DIR/report.txt (counts by status, valid count, TR1 mean and median over the valid ones, "
-        "median and slowest cycle, scenario seconds), printed too. Refused (exit 2, naming "
+        "median and slowest cycle, scenario seconds; from the folders' result.json files the share "
+        "of "
+        "cycles each fallback rung decided and the collisions from behind), printed too. Refused "
+        "(exit 2, naming "
         "it): a scenario in two folders, a shard missing or given twice, a folder whose "
         "scenarios.txt lists a scenario without a row (a batch cut short: run it again, it "
         "resumes). With --compare A B: DIR/compare.tsv, the two summaries scenario by scenario "

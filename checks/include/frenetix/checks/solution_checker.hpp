@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <frenetix/checks/collision.hpp>
 #include <frenetix/checks/road.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
@@ -20,6 +21,9 @@ struct SolutionVerdict {
     bool on_road = false;
     bool feasible = false;
     std::vector<std::string> reasons;  ///< one per failed rule and problem, naming the step
+    /// The first collision found (of the first problem that has one), for reports that classify
+    /// it (a follower running into the ego); nullopt when collision-free.
+    std::optional<CollisionHit> first_collision;
     /// The smallest gap between an ego box and an obstacle over all problems (0 on contact;
     /// nullopt when no obstacle exists at any solution step). Reported, not judged.
     std::optional<double> min_clearance_m;
