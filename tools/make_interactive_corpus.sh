@@ -13,7 +13,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 bin="${3:-${FRENETIX:-$here/../build/bin/frenetix}}"
 [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "N must be a positive whole number, not '$n'" >&2; exit 2; }
 [[ -x "$bin" ]] || { echo "no frenetix binary at '$bin' (build first, or pass it)" >&2; exit 2; }
-templates=(highway overtake)
+templates=(highway overtake merge lane_drop t_junction crossroads)
 
 mkdir -p "$out"
 made=0 rejected=0

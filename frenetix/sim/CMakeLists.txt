@@ -6,7 +6,9 @@ frenetix_add_library(sim
   src/interactive_scenario.cpp
   src/traffic_record.cpp
   src/scenario_generator.cpp
-  src/carriageway_templates.cpp)
+  src/carriageway_templates.cpp
+  src/junction_templates.cpp
+  src/net_lanelets.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
                                    PRIVATE tinyxml2::tinyxml2)
 if(FRENETIX_WITH_SUMO)

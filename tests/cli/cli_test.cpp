@@ -820,7 +820,9 @@ TEST(CliMakeInteractive, RefusesASeedThatIsNoWholeNumberAndAnUnknownTemplate) {
     const auto t = test::run_command(
         kExe + " make-interactive --template motorway --seed 1 --out " + quote(dir.path()));
     EXPECT_EQ(t.exit_code, 2);
-    EXPECT_NE(t.err.find("unknown template 'motorway' (highway, overtake)"), std::string::npos)
+    EXPECT_NE(t.err.find("unknown template 'motorway' (highway, overtake, merge, lane_drop, "
+                         "t_junction, crossroads)"),
+              std::string::npos)
         << t.err;
     EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }

@@ -1,6 +1,7 @@
 // Generated interactive scenarios: deterministic drafts, consistent geometry, folders that pass
 // their checks (SUMO's lanes on the lanelets, traffic inserted, no teleport) and that the planner
 // simulates to valid solutions; a folder whose network is off is caught.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -10,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
+#include <frenetix/sim/net_lanelets.hpp>
 #include <frenetix/sim/scenario_generator.hpp>
 
 #include "../support/test_support.hpp"
@@ -83,6 +86,42 @@ TEST(Generator, CarriagewayDraftsAreConsistentOverManySeeds) {
     EXPECT_EQ(generated_id(ScenarioTemplate::overtake, 4), "ZAM_Overtake-4_1_I-1");
 }
 
+const std::vector<ScenarioTemplate> kJunctionTemplates = {
+    ScenarioTemplate::merge, ScenarioTemplate::lane_drop, ScenarioTemplate::t_junction,
+    ScenarioTemplate::crossroads};
+
+// The templates on SUMO's lanes: the same seed the same plain network, routes and problem;
+// the scenario left to the network netconvert builds; names as the benchmark ID needs them.
+TEST(Generator, JunctionDraftsAreDeterministicAndPlaceTheEgoOnSumoLanes) {
+    EXPECT_EQ(template_named("lane_drop"), ScenarioTemplate::lane_drop);
+    EXPECT_EQ(generated_id(ScenarioTemplate::lane_drop, 3), "ZAM_LaneDrop-3_1_I-1");
+    EXPECT_EQ(generated_id(ScenarioTemplate::t_junction, 9), "ZAM_TJunction-9_1_I-1");
+    EXPECT_EQ(all_templates().size(), 6u);
+    for (const auto t : kJunctionTemplates) {
+        EXPECT_EQ(template_named(to_string(t)), t);
+        std::set<std::string> routes;
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            const auto a = draft_scenario(t, seed), b = draft_scenario(t, seed);
+            ASSERT_TRUE(a.on_net.has_value()) << a.id;
+            EXPECT_FALSE(a.scenario.has_value()) << a.id;
+            EXPECT_EQ(a.nodes_xml, b.nodes_xml);
+            EXPECT_EQ(a.edges_xml, b.edges_xml);
+            EXPECT_EQ(a.connections_xml, b.connections_xml);
+            EXPECT_EQ(a.routes_xml, b.routes_xml);
+            routes.insert(a.routes_xml);
+            EXPECT_LT(a.on_net->goal_first_step, a.on_net->goal_last_step) << a.id;
+            EXPECT_LT(a.on_net->goal_last_step, a.simulation_steps) << a.id;
+            EXPECT_FALSE(a.on_net->goal_lanes.empty()) << a.id;
+            EXPECT_GT(a.on_net->ego_speed_mps, 0.0) << a.id;
+            EXPECT_GT(a.drawn.vehicles, 0) << a.id;
+            // The ego's lane is one of the edges the draft writes.
+            const std::string edge = a.ego_lane.substr(0, a.ego_lane.rfind('_'));
+            EXPECT_NE(a.edges_xml.find("<edge id=\"" + edge + "\""), std::string::npos) << a.id;
+        }
+        EXPECT_EQ(routes.size(), 20u) << to_string(t);  // every seed its own traffic
+    }
+}
+
 class GeneratedFolder : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -141,6 +180,46 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
     const std::string csv = slurp(dir.path() / "batch" / "summary.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
     EXPECT_EQ(csv.find(",false,"), std::string::npos) << csv;
+}
+
+// One folder of each junction template: it passes its checks; its lanelets are SUMO's lanes
+// (predecessors mirror successors, the ego starts on its lane's centre line); the planner
+// simulates it to a valid solution (seed 1 of each; the cycle budget off, so that a slow build
+// plans the same).
+TEST_F(GeneratedFolder, EachJunctionTemplateSimulatesToAValidSolution) {
+    const auto config =
+        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, dir.path() / "configs");
+    for (const auto t : kJunctionTemplates) {
+        const auto draft = draft_scenario(t, 1);
+        const auto folder = write_interactive(draft, dir.path() / "gen");
+        const FolderCheck c = check_interactive(folder);
+        EXPECT_TRUE(c.ok) << draft.id << ": " << (c.problems.empty() ? "" : c.problems.front());
+        EXPECT_LT(c.max_centre_deviation_m, 0.05) << draft.id;
+        EXPECT_EQ(c.teleports, 0) << draft.id;
+        const auto net = read_net(folder / (draft.id + ".net.xml"));
+        const auto s = scenario::read_scenario(folder / (draft.id + ".cr.xml"));
+        ASSERT_EQ(s.lanelets().size(), net.lanes.size()) << draft.id;
+        for (const auto& l : s.lanelets()) {
+            for (const int succ : l.successors) {
+                const auto& p = s.find_lanelet(succ)->predecessors;
+                EXPECT_NE(std::find(p.begin(), p.end(), l.id), p.end()) << draft.id << " " << l.id;
+            }
+        }
+        const auto& lane = net.lanes[static_cast<std::size_t>(net.find(draft.ego_lane))];
+        const auto [start, heading] = point_along(lane.shape, draft.ego_lane_pos_m);
+        const auto& initial = s.planning_problems().front().initial_state;
+        EXPECT_NEAR(initial.position.x, start.x, 1e-9) << draft.id;
+        EXPECT_NEAR(initial.position.y, start.y, 1e-9) << draft.id;
+        EXPECT_NEAR(initial.orientation.value(), heading, 1e-9) << draft.id;
+        EXPECT_EQ(s.planning_problems().front().goal_states.front().position->shapes.size(),
+                  draft.on_net->goal_lanes.size());
+        const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
+                                         (dir.path() / "sim" / draft.id).string() + "' --config '" +
+                                         config.string() + "'");
+        EXPECT_EQ(r.exit_code, 0) << draft.id << r.out << r.err;
+        EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << draft.id << r.out;
+        EXPECT_NE(r.out.find("\"collision\": null"), std::string::npos) << r.out;
+    }
 }
 
 // A network whose lanes are shifted 0.5 m off the lanelets fails the check, naming the lane.

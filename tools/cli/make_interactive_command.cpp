@@ -9,6 +9,7 @@
 
 #include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/curvilinear/settings.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/scenario_generator.hpp>
 
 #include "commands.hpp"
@@ -33,15 +34,19 @@ int make_interactive(const std::string& name, const std::string& seed_text, cons
                      const std::string& route_config) {
     const std::uint64_t seed = parse_seed(seed_text);
     const auto t = sim::template_named(name);
-    if (!t)
-        throw std::invalid_argument("--template: unknown template '" + name +
-                                    "' (highway, overtake)");
+    if (!t) {
+        std::string known;
+        for (const auto k : sim::all_templates())
+            known += (known.empty() ? "" : ", ") + std::string(sim::to_string(k));
+        throw std::invalid_argument("--template: unknown template '" + name + "' (" + known + ")");
+    }
     const sim::ScenarioDraft draft = sim::draft_scenario(*t, seed);
     const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
     const auto folder = sim::write_interactive(draft, out);
     const sim::FolderCheck check = sim::check_interactive(folder);
-    // The goal reachable along a route of the lanelet graph, in the planner's frame.
-    const auto& s = *draft.scenario;
+    // The goal reachable along a route of the lanelet graph, in the planner's frame (the
+    // scenario as written: the junction templates' lanelets come from SUMO's network).
+    const auto s = scenario::read_scenario(folder / (draft.id + ".cr.xml"));
     const auto route = curvilinear::analyze_route(s, s.planning_problems().front(), settings);
     bool ok = check.ok;
     std::string problems;
@@ -90,7 +95,10 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
         "checks); exit 0 when every check passes, 1 when one fails (named on stderr), 2 on "
         "bad input. Templates: highway (2-4 lanes, one curve, the goal on the far lane), overtake "
         "(a slow truck ahead on the ego's lane, the goal due before the ego could reach it "
-        "behind the truck).");
+        "behind the truck), merge (an on-ramp whose acceleration lane ends), lane_drop (the ego's "
+        "lane ends), t_junction and crossroads (signal-free, priority to the main road; the ego "
+        "turns left across traffic, turns right into it or crosses). The junction templates' "
+        "lanelets are the lanes of the network netconvert builds.");
     cmd->add_option("--template", *name, "scenario template")->required();
     cmd->add_option("--seed", *seed, "seed (a whole number)")->required();
     cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();

@@ -14,6 +14,34 @@
 
 namespace frenetix::sim {
 
+std::string xml_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", v);
+    return buf;
+}
+
+std::string vehicle_types(Draw& r) {
+    const double sigma = r.uniform(0.5, 0.7), impatience = r.uniform(0.05, 0.2);
+    const double coop = r.uniform(1.0, 3.0), gain = r.uniform(3.0, 20.0);
+    std::string out;
+    out += "  <vType id=\"car\" vClass=\"passenger\" length=\"" + xml_number(r.uniform(4.0, 5.0)) +
+           "\" width=\"1.8\" minGap=\"" + xml_number(r.uniform(2.5, 4.0)) + "\" accel=\"" +
+           xml_number(r.uniform(2.0, 2.9)) + "\" decel=\"" + xml_number(r.uniform(4.0, 7.5)) +
+           "\" sigma=\"" + xml_number(sigma) + "\" impatience=\"" + xml_number(impatience) +
+           "\" lcCooperative=\"" + xml_number(coop) + "\" lcSpeedGain=\"" + xml_number(gain) +
+           "\" speedFactor=\"normc(1.0,0.1,0.8,1.2)\" maxSpeed=\"50\"/>\n";
+    out +=
+        "  <vType id=\"truck\" vClass=\"truck\" length=\"7.5\" width=\"2.6\" minGap=\"4.5\" "
+        "accel=\"1.2\" decel=\"4.0\" sigma=\"" +
+        xml_number(sigma) + "\" maxSpeed=\"25\"/>\n";
+    return out;
+}
+
+double draw_limit(Draw& r) {
+    const double limits[] = {80.0 / 3.6, 100.0 / 3.6, 120.0 / 3.6};
+    return limits[r.integer(0, 2)];
+}
+
 namespace {
 
 constexpr double kLaneWidth = 3.5;
@@ -56,12 +84,6 @@ double lane_offset(int k, int lanes) {
     return (static_cast<double>(k) - 0.5 * (lanes - 1)) * kLaneWidth;
 }
 
-std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4f", v);
-    return buf;
-}
-
 scenario::Lanelet lanelet(const Road& road, int k, int lanes) {
     scenario::Lanelet l;
     l.id = k + 1;
@@ -84,15 +106,16 @@ scenario::Lanelet lanelet(const Road& road, int k, int lanes) {
 /// center: the lanes lie symmetrically about it, as the lanelets do).
 void plain_network(const Road& road, int lanes, double speed, ScenarioDraft& d) {
     const Vec2 a = road.centre(0.0), b = road.centre(road.length);
-    d.nodes_xml = "<nodes>\n  <node id=\"start\" x=\"" + fmt(a.x) + "\" y=\"" + fmt(a.y) +
-                  "\" type=\"dead_end\"/>\n  <node id=\"end\" x=\"" + fmt(b.x) + "\" y=\"" +
-                  fmt(b.y) + "\" type=\"dead_end\"/>\n</nodes>\n";
+    d.nodes_xml = "<nodes>\n  <node id=\"start\" x=\"" + xml_number(a.x) + "\" y=\"" +
+                  xml_number(a.y) + "\" type=\"dead_end\"/>\n  <node id=\"end\" x=\"" +
+                  xml_number(b.x) + "\" y=\"" + xml_number(b.y) +
+                  "\" type=\"dead_end\"/>\n</nodes>\n";
     std::string shape;
     for (const Vec2& p : road.line(0.0, 5.0))
-        shape += (shape.empty() ? "" : " ") + fmt(p.x) + "," + fmt(p.y);
+        shape += (shape.empty() ? "" : " ") + xml_number(p.x) + "," + xml_number(p.y);
     d.edges_xml = "<edges>\n  <edge id=\"road\" from=\"start\" to=\"end\" numLanes=\"" +
-                  std::to_string(lanes) + "\" speed=\"" + fmt(speed) + "\" width=\"" +
-                  fmt(kLaneWidth) + "\" spreadType=\"center\" shape=\"" + shape +
+                  std::to_string(lanes) + "\" speed=\"" + xml_number(speed) + "\" width=\"" +
+                  xml_number(kLaneWidth) + "\" spreadType=\"center\" shape=\"" + shape +
                   "\"/>\n</edges>\n";
 }
 
@@ -105,19 +128,7 @@ struct Leader {
 
 void traffic(Draw& r, int lanes, double speed, double density, double duration_s,
              const std::optional<Leader>& leader, ScenarioDraft& d) {
-    const double sigma = r.uniform(0.5, 0.7), impatience = r.uniform(0.05, 0.2);
-    const double coop = r.uniform(1.0, 3.0), gain = r.uniform(3.0, 20.0);
-    std::string out = "<routes>\n";
-    out += "  <vType id=\"car\" vClass=\"passenger\" length=\"" + fmt(r.uniform(4.0, 5.0)) +
-           "\" width=\"1.8\" minGap=\"" + fmt(r.uniform(2.5, 4.0)) + "\" accel=\"" +
-           fmt(r.uniform(2.0, 2.9)) + "\" decel=\"" + fmt(r.uniform(4.0, 7.5)) + "\" sigma=\"" +
-           fmt(sigma) + "\" impatience=\"" + fmt(impatience) + "\" lcCooperative=\"" + fmt(coop) +
-           "\" lcSpeedGain=\"" + fmt(gain) +
-           "\" speedFactor=\"normc(1.0,0.1,0.8,1.2)\" maxSpeed=\"50\"/>\n";
-    out +=
-        "  <vType id=\"truck\" vClass=\"truck\" length=\"7.5\" width=\"2.6\" minGap=\"4.5\" "
-        "accel=\"1.2\" decel=\"4.0\" sigma=\"" +
-        fmt(sigma) + "\" maxSpeed=\"25\"/>\n";
+    std::string out = "<routes>\n" + vehicle_types(r);
     out += "  <route id=\"through\" edges=\"road\"/>\n";
     // The slow leader enters just before the ego, where it is, and keeps its speed; its vehicle
     // goes where its departure falls (SUMO ignores vehicles listed out of departure order).
@@ -127,12 +138,13 @@ void traffic(Draw& r, int lanes, double speed, double density, double duration_s
         out +=
             "  <vType id=\"slow\" vClass=\"truck\" length=\"7.5\" width=\"2.5\" minGap=\"3\" "
             "accel=\"1.0\" decel=\"4.0\" sigma=\"0\" speedFactor=\"1\" maxSpeed=\"" +
-            fmt(leader->speed) + "\" lcStrategic=\"0\" lcSpeedGain=\"0\" lcKeepRight=\"0\"/>\n";
+            xml_number(leader->speed) +
+            "\" lcStrategic=\"0\" lcSpeedGain=\"0\" lcKeepRight=\"0\"/>\n";
     }
     auto write_leader = [&] {
         out += "  <vehicle id=\"leader\" type=\"slow\" route=\"through\" depart=\"" +
-               fmt(leader_depart) + "\" departLane=\"0\" departPos=\"" + fmt(leader->pos) +
-               "\" departSpeed=\"" + fmt(leader->speed) + "\"/>\n";
+               xml_number(leader_depart) + "\" departLane=\"0\" departPos=\"" +
+               xml_number(leader->pos) + "\" departSpeed=\"" + xml_number(leader->speed) + "\"/>\n";
         leader_written = true;
     };
     // Flow = density x speed per lane (vehicles per second), drawn as exponential gaps.
@@ -147,7 +159,7 @@ void traffic(Draw& r, int lanes, double speed, double density, double duration_s
             break;
         const bool truck = r.uniform(0.0, 1.0) < 0.1;
         out += "  <vehicle id=\"" + std::to_string(n++) + "\" type=\"" + (truck ? "truck" : "car") +
-               "\" route=\"through\" depart=\"" + fmt(t) +
+               "\" route=\"through\" depart=\"" + xml_number(t) +
                "\" departLane=\"random\" departPos=\"base\" departSpeed=\"desired\"/>\n";
     }
     out += "</routes>\n";
@@ -176,11 +188,6 @@ Road draw_road(Draw& r, double min_length, double max_length) {
     if (r.uniform(0.0, 1.0) < 0.7)
         road.radius = r.uniform(400.0, 2000.0) * (r.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0);
     return road;
-}
-
-double draw_limit(Draw& r) {
-    const double limits[] = {80.0 / 3.6, 100.0 / 3.6, 120.0 / 3.6};
-    return limits[r.integer(0, 2)];
 }
 
 /// Highway: the ego on the right lane near the start, the goal on the left lane far enough on for
@@ -241,21 +248,13 @@ ScenarioDraft draft_carriageway(ScenarioTemplate t, std::uint64_t seed) {
                l.first, l.last};
 
     scenario::ScenarioData data;
-    data.meta.benchmark_id = d.id;
-    data.meta.format_version = scenario::FormatVersion::v2020a;
-    data.meta.dt = d.dt;
-    data.meta.date = "2026-12-17";
-    data.meta.author = "frenetix";
-    data.meta.affiliation = "frenetix project";
-    data.meta.source = "generated by frenetix make-interactive (template " +
-                       std::string(to_string(t)) + ", seed " + std::to_string(seed) + ")";
+    data.meta = generated_meta(t, seed, d.dt);
     data.meta.tags = l.tags;
-    data.meta.location = scenario::Location{};
     for (int k = 0; k < lanes; ++k)
         data.lanelets.push_back(lanelet(road, k, lanes));
     scenario::TrafficSign sign;
     sign.id = kSpeedSignId;
-    sign.elements = {{"274", {fmt(l.speed)}}};
+    sign.elements = {{"274", {xml_number(l.speed)}}};
     sign.position = road.at(1.0, lane_offset(0, lanes) - kLaneWidth);
     data.traffic_signs.push_back(sign);
 
