@@ -69,7 +69,8 @@ loop:
   steps_without_goal_time: 200      # how long a problem without a goal time runs
   reach_margin_m: 2.0               # added to a cycle's reach when filtering obstacles
 prediction:
-  inflation_per_s_m: 0.5            # obstacles known only by their state: box growth per second
+  inflation_per_s_m: 0.3            # obstacles known only by their state: box growth per second
+  lateral_margin_m: 0.0             # and their width grown by this from the first step
   use_turn_rate: true
 road:
   excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker

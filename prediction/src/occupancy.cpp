@@ -14,6 +14,7 @@ using scenario::ObstacleRole;
 PredictionConfig PredictionConfig::from_config(ConfigNode n) {
     PredictionConfig c;
     c.inflation_per_s = n.real_in("inflation_per_s_m", 0.0, 100.0);
+    c.lateral_margin = n.real_in("lateral_margin_m", 0.0, 10.0);
     c.use_turn_rate = n.boolean("use_turn_rate");
     n.finish();
     return c;
@@ -46,6 +47,11 @@ const scenario::State* state_at(const Obstacle& o, int step) {
 }
 
 namespace {
+
+/// Metres added to a predicted box's length and width (uncertainty).
+struct Grow {
+    double length = 0.0, width = 0.0;
+};
 
 struct Pose {
     Vec2 position;
@@ -88,7 +94,7 @@ Vec2 centroid(const std::vector<Vec2>& v) {
 /// commonroad-io's box. A region of several shapes (commonroad-io fails on it) is covered by
 /// their joint bounds. `shift` moves the region (for predictions from the state).
 OrientedBox enclosing_box(const scenario::Shape& shape, const scenario::State& st, Vec2 shift,
-                          double psi_d, double grow) {
+                          double psi_d, Grow grow) {
     const Aabb local = scenario::bounds_in_frame(shape, 0.0);
     // The shape is placed relative to the state position: extents measured from it.
     const double l_v = 2.0 * std::max(std::abs(local.min_x), std::abs(local.max_x));
@@ -123,7 +129,8 @@ OrientedBox enclosing_box(const scenario::Shape& shape, const scenario::State& s
     const double d_w = w_v > 0.0 ? std::min(delta, std::atan(l_v / w_v)) : delta;
     const double l_psi = std::abs((1.0 - std::cos(d_l)) * l_v - std::sin(d_l) * w_v);
     const double w_psi = std::abs((1.0 - std::cos(d_w)) * w_v - std::sin(d_w) * l_v);
-    return OrientedBox(center, psi_d, l_s + l_v + l_psi + grow, w_s + w_v + w_psi + grow);
+    return OrientedBox(center, psi_d, l_s + l_v + l_psi + grow.length,
+                       w_s + w_v + w_psi + grow.width);
 }
 
 class Builder {
@@ -133,7 +140,7 @@ class Builder {
     /// Every shape of an obstacle at a state moved to `pose`: the shapes placed exactly for a
     /// certain state, the enclosing box of each for an uncertain one.
     void add_state(int step, const Obstacle& o, const scenario::State& st, const Pose& pose,
-                   double grow) {
+                   Grow grow) {
         for (const auto& shape : o.shape) {
             if (!uncertain(st)) {
                 add_shape(step, o.id, shape, pose, grow);
@@ -151,7 +158,7 @@ class Builder {
         }
     }
 
-    void add_shape(int step, int id, const scenario::Shape& shape, const Pose& pose, double grow) {
+    void add_shape(int step, int id, const scenario::Shape& shape, const Pose& pose, Grow grow) {
         const int k = step - first_;
         if (k < 0 || k >= static_cast<int>(per_step_.size()))
             return;
@@ -160,12 +167,12 @@ class Builder {
         if (const auto* r = std::get_if<scenario::Rectangle>(&shape)) {
             o.kind = OccupancyShape::Kind::box;
             o.box = OrientedBox(transform(r->center, pose), pose.theta + r->orientation,
-                                r->length + grow, r->width + grow);
+                                r->length + grow.length, r->width + grow.width);
             o.aabb = o.box.aabb();
         } else if (const auto* c = std::get_if<scenario::Circle>(&shape)) {
             o.kind = OccupancyShape::Kind::circle;
             o.center = transform(c->center, pose);
-            o.radius = c->radius + 0.5 * grow;
+            o.radius = c->radius + 0.5 * std::max(grow.length, grow.width);
             o.aabb = {o.center.x - o.radius, o.center.y - o.radius, o.center.x + o.radius,
                       o.center.y + o.radius};
         } else {
@@ -272,7 +279,7 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
         if (o.role == ObstacleRole::static_obstacle) {
             const Pose pose{o.initial_state->position, o.initial_state->orientation.value()};
             for (int k = first_step; k < first_step + steps; ++k)
-                one.add_state(k, o, *o.initial_state, pose, 0.0);
+                one.add_state(k, o, *o.initial_state, pose, {});
         } else if (!o.occupancy_set.empty()) {
             // Set-based prediction: the given regions, in world coordinates, over their times.
             const Pose identity{{0.0, 0.0}, 0.0};
@@ -280,14 +287,14 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
                 for (int k = std::max(first_step, occ.time.start);
                      k <= std::min(first_step + steps - 1, occ.time.end); ++k) {
                     for (const auto& shape : occ.shape)
-                        one.add_shape(k, o.id, shape, identity, 0.0);
+                        one.add_shape(k, o.id, shape, identity, {});
                 }
             }
         } else if (!o.trajectory.empty()) {
             for (int k = first_step; k < first_step + steps; ++k) {
                 if (const scenario::State* st = state_at(o, k)) {
                     const Pose pose{st->position, st->orientation.value()};
-                    one.add_state(k, o, *st, pose, 0.0);
+                    one.add_state(k, o, *st, pose, {});
                 }
             }
         } else {
@@ -296,7 +303,8 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
             for (int k = std::max(first_step, st.time.start); k < first_step + steps; ++k) {
                 const double t = (k - st.time.start) * dt;
                 const Pose pose = ctrv(st, t, config.use_turn_rate);
-                one.add_state(k, o, st, pose, config.inflation_per_s * t);
+                const double grow = config.inflation_per_s * t;
+                one.add_state(k, o, st, pose, {grow, grow + config.lateral_margin});
             }
         }
         auto parts = std::move(one).per_step_shapes();

@@ -120,6 +120,48 @@ TEST(Occupancy, ConstantVelocityAndTurnRateWithInflation) {
     }
 }
 
+// The lateral margin widens a vehicle known by its state from the first step (length as
+// before); a vehicle with a trajectory is placed exactly, not widened.
+TEST(Occupancy, LateralMarginWidensOnlyStatePredictedVehicles) {
+    std::string xml = test::small_scenario_xml();
+    const auto with_trajectory = scenario::read_scenario_from_string(xml);
+    const auto begin = xml.find("    <trajectory>");
+    const auto end = xml.find("</signalSeries>") + std::string("</signalSeries>").size();
+    xml.erase(begin, end - begin);
+    const auto state_only = scenario::read_scenario_from_string(xml);
+    PredictionConfig cfg;
+    cfg.inflation_per_s = 1.0;
+    cfg.lateral_margin = 0.6;
+    const Occupancy w = Occupancy::build(state_only, 0, 31, cfg);
+    int seen = 0;
+    for (const int step : {0, 30}) {
+        const double t = step * 0.1;
+        for (const auto& sh : w.at(step)) {
+            if (sh.obstacle_id != 31)
+                continue;
+            ++seen;
+            EXPECT_NEAR(sh.box.half_length(), 0.5 * (4.0 + t), 1e-12) << step;
+            EXPECT_NEAR(sh.box.half_width(), 0.5 * (1.8 + t + 0.6), 1e-12) << step;
+        }
+    }
+    EXPECT_EQ(seen, 2);
+    PredictionConfig no_margin = cfg;
+    no_margin.lateral_margin = 0.0;
+    const Occupancy exact = Occupancy::build(with_trajectory, 0, 31, cfg);
+    const Occupancy plain = Occupancy::build(with_trajectory, 0, 31, no_margin);
+    seen = 0;
+    for (int step = 0; step < 31; ++step) {
+        ASSERT_EQ(exact.at(step).size(), plain.at(step).size());
+        for (std::size_t i = 0; i < exact.at(step).size(); ++i) {
+            if (exact.at(step)[i].obstacle_id != 31)
+                continue;
+            ++seen;
+            EXPECT_EQ(exact.at(step)[i].box.half_width(), plain.at(step)[i].box.half_width());
+        }
+    }
+    EXPECT_GT(seen, 0);
+}
+
 TEST(Occupancy, ReachFilterDropsOnlyUnreachableObstacles) {
     const auto s = scenario::make_default_scenario();
     const Occupancy all = Occupancy::build(s, 0, 31, PredictionConfig{});
