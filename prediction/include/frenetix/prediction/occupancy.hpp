@@ -26,7 +26,7 @@ struct OccupancyShape {
 struct PredictionConfig {
     /// For obstacles known only by their current state: growth of the box's length and width
     /// per second of prediction, metres per second (uncertainty inflation).
-    double inflation_per_s = 0.5;
+    double inflation_per_s = 0.3;
     /// For the same obstacles: added to the box's width at every predicted step, from the first:
     /// a vehicle known by its state may move sideways within its lane (SUMO's sublane model
     /// does), which a constant-turn-rate prediction does not foresee.
