@@ -63,7 +63,7 @@ loop:
   goal_position_margin_m: 5.0       # aim this far inside the goal region (capped at a quarter of it; 2.0 -> 5.0: USA_Peach-3_4 solved, no loss)
   max_extra_steps: 0                # stop at the goal's last time step
   wall_time_limit_s: 300.0          # per planning problem
-  cycle_budget_ms: 50.0             # per planning cycle: once spent, no denser rung is tried (0: none; 100: corpus CPU 132 -> 104 s at 50, same valid)
+  cycle_budget_work: 1900000        # per planning cycle, in work units (README, "The cycle budget"): once spent, no denser rung is tried (0: none)
   selection_batch: 1                # candidates per thread in selection's first parallel batch (speed only)
   obstacle_band_m: 3.0              # lane band beyond the widest offset for the distance term
   steps_without_goal_time: 200      # how long a problem without a goal time runs

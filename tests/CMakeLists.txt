@@ -38,6 +38,12 @@ target_compile_definitions(cli_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:fr
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(cli_tests frenetix)
 
+# The batch's budget arithmetic on a fake clock (the source is the command line's own).
+frenetix_add_test(batch_budget_tests cli/batch_budget_test.cpp
+  ${PROJECT_SOURCE_DIR}/tools/cli/batch_budget.cpp)
+target_include_directories(batch_budget_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+target_link_libraries(batch_budget_tests PRIVATE frenetix::common)
+
 frenetix_add_test(curvilinear_tests
   curvilinear/frame_test.cpp
   curvilinear/frenet_state_test.cpp
@@ -95,17 +101,17 @@ endif()
 # The whole-corpus regression (about 13 minutes on 2 cores: every scenario is planned once per
 # approach-speed factor, the failures again per retry variant): its own program for a longer
 # timeout.
-add_executable(corpus_regression_tests corpus/corpus_regression_test.cpp)
-target_link_libraries(corpus_regression_tests PRIVATE frenetix_test_support GTest::gtest_main)
+add_executable(corpus_regression_tests corpus/corpus_regression_test.cpp
+  corpus/reproducible_test.cpp)
+target_link_libraries(corpus_regression_tests PRIVATE frenetix_test_support GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 frenetix_target_defaults(corpus_regression_tests)
 target_compile_definitions(corpus_regression_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
   FRENETIX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(corpus_regression_tests frenetix)
-# Alone (RUN_SERIAL): the planner runs under the shipped cycle budget, and beside another test
-# (clang-tidy, say) its cycles take twice as long, so the budget cuts more of them and a scenario
-# solved only within it (DEU_Muc-2) came out unsolved once in CI.
-gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600
-                     RUN_SERIAL TRUE)
+# Not alone: the cycle budget counts work, so the corpus plans the same beside other tests (the
+# Reproducible test runs budget-bound scenarios beside busy processes to show it).
+gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3600)
 
 # The installed package as a library user sees it (tests/consumer, its own CMake project) and
 # the relocated install tree.

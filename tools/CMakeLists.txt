@@ -10,6 +10,7 @@ add_executable(frenetix
   cli/report.cpp
   cli/plan_command.cpp
   cli/batch_util.cpp
+  cli/batch_budget.cpp
   cli/batch_command.cpp
   cli/summary_table.cpp
   cli/summary_ladder.cpp

@@ -2,6 +2,7 @@
 # child processes; knows nothing of the folders above it.
 frenetix_add_library(common
   src/angle.cpp
+  src/clock.cpp
   src/config.cpp
   src/config_dir.cpp
   src/ks_model.cpp

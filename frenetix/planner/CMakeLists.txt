@@ -14,7 +14,8 @@ frenetix_add_library(planner
   src/selection.cpp
   src/settings.cpp
   src/solve.cpp
-  src/tracking.cpp)
+  src/tracking.cpp
+  src/work.cpp)
 target_link_libraries(frenetix_planner
   PUBLIC frenetix::checks frenetix::costs frenetix::curvilinear frenetix::sampling frenetix::prediction
   PRIVATE TBB::tbb spdlog::spdlog)

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -118,7 +119,8 @@ TEST(PreparedGoal, AnswersAsIsGoalReachedAndItsBoundNeverMissesAGoalState) {
     // The fixture's problem 40 (lanelet, shape and time-only goals) and a sample of the corpus:
     // random queries around every goal state's region, times and speeds.
     std::vector<scenario::Scenario> scenarios{fixture()};
-    if (const auto dir = test::corpus_dir()) {
+    const auto dir = test::corpus_dir();
+    if (dir) {
         std::size_t k = 0;
         std::vector<std::filesystem::path> files;
         for (const auto& f : std::filesystem::directory_iterator(*dir / "noninteractive"))
@@ -131,9 +133,13 @@ TEST(PreparedGoal, AnswersAsIsGoalReachedAndItsBoundNeverMissesAGoalState) {
     }
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    std::size_t queries = 0, reached = 0;
-    for (const auto& s : scenarios) {
+    std::size_t queries = 0, reached = 0, goal_states = 0, fixture_reached = 0;
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        const scenario::Scenario& s = scenarios[i];
+        if (i == 1)
+            fixture_reached = reached;
         for (const auto& p : s.planning_problems()) {
+            goal_states += p.goal_states.size();
             const PreparedGoal prepared(p, s);
             for (const auto& g : p.goal_states) {
                 // Points near the region: its lanelets' vertices, its shapes' centres.
@@ -173,8 +179,19 @@ TEST(PreparedGoal, AnswersAsIsGoalReachedAndItsBoundNeverMissesAGoalState) {
             }
         }
     }
-    EXPECT_GT(queries, 1000u);
-    EXPECT_GT(reached, 50u);
+    if (scenarios.size() == 1)
+        fixture_reached = reached;
+    EXPECT_EQ(queries, 300u * goal_states);
+    // The fixture alone (its three goal states): 900 queries, of which the seeded draw puts this
+    // many in a goal.
+    EXPECT_GE(fixture_reached, 30u);
+    if (!dir) {
+        std::cout << "[ SKIPPED  ] the corpus part: scenario corpus not found (set "
+                     "FRENETIX_SCENARIOS or provide ../shared/scenarios)\n";
+        return;
+    }
+    EXPECT_GT(scenarios.size(), 20u);
+    EXPECT_GT(reached, 50u + fixture_reached);
 }
 
 TEST(PreparedGoal, BoundRulesOutFarPlacesAndOtherTimes) {

@@ -486,14 +486,10 @@ TEST(CliBatch, BudgetSharesTheTimeAndEveryStartedScenarioWritesASolution) {
     std::filesystem::copy_file(in / "a.xml", in / "b.xml");
     std::filesystem::copy_file(in / "a.xml", in / "c.xml");
     const auto out = dir.path() / "out";
-    const auto t0 = std::chrono::steady_clock::now();
     const auto r = test::run_command(kExe + " batch " + quote(in) + " --out " + quote(out) +
                                      " --jobs 2 --budget 1.5s");
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // Three scenarios of ~0.5 s per run and two runs each do not fit into 1.5 s on two lanes:
-    // the shares (1 s, 1 s, then what is left) end the last one early, within one cycle.
-    EXPECT_LT(secs, 1.5 + 1.0) << r.err;
+    // How the shares are computed is BatchBudget's test (on a fake clock); here: whatever the
+    // machine's speed, every row is written, and what started left a solution.
     const std::string csv = test::read_text(out / "summary.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
     // Every scenario that started wrote its solution; a slow build (the sanitizers') may use the

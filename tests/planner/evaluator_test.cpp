@@ -72,24 +72,6 @@ void expect_channels_match(const Evaluator& e, std::size_t c, std::size_t i,
     ASSERT_NEAR(e.kappa(c)[i], cs.kappa, 1e-9);
 }
 
-TEST(Evaluator, GrowthTimeIsReportedOnlyWhenTheChannelsGrow) {
-    // What the cycle budget leaves out: the first evaluation grows the channels, one of the same
-    // size or smaller reuses them, a larger one grows them again.
-    auto e = evaluator(1);
-    e->evaluate(request(8, 10, 10));
-    EXPECT_GT(e->growth_seconds(), 0.0);
-    e->evaluate(request(8, 10, 10));
-    EXPECT_EQ(e->growth_seconds(), 0.0);
-    e->evaluate(request(4, 10, 10));
-    EXPECT_EQ(e->growth_seconds(), 0.0);
-    e->evaluate(request(16, 10, 10));
-    EXPECT_GT(e->growth_seconds(), 0.0);
-    TrackingCache cache;
-    EXPECT_GT(cache.reset(e->candidate_count(), e->steps()), 0.0);
-    EXPECT_EQ(cache.reset(e->candidate_count(), e->steps()), 0.0);
-    EXPECT_EQ(cache.reset(3, e->steps()), 0.0);
-}
-
 TEST(Evaluator, CandidateConversionMatchesSinglePointConversion) {
     auto e = evaluator(1);
     const EvaluationResult& r = e->evaluate(request(8, 10, 10));

@@ -23,7 +23,7 @@ const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
 
 PlannerSetup setup() {
     PlannerSetup s = test::shipped_setup();
-    s.planner.loop.cycle_budget_ms = 0.0;  // the ladder climbs as far as the situation needs
+    s.planner.loop.cycle_budget_work = 0;  // the ladder climbs as far as the situation needs
     // The situations are built to force their rungs through what the horizon holds; the cost of
     // a deadline beyond it (the goal far down the blocked road) would change the approach.
     s.planner.costs.goal_miss_beyond_horizon = 0.0;

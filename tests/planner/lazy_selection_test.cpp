@@ -20,7 +20,7 @@ const std::string kConfigs = FRENETIX_TEST_CONFIG_DIR;
 
 PlannerSetup setup() {
     PlannerSetup s = test::shipped_setup();
-    s.planner.loop.cycle_budget_ms = 0.0;  // the ladder climbs as far as the situation needs
+    s.planner.loop.cycle_budget_work = 0;  // the ladder climbs as far as the situation needs
     return s;
 }
 

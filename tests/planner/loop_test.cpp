@@ -154,7 +154,7 @@ TEST(Planner, SearchesForTheGoalOnlyWhereItCanBeReachedWithinTheHorizon) {
             scenario::GoalRegion{{}, {scenario::Rectangle{20.0, 7.0, {goal_x, 1.75}, 0.0}}, {}};
         const auto s = scenario::Scenario::create(std::move(d));
         PlannerSetup cfg = setup();
-        cfg.planner.loop.cycle_budget_ms = 0.0;
+        cfg.planner.loop.cycle_budget_work = 0;
         bool searched = false;
         auto observe = [&](int step, const PlanningCycle&, const CycleResult& r) {
             for (const RungLog& log : r.rungs)
@@ -281,9 +281,9 @@ TEST(Planner, SpentCycleBudgetStopsTheLadderClimbing) {
         61, scenario::ObstacleRole::static_obstacle, scenario::ObstacleType::parked_vehicle, 4.5,
         1.8, {scenario::exact_state({60.0, 3.5}, 0.0, 0.0, 0)}));
     const auto s = scenario::Scenario::create(std::move(d));
-    for (const double budget : {0.0, 1e-6}) {
+    for (const std::uint64_t budget : {std::uint64_t{0}, std::uint64_t{1}}) {
         PlannerSetup limited = setup();
-        limited.planner.loop.cycle_budget_ms = budget;
+        limited.planner.loop.cycle_budget_work = budget;
         std::size_t cut = 0, climbed = 0;
         const std::string first = "level " + std::to_string(limited.planner.sampling.level_min);
         auto observe = [&](int, const PlanningCycle&, const CycleResult& r) {
@@ -299,7 +299,7 @@ TEST(Planner, SpentCycleBudgetStopsTheLadderClimbing) {
         };
         const ScenarioRun run = plan_scenario(s, limited, observe);
         EXPECT_EQ(run.problems[0].over_budget, cut);
-        if (budget == 0.0) {
+        if (budget == 0) {
             EXPECT_EQ(cut, 0u);
             EXPECT_GT(climbed, 0u);  // without a budget the ladder does climb here
         } else {

@@ -2,8 +2,9 @@
 // size.
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -110,10 +111,82 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
         EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;
 }
 
-// A deadline (the cycle budget) cuts the search short: past already, nothing is judged, every
-// feasible candidate stays unchecked and the search says it was cut (goal pass included); far
-// ahead, it changes nothing.
-TEST(Selection, APassedDeadlineJudgesNothingAndAFarOneChangesNothing) {
+// What a judged candidate costs, by hand: without tracking and without a road, the cheapest
+// candidate (nothing in the way) is checked for collisions at each of its states and nothing is
+// simulated; with tracking each state is also simulated once; with a road each is checked on it.
+TEST(Selection, CountsTheStatesItSimulatesAndChecks) {
+    const auto world = prediction::Occupancy::build(test::parked_car_on_arc(6.0), 0, 31,
+                                                    prediction::PredictionConfig{});
+    auto ev = evaluator(1);
+    EvaluationRequest far = request(8, 10, 10);
+    far.start.frenet.s = 200.0;  // the parked car (s = 35) is behind: the cheapest passes
+    ev->evaluate(far);
+    const std::uint64_t n = ev->steps();
+    SelectionChecks checks;
+    checks.ego = {4.508, 1.610};
+    checks.batch = 1;
+    const Selection plain = select_collision_free(*ev, world, 0, checks);
+    ASSERT_TRUE(plain.candidate.has_value());
+    ASSERT_EQ(plain.checked, 1u);
+    EXPECT_EQ(plain.work, (CycleWork{.collision = n}));
+    const VehicleParameters vehicle = load_vehicle(FRENETIX_TEST_CONFIG_DIR "/vehicles", 2);
+    checks.tracking = &vehicle;
+    const std::size_t c = ev->result().ranking[0];
+    checks.start = {ev->x(c)[0], ev->y(c)[0], std::atan(vehicle.wheelbase() * ev->kappa(c)[0]),
+                    ev->v(c)[0], ev->theta(c)[0]};
+    const Selection tracked = select_collision_free(*ev, world, 0, checks);
+    ASSERT_TRUE(tracked.candidate.has_value());
+    EXPECT_EQ(tracked.work.tracked, tracked.work.collision);  // state by state, as far as it went
+    EXPECT_EQ(tracked.work.tracked, n * tracked.checked);
+    EXPECT_EQ(work_units(CycleWork{.evaluated = 7}), 7u);  // an evaluated state is the unit
+    EXPECT_GT(work_units(tracked.work), work_units(plain.work));
+}
+
+// The work limit cuts a search at a batch boundary fixed by the work counted before it: the same
+// candidates judged, the same choice and the same work for one thread and two, whatever the
+// limit. A limit below the first batch's work judges that batch and no other.
+TEST(Selection, AWorkLimitCutsTheSameWayOnAnyThreadCount) {
+    const auto s = test::parked_car_on_arc(6.0);
+    const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
+    auto one = evaluator(1), two = evaluator(2);
+    one->evaluate(request(8, 10, 10));
+    two->evaluate(request(8, 10, 10));
+    SelectionChecks checks;
+    checks.ego = {4.508, 1.610};
+    checks.batch = 1;
+    const Selection full = select_collision_free(*one, world, 0, checks);
+    ASSERT_TRUE(full.candidate.has_value());
+    ASSERT_GT(full.checked, 8u);  // enough batches (1, 2, 4, ...) to cut between
+    const std::uint64_t total = work_units(full.work);
+    std::size_t cut = 0;
+    for (std::uint64_t limit = 1; limit <= total + 1;
+         limit += std::max<std::uint64_t>(1, total / 40)) {
+        SelectionChecks limited = checks;
+        limited.work_limit = limit;
+        const Selection a = select_collision_free(*one, world, 0, limited);
+        const Selection b = select_collision_free(*two, world, 0, limited);
+        EXPECT_EQ(a.cut_short, b.cut_short) << limit;
+        EXPECT_EQ(a.candidate, b.candidate) << limit;
+        EXPECT_EQ(a.checked, b.checked) << limit;
+        EXPECT_EQ(a.work, b.work) << limit;
+        if (a.cut_short) {
+            ++cut;
+            EXPECT_FALSE(a.candidate.has_value()) << limit;
+            EXPECT_GE(work_units(a.work), limit) << limit;  // it stopped because it was spent
+        } else {
+            EXPECT_EQ(a.candidate, full.candidate) << limit;
+        }
+    }
+    EXPECT_GT(cut, 0u);
+    SelectionChecks tiny = checks;
+    tiny.work_limit = 1;
+    EXPECT_EQ(select_collision_free(*one, world, 0, tiny).checked, 1u);  // the first batch only
+}
+
+// A spent budget (the cycle's) cuts the search short: nothing is judged, every feasible candidate
+// stays unchecked and the search says it was cut (goal pass included); an unbounded limit changes
+// nothing.
+TEST(Selection, ASpentBudgetJudgesNothingAndAnUnboundedOneChangesNothing) {
     const auto s = test::parked_car_on_arc(6.0);
     const auto world = prediction::Occupancy::build(s, 0, 31, prediction::PredictionConfig{});
     auto ev = evaluator(2);
@@ -136,7 +209,7 @@ TEST(Selection, APassedDeadlineJudgesNothingAndAFarOneChangesNothing) {
                 return false;
             };
         }
-        cut.deadline = std::chrono::steady_clock::now();
+        cut.work_limit = 0;
         const Selection none = select_collision_free(*ev, world, 0, cut);
         EXPECT_TRUE(none.cut_short) << with_goal;
         EXPECT_FALSE(none.candidate.has_value()) << with_goal;
@@ -145,7 +218,7 @@ TEST(Selection, APassedDeadlineJudgesNothingAndAFarOneChangesNothing) {
                       std::count(fates.begin(), fates.end(), CandidateFate::unchecked)),
                   ev->result().feasible)
             << with_goal;
-        cut.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+        cut.work_limit = std::numeric_limits<std::uint64_t>::max();
         cut.reaches_goal = nullptr;
         const Selection same = select_collision_free(*ev, world, 0, cut);
         EXPECT_FALSE(same.cut_short);
@@ -153,7 +226,7 @@ TEST(Selection, APassedDeadlineJudgesNothingAndAFarOneChangesNothing) {
         EXPECT_EQ(same.checked, full.checked);
         EXPECT_EQ(same.colliding, full.colliding);
     }
-    EXPECT_EQ(goal_tests, 0);  // the passed deadline stopped the goal pass before any test
+    EXPECT_EQ(goal_tests, 0);  // the spent budget stopped the goal pass before any test
 }
 
 TEST(Selection, RunsInTheEvaluatorsArenaSoItsThreadCountBoundsIt) {

@@ -80,6 +80,18 @@ TEST(PlannerSettings, FormerlyHardCodedLoopSettingsComeFromTheFileAndAreChecked)
     expect_config_error("  obstacle_band_m: 3.0 ", "  obstacle_band_m: -1.0 ", "obstacle_band_m");
 }
 
+TEST(PlannerSettings, TheCycleBudgetIsWorkAndTheOldMillisecondKeyIsRefusedByName) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    EXPECT_EQ(s.loop.cycle_budget_work, 1'900'000u);
+    EXPECT_EQ(parse_with("  cycle_budget_work: 1900000 ", "  cycle_budget_work: 0 ")
+                  .loop.cycle_budget_work,
+              0u);  // no budget
+    expect_config_error("  cycle_budget_work: 1900000 ", "  cycle_budget_work: -1 ",
+                        "bad.yaml: loop.cycle_budget_work: must be >= 0");
+    expect_config_error("  cycle_budget_work: 1900000 ", "  cycle_budget_ms: 50.0 ",
+                        "loop.cycle_budget_ms: replaced by cycle_budget_work");
+}
+
 TEST(PlannerSettings, ApproachSpeedFactorsAreFractionsAndTheFirstIsTheLoops) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     EXPECT_EQ(s.loop.approach_speed_factors, (std::vector<double>{1.0, 0.5}));

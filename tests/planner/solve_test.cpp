@@ -91,5 +91,34 @@ TEST(Solve, ASolvableScenarioRunsEachApproachFactorOnly) {
     EXPECT_EQ(runs, cfg.setup.planner.loop.approach_speed_factors.size());
 }
 
+// The wall-clock safety net reads the clock it is given: a fake one that advances 1 s per reading
+// ends the first run at loop.wall_time_limit_s after as many steps as readings fit, the same every
+// time, and leaves the later runs out when the time limit is used up; the result says so.
+TEST(Solve, TheTimeLimitRunsOnTheGivenClockAndTheResultSaysItWasHit) {
+    PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    double now = 0.0;
+    cfg.setup.clock = [&now] { return now += 1.0; };
+    cfg.setup.planner.loop.wall_time_limit_s = 5.0;
+    const auto s = test::straight_road_scenario(true);
+    const Solved a = solve(s, cfg, 8.0);
+    now = 0.0;
+    const Solved b = solve(s, cfg, 8.0);
+    EXPECT_TRUE(a.time_limit_hit);
+    ASSERT_FALSE(a.runs.empty());
+    EXPECT_EQ(a.runs[0].status, "time_limit");
+    EXPECT_LT(a.runs.size(), cfg.setup.planner.loop.approach_speed_factors.size());
+    // The loop reads the clock once per step (and once at its start): a limit of 5 s with one
+    // second per reading stops it after 5 steps.
+    EXPECT_EQ(a.runs[0].steps, 5u);
+    EXPECT_EQ(b.runs.size(), a.runs.size());
+    EXPECT_EQ(b.run.problems[0].states.size(), a.run.problems[0].states.size());
+    // Without a limit that binds, the same scenario says it was not hit.
+    PlanConfig free = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    free.setup.clock = [] { return 0.0; };  // time stands still
+    const Solved c = solve(s, free, 8.0);
+    EXPECT_FALSE(c.time_limit_hit);
+    EXPECT_TRUE(c.judgement.verdict.valid());
+}
+
 }  // namespace
 }  // namespace frenetix::planner

@@ -1,6 +1,9 @@
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +90,55 @@ TEST(Solution, WritesAtomicallyUnderConventionalName) {
     const auto file = dir.path() / s.file_name();
     write_solution(s, file);
     EXPECT_EQ(read_solution(file), s);
+}
+
+/// Sets SOURCE_DATE_EPOCH for one scope (unset: nullptr), restoring what was there.
+class SourceDateEpoch {
+  public:
+    explicit SourceDateEpoch(const char* value) {
+        if (const char* old = std::getenv("SOURCE_DATE_EPOCH"))
+            old_ = old;
+        if (value != nullptr)
+            ::setenv("SOURCE_DATE_EPOCH", value, 1);
+        else
+            ::unsetenv("SOURCE_DATE_EPOCH");
+    }
+    ~SourceDateEpoch() {
+        if (old_)
+            ::setenv("SOURCE_DATE_EPOCH", old_->c_str(), 1);
+        else
+            ::unsetenv("SOURCE_DATE_EPOCH");
+    }
+    SourceDateEpoch(const SourceDateEpoch&) = delete;
+    SourceDateEpoch& operator=(const SourceDateEpoch&) = delete;
+
+  private:
+    std::optional<std::string> old_;
+};
+
+// A solution without a date gets the time of writing, or SOURCE_DATE_EPOCH's (86,400 s after
+// 1970 is 2 January 1970, 00:00:00 UTC), so that the same run writes the same bytes.
+TEST(Solution, TheDateFollowsSourceDateEpochAndABadOneIsRefusedByName) {
+    Solution s = ks_solution(3);
+    s.date.clear();
+    {
+        const SourceDateEpoch epoch("86400");
+        const std::string xml = solution_to_xml_string(s);
+        EXPECT_NE(xml.find("date=\"1970-01-02T00:00:00\""), std::string::npos) << xml;
+        EXPECT_EQ(solution_to_xml_string(s), xml);
+    }
+    for (const char* bad : {"", "12abc", "-5", "1.5", " 7"}) {
+        const SourceDateEpoch epoch(bad);
+        try {
+            (void)solution_to_xml_string(s);
+            ADD_FAILURE() << "'" << bad << "' was accepted";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("SOURCE_DATE_EPOCH"), std::string::npos)
+                << e.what();
+        }
+    }
+    const SourceDateEpoch unset(nullptr);
+    EXPECT_EQ(solution_to_xml_string(s).find("date=\"1970-"), std::string::npos);
 }
 
 TEST(Solution, RefusesNonFiniteValuesAndEmptySolutions) {

@@ -161,17 +161,15 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
         EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     }
     // An overtake folder: the ego must pass the slow truck to reach the goal in time (seed 6
-    // draws one the planner passes; the cycle budget off, so that a slow build plans the same).
+    // draws one the planner passes; the shipped budget counts work, so a slow build plans the
+    // same).
     const auto overtake =
         write_interactive(draft_scenario(ScenarioTemplate::overtake, 6), dir.path() / "overtake");
     const FolderCheck oc = check_interactive(overtake);
     EXPECT_TRUE(oc.ok) << (oc.problems.empty() ? "" : oc.problems.front());
     EXPECT_LT(oc.max_centre_deviation_m, 0.05);
-    const auto config =
-        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, dir.path() / "configs");
     const auto o = test::run_command(kExe + " simulate '" + overtake.string() + "' --out '" +
-                                     (dir.path() / "sim" / "overtake").string() + "' --config '" +
-                                     config.string() + "'");
+                                     (dir.path() / "sim" / "overtake").string() + "'");
     EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
     EXPECT_NE(o.out.find("\"valid\": true"), std::string::npos) << o.out;
     const auto b = test::run_command(kExe + " batch '" + (dir.path() / "gen").string() +
@@ -184,11 +182,8 @@ TEST_F(GeneratedFolder, PassesItsChecksAndSimulatesToAValidSolution) {
 
 // One folder of each junction template: it passes its checks; its lanelets are SUMO's lanes
 // (predecessors mirror successors, the ego starts on its lane's centre line); the planner
-// simulates it to a valid solution (seed 1 of each; the cycle budget off, so that a slow build
-// plans the same).
+// simulates it to a valid solution (seed 1 of each, the shipped configuration).
 TEST_F(GeneratedFolder, EachJunctionTemplateSimulatesToAValidSolution) {
-    const auto config =
-        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, dir.path() / "configs");
     for (const auto t : kJunctionTemplates) {
         const auto draft = draft_scenario(t, 1);
         const auto folder = write_interactive(draft, dir.path() / "gen");
@@ -214,8 +209,7 @@ TEST_F(GeneratedFolder, EachJunctionTemplateSimulatesToAValidSolution) {
         EXPECT_EQ(s.planning_problems().front().goal_states.front().position->shapes.size(),
                   draft.on_net->goal_lanes.size());
         const auto r = test::run_command(kExe + " simulate '" + folder.string() + "' --out '" +
-                                         (dir.path() / "sim" / draft.id).string() + "' --config '" +
-                                         config.string() + "'");
+                                         (dir.path() / "sim" / draft.id).string() + "'");
         EXPECT_EQ(r.exit_code, 0) << draft.id << r.out << r.err;
         EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << draft.id << r.out;
         EXPECT_NE(r.out.find("\"collision\": null"), std::string::npos) << r.out;

@@ -343,15 +343,14 @@ TEST(Simulate, CorpusInteractiveScenariosRun) {
                         "../shared/scenarios";
     }
     test::TempDir out;
-    // The shipped configuration with the cycle budget off: planning is then the same however
-    // loaded the machine is (beside other tests DEU_Aachen-2 had cycles cut and missed its goal).
-    const auto config =
-        test::configs_without_cycle_budget(FRENETIX_TEST_CONFIG_DIR, out.path() / "configs");
+    // The shipped configuration: its cycle budget counts work, so planning is the same however
+    // loaded the machine is (with the old wall-clock budget, DEU_Aachen-2 beside other tests had
+    // cycles cut and missed its goal).
     for (const char* id :
          {"DEU_Aachen-2_1_I-1", "DEU_Cologne-63_5_I-1", "DEU_Frankfurt-34_11_I-1"}) {
-        const auto r = test::run_command(
-            kExe + " simulate '" + (*dir / "interactive" / id).string() + "' --out '" +
-            (out.path() / id).string() + "' --config '" + config.string() + "'");
+        const auto r =
+            test::run_command(kExe + " simulate '" + (*dir / "interactive" / id).string() +
+                              "' --out '" + (out.path() / id).string() + "'");
         EXPECT_EQ(r.exit_code, 0) << id << ": " << r.out << r.err;
     }
 }

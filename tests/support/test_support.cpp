@@ -42,19 +42,6 @@ fs::path TempDir::write(const std::string& name, std::string_view content) const
     return p;
 }
 
-fs::path configs_without_cycle_budget(const fs::path& from, const fs::path& to) {
-    fs::copy(from, to, fs::copy_options::recursive);
-    const fs::path planner = to / "planner.yaml";
-    std::string yaml = read_text(planner);
-    const auto key = yaml.find("\n  cycle_budget_ms:");
-    if (key == std::string::npos)
-        throw std::runtime_error(planner.string() + ": no loop.cycle_budget_ms");
-    const auto end = yaml.find('\n', key + 1);
-    yaml.replace(key, end - key, "\n  cycle_budget_ms: 0.0");
-    std::ofstream(planner, std::ios::binary | std::ios::trunc) << yaml;
-    return planner;
-}
-
 std::string read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) {

@@ -30,12 +30,6 @@ class TempDir {
 
 [[nodiscard]] std::string read_text(const std::filesystem::path& file);
 
-/// Copies the config folder `from` to `to` with the planner's cycle budget off and returns the
-/// copy's planner.yaml: planning is then the same however loaded the machine is (an ASan build
-/// or a busy CI runner cuts budget-bound cycles differently).
-[[nodiscard]] std::filesystem::path configs_without_cycle_budget(const std::filesystem::path& from,
-                                                                 const std::filesystem::path& to);
-
 struct CommandResult {
     int exit_code = -1;
     std::string out;

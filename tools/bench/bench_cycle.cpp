@@ -36,7 +36,7 @@ void plan_cycle(benchmark::State& state, CycleCase c) {
     planner::PlannerSetup setup;
     setup.planner = planner::load_planner_settings(FRENETIX_CONFIG_DIR "/planner.yaml");
     setup.planner.evaluator.threads = static_cast<int>(state.range(0));
-    setup.planner.loop.cycle_budget_ms = 0.0;
+    setup.planner.loop.cycle_budget_work = 0;
     setup.route = curvilinear::load_route_settings(FRENETIX_CONFIG_DIR "/route.yaml");
     setup.vehicle = load_vehicle(FRENETIX_CONFIG_DIR "/vehicles", setup.planner.vehicle_type);
     // The fallback ladder logs every cycle it decides; not into the benchmark's output.

@@ -3,7 +3,6 @@
 // a re-run resume.
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -26,6 +25,7 @@
 #include <frenetix/common/spawn.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 
+#include "batch_budget.hpp"
 #include "batch_util.hpp"
 #include "commands.hpp"
 #include "summary_table.hpp"
@@ -33,11 +33,6 @@
 namespace frenetix::cli {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-/// How long past its budget share a scenario may run before it is killed: the planning cycle
-/// that is running when the share ends finishes first (the slowest seen takes a few seconds).
-constexpr double kBudgetGraceS = 10.0;
 
 namespace {
 
@@ -47,7 +42,7 @@ struct Job {
     std::string output;
     fs::path file;
     fs::path log;
-    Clock::time_point started;
+    double started = 0.0;  ///< the batch clock's reading
     double limit_s = 0.0;  ///< killed after this long
     bool timed_out = false;
     std::string start_error;  ///< why the child process did not start (no pid then)
@@ -181,28 +176,30 @@ class BatchRun {
     void finish(Job& j, int wait_status);
     [[nodiscard]] std::vector<std::string> child_arguments(const Job& j, const fs::path& sub,
                                                            std::optional<double> share) const;
-    [[nodiscard]] double elapsed() const;
     void progress() const;
 
     BatchOptions o_;
     Shard shard_;
-    double budget_s_ = 0.0;
+    BatchBudget budget_;
     fs::path dir_, csv_, self_;
     std::set<std::string> done_;
     std::vector<fs::path> mine_;  ///< every scenario of this batch (its shard)
     std::vector<fs::path> todo_;
     std::size_t total_ = 0, next_ = 0, finished_ = 0, finished_here_ = 0, solved_ = 0;
     bool all_valid_ = true;
-    Clock::time_point batch_start_ = Clock::now();
     std::vector<Job> running_;
     std::ofstream summary_;
     bool tty_ = isatty(STDERR_FILENO) != 0;
 };
 
-BatchRun::BatchRun(const BatchOptions& o) : o_(o) {
-    if (o_.jobs < 1 || o_.timeout <= 0.0 || o_.threads < 1)
+std::optional<double> budget_of(const BatchOptions& o) {
+    if (o.jobs < 1 || o.timeout <= 0.0 || o.threads < 1)
         throw std::invalid_argument("--jobs, --timeout and --threads must be positive");
-    budget_s_ = o_.budget.empty() ? 0.0 : parse_duration(o_.budget);
+    return o.budget.empty() ? std::nullopt : std::optional<double>(parse_duration(o.budget));
+}
+
+BatchRun::BatchRun(const BatchOptions& o)
+    : o_(o), budget_(budget_of(o), o.timeout, o.jobs, steady_seconds) {
     if (!o_.shard.empty())
         shard_ = parse_shard(o_.shard);
     dir_ = o_.out;
@@ -283,20 +280,14 @@ int BatchRun::run() {
 void BatchRun::start_jobs() {
     while (next_ < todo_.size() && running_.size() < static_cast<std::size_t>(o_.jobs)) {
         Job j;
-        j.limit_s = o_.timeout;
-        std::optional<double> share;
-        if (!o_.budget.empty()) {
-            const double left = budget_s_ - elapsed();
-            if (left <= 0.0) {
-                record_unstarted();
-                return;
-            }
-            // A fair share of what is left for each scenario not finished.
-            const double unfinished = static_cast<double>(todo_.size() - next_ + running_.size());
-            share = std::min(left * static_cast<double>(o_.jobs) / unfinished, left);
-            // A cycle that is running when the share ends still finishes.
-            j.limit_s = std::min(o_.timeout, *share + kBudgetGraceS);
+        const auto limits =
+            budget_.admit(static_cast<double>(todo_.size() - next_ + running_.size()));
+        if (!limits) {
+            record_unstarted();
+            return;
         }
+        j.limit_s = limits->kill_after_s;
+        const std::optional<double> share = limits->share_s;
         j.file = todo_[next_++];
         const bool interactive = is_interactive(j.file);
         const fs::path name =
@@ -314,7 +305,7 @@ void BatchRun::start_jobs() {
             finish(j, 0);
             continue;
         }
-        j.started = Clock::now();
+        j.started = budget_.now();
         running_.push_back(std::move(j));
     }
 }
@@ -360,7 +351,7 @@ void BatchRun::reap() {
         drain(j.out_fd, j.output);
         int status = 0;
         if (::waitpid(j.pid, &status, WNOHANG) == 0) {
-            const double secs = std::chrono::duration<double>(Clock::now() - j.started).count();
+            const double secs = budget_.now() - j.started;
             if (secs > j.limit_s && !j.timed_out) {
                 j.timed_out = true;
                 ::kill(-j.pid, SIGKILL);  // the child leads its own process group
@@ -376,9 +367,7 @@ void BatchRun::reap() {
 }
 
 void BatchRun::finish(Job& j, int wait_status) {
-    const double secs = j.start_error.empty()
-                            ? std::chrono::duration<double>(Clock::now() - j.started).count()
-                            : 0.0;
+    const double secs = j.start_error.empty() ? budget_.now() - j.started : 0.0;
     bool valid = false;
     summary_ << summary_row(j, wait_status, secs, valid) << "\n" << std::flush;
     // The child's whole JSON line (rungs, collision, runs) next to its log, for reports.
@@ -391,15 +380,11 @@ void BatchRun::finish(Job& j, int wait_status) {
     progress();
 }
 
-double BatchRun::elapsed() const {
-    return std::chrono::duration<double>(Clock::now() - batch_start_).count();
-}
-
 void BatchRun::progress() const {
     const std::size_t left = total_ - finished_;
-    const double eta =
-        finished_here_ ? elapsed() / static_cast<double>(finished_here_) * static_cast<double>(left)
-                       : 0.0;
+    const double eta = finished_here_ ? budget_.elapsed() / static_cast<double>(finished_here_) *
+                                            static_cast<double>(left)
+                                      : 0.0;
     const int width = 30;
     const int fill =
         total_ ? static_cast<int>(width * std::min(finished_, total_) / total_) : width;

@@ -91,6 +91,7 @@ void add_plan_command(CLI::App& app, Action& action) {
                                   render_svg(s, &run.solution, 0, cfg.vehicles));
             RunLine line;
             line.benchmark_id = run.solution.benchmark_id();
+            line.time_limit_hit = best.time_limit_hit;
             line.status = planner::run_status(run, j);
             for (const auto& p : run.problems) {
                 line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());

@@ -14,6 +14,12 @@ std::string run_json(const RunLine& r, const Judgement& j) {
     std::sort(ms.begin(), ms.end());
     const std::size_t n = ms.size();
     const double median = n == 0 ? 0.0 : n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    std::vector<std::uint64_t> work = r.cycle_work;
+    std::sort(work.begin(), work.end());
+    const std::size_t m = work.size();
+    const std::uint64_t work_median = m == 0  ? 0
+                                      : m % 2 ? work[m / 2]
+                                              : (work[m / 2 - 1] + work[m / 2]) / 2;
     std::ostringstream os;
     os << "{\"benchmark_id\": " << json_string(r.benchmark_id)
        << ", \"status\": " << json_string(r.status) << ", \"message\": " << json_string(r.message)
@@ -22,6 +28,9 @@ std::string run_json(const RunLine& r, const Judgement& j) {
        << (j.verdict.min_clearance_m ? json_number(*j.verdict.min_clearance_m) : "null")
        << ", \"cycle_ms_median\": " << json_number(median)
        << ", \"cycle_ms_max\": " << json_number(n == 0 ? 0.0 : ms.back())
+       << ", \"cycle_work_median\": " << work_median
+       << ", \"cycle_work_max\": " << (m == 0 ? 0 : work.back())
+       << ", \"time_limit_hit\": " << (r.time_limit_hit ? "true" : "false")
        << ", \"cycles\": " << r.cycles << ", \"fallbacks\": " << r.fallbacks
        << ", \"over_budget\": " << r.over_budget << ", \"rungs\": {";
     for (std::size_t k = 0; k < planner::kRungCount; ++k) {
@@ -36,6 +45,7 @@ void RunLine::add_counts(const planner::ProblemRun& run) {
     cycles += run.cycles;
     fallbacks += run.fallbacks;
     over_budget += run.over_budget;
+    cycle_work.insert(cycle_work.end(), run.cycle_work.begin(), run.cycle_work.end());
     for (std::size_t k = 0; k < planner::kRungCount; ++k)
         rungs[k] += run.decided[k];
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,13 @@ struct RunLine {
     std::size_t steps = 0, cycles = 0, fallbacks = 0, over_budget = 0;
     /// Cycles decided per rung of the ladder, in the ladder's order (printed as "rungs").
     std::array<std::size_t, planner::kRungCount> rungs{};
-    /// Adds a run's counters (cycles, fallbacks, over_budget, rungs).
+    /// Adds a run's counters (cycles, fallbacks, over_budget, rungs) and its cycles' work.
     void add_counts(const planner::ProblemRun& run);
     std::vector<double> cycle_ms;
+    std::vector<std::uint64_t> cycle_work;  ///< work units per cycle (the budget's measure)
+    /// The outer wall-clock safety net ended the run or skipped runs (plan --time-limit,
+    /// loop.wall_time_limit_s): the result depends on the machine's speed.
+    bool time_limit_hit = false;
     std::string extra;  ///< further `"key": value` members, already formatted (may be empty)
 };
 [[nodiscard]] std::string run_json(const RunLine& r, const Judgement& j);

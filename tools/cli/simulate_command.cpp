@@ -79,6 +79,7 @@ RunLine run_line(const sim::CosimResult& r, const Judgement& j, const std::strin
     line.steps = r.run.states.size() - 1;
     line.add_counts(r.run);
     line.cycle_ms = r.step_ms;  // planning and the SUMO step
+    line.time_limit_hit = r.run.status == planner::RunStatus::time_limit;
     line.extra = "\"simulated\": " + json_string(simulated_file.string());
     return line;
 }

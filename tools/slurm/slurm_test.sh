@@ -147,8 +147,8 @@ count=$(find "$work/scenarios" -name '*.xml' | wc -l)
 configs="$(dirname "$bin")/../../configs"
 [[ -f "$configs/planner.yaml" ]] || configs="$here/../../configs"
 cp -r "$configs" "$work/budget_off"
-sed -i 's/^\(  cycle_budget_ms:\) *[0-9.]*/\1 0.0/' "$work/budget_off/planner.yaml"
-grep -q '^  cycle_budget_ms: 0.0' "$work/budget_off/planner.yaml" || fail "could not turn the budget off"
+sed -i 's/^\(  cycle_budget_work:\) *[0-9]*/\1 0/' "$work/budget_off/planner.yaml"
+grep -q '^  cycle_budget_work: 0$' "$work/budget_off/planner.yaml" || fail "could not turn the budget off"
 cp -r "$work/budget_off" "$work/slow_approach"
 sed -i -e 's/^\(  approach_speed_factors:\).*/\1 [0.5]/' \
     -e 's/^\(  initial_steering_factors:\).*/\1 [0.5]/' "$work/slow_approach/planner.yaml"

@@ -62,8 +62,9 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     set_margin(loop.safety_margin_m);
     checks_.road = road;
     checks_.road_box = {vehicle.length, vehicle.width, vehicle.b_r};
-    checks_.batch = static_cast<std::size_t>(loop.selection_batch) *
-                    static_cast<std::size_t>(std::max(evaluator.threads, 1));
+    // Not scaled by the thread count: the budget is looked at between batches, so their sizes
+    // decide where it cuts, and that must not depend on the threads.
+    checks_.batch = static_cast<std::size_t>(loop.selection_batch);
     checks_.fates = &fates_;
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
     manoeuvres_ = manoeuvre_grid(loop.manoeuvre_accelerations, loop.manoeuvre_steering_angles);
@@ -134,26 +135,21 @@ bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
     last_ = &ev;
     if (slot.cycle != cycle_) {  // a slot's request is the same within a cycle
         ev.evaluate(req);
-        const double grown =
-            ev.growth_seconds() + slot.tracked.reset(ev.candidate_count(), ev.steps());
-        // Fresh buffers cost page faults once per process and size, however the cycle searches:
-        // not counted against its budget, so that the same search is cut the same way whatever
-        // ran before it (a retry run whose dense goal search was the process's first failed
-        // where the same run later in the process succeeded).
-        started_ += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(grown));
+        work_.grown += ev.grown() + slot.tracked.reset(ev.candidate_count(), ev.steps());
+        work_.evaluated += ev.result().converted_states;
+        work_.candidates += ev.candidate_count();
         slot.cycle = cycle_;
     }
     const EvaluationResult& r = ev.result();
     checks_.goal_only = options.goal_only;
     checks_.cache = &slot.tracked;
-    if (options.budgeted && loop_.cycle_budget_ms > 0.0) {
-        checks_.deadline =
-            started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double, std::milli>(loop_.cycle_budget_ms));
+    if (options.budgeted && loop_.cycle_budget_work > 0) {
+        const std::uint64_t used = work_units(work_);
+        checks_.work_limit = used >= loop_.cycle_budget_work ? 0 : loop_.cycle_budget_work - used;
     }
     const Selection sel = select_collision_free(ev, world, step, checks_);
-    checks_.deadline.reset();
+    work_ += sel.work;
+    checks_.work_limit.reset();
     checks_.cache = nullptr;
     checks_.goal_only = false;
     out.reaches_goal = sel.reaches_goal;
@@ -194,17 +190,21 @@ spdlog::logger& PlanningCycle::logger() const {
 }
 
 bool PlanningCycle::budget_spent(CycleResult& out) const {
-    if (loop_.cycle_budget_ms <= 0.0)
+    if (loop_.cycle_budget_work == 0)
         return false;
-    const double used =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_)
-            .count();
-    out.over_budget = out.over_budget || used >= loop_.cycle_budget_ms;
+    out.over_budget = out.over_budget || work_units(work_) >= loop_.cycle_budget_work;
     return out.over_budget;
 }
 
 CycleResult PlanningCycle::plan(const CycleRequest& q, const prediction::Occupancy& world) {
-    started_ = std::chrono::steady_clock::now();
+    CycleResult out = plan_budgeted(q, world);
+    out.work = work_;
+    return out;
+}
+
+CycleResult PlanningCycle::plan_budgeted(const CycleRequest& q,
+                                         const prediction::Occupancy& world) {
+    work_ = {};
     ++cycle_;  // every evaluation of the last cycle is stale
     CycleResult out;
     curvilinear::FrenetStateArc arc{};
@@ -393,10 +393,13 @@ bool PlanningCycle::try_manoeuvres(const CycleRequest& q, const prediction::Occu
                 }
             }
             const std::span<const double> x{sx.data(), len}, y{sy.data(), len}, th{st.data(), len};
+            work_.tracked += n;
+            work_.collision += len;  // at most: the check stops at a hit
             if (checks::first_collision(world, q.step, x, y, th, checks_.ego)) {
                 ++log.colliding;
                 continue;
             }
+            work_.road += len;
             if (checks_.road != nullptr &&
                 !stays_on_road(*checks_.road, x, y, th, checks_.road_box)) {
                 ++log.off_road;

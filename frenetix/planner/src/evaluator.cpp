@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -86,16 +85,15 @@ void Evaluator::generate(const EvaluationRequest& req) {
     build_lateral_set(times);
     pair_profiles(times.size(), n_lon_per_T);
     const std::size_t need = pairs_.size() * steps_;
-    growth_seconds_ = 0.0;
+    grown_ = 0;
     if (x_.size() < need) {
-        const auto grow_start = std::chrono::steady_clock::now();
+        grown_ = need - x_.size();
         for (auto* ch : {&x_, &y_, &theta_, &v_, &a_, &kappa_})
             ch->resize(need);
-        growth_seconds_ =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - grow_start).count();
     }
     cost_.resize(pairs_.size());
     reason_.resize(pairs_.size());
+    converted_.resize(pairs_.size());
     tabulate();
 }
 
@@ -364,12 +362,14 @@ struct Evaluator::Scratch {
     std::array<double, kMaxSteps> d;        ///< lateral offset of the planned point
     std::array<double, kMaxSteps> s;        ///< arc length of the ego box centre
     std::array<double, kMaxSteps> heading;  ///< theta - theta_ref (0 unless weighted)
+    std::uint32_t converted = 0;            ///< states converted before convert() returned
 };
 
 void Evaluator::evaluate_one(std::size_t c) {
     Scratch scratch;  // 24 KB on the stack: nothing allocated per candidate
     const Infeasibility reason = convert(c, scratch);
     reason_[c] = reason;
+    converted_[c] = scratch.converted;
     cost_[c] = reason == Infeasibility::none ? cost_of(c, scratch) : 0.0;
 }
 
@@ -388,6 +388,7 @@ Infeasibility Evaluator::convert(std::size_t c, Scratch& scratch) {
                                      {a_.data() + base, n},
                                      {kappa_.data() + base, n}};
     for (std::size_t i = 0; i < n; ++i) {
+        scratch.converted = static_cast<std::uint32_t>(i + 1);
         const FrenetStateArc f =
             low_velocity_ ? arc_state(lon[i], arc) : time_state(lon[i], lat[i]);
         if (f.s_dot < -1e-5)
@@ -463,7 +464,9 @@ void Evaluator::evaluate_candidates() {
     region.joined();
     // Counting after the parallel pass keeps the counts independent of scheduling.
     result_.feasible = 0;
+    result_.converted_states = 0;
     for (std::size_t c = 0; c < count; ++c) {
+        result_.converted_states += converted_[c];
         if (reason_[c] == Infeasibility::none) {
             ++result_.feasible;
         } else {

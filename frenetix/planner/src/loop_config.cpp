@@ -54,7 +54,12 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
     c.goal_position_margin_m = n.real_in("goal_position_margin_m", 0.0, 100.0);
     c.max_extra_steps = n.integer("max_extra_steps");
     c.wall_time_limit_s = n.real_in("wall_time_limit_s", 0.0, 1e6);
-    c.cycle_budget_ms = n.real_in("cycle_budget_ms", 0.0, 1e7);
+    if (n.has("cycle_budget_ms"))
+        n.fail("cycle_budget_ms", "replaced by cycle_budget_work (work units, not milliseconds)");
+    const int budget = n.integer("cycle_budget_work");
+    if (budget < 0)
+        n.fail("cycle_budget_work", "must be >= 0 (0: no budget)");
+    c.cycle_budget_work = static_cast<std::uint64_t>(budget);
     c.selection_batch = n.integer("selection_batch");
     if (c.selection_batch < 1)
         n.fail("selection_batch", "must be at least 1");

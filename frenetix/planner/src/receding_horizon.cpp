@@ -151,6 +151,7 @@ void log_fallback(spdlog::logger& log, const std::string& benchmark_id, int prob
 /// (brake); counted in `run`.
 void adopt(CycleResult& result, Plan& plan, std::size_t& plan_index, ProblemRun& run) {
     ++run.cycles;
+    run.cycle_work.push_back(work_units(result.work));
     if (result.rung != Rung::sampling)
         ++run.fallbacks;
     if (result.over_budget)
@@ -268,12 +269,12 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
                        const PlannerSetup& setup, const checks::DrivableArea& road,
                        const WorldSource& world, const CycleObserver& observer,
                        const ExecutionHook& executed) {
-    const auto started = Clock::now();
+    const SecondsClock clock = or_steady(setup.clock);
+    const double started = clock(), dt = s.dt();
     const VehicleParameters& veh = setup.vehicle;
     const LoopConfig& loop = setup.planner.loop;
     sampling::SamplingConfig sampling = setup.planner.sampling;
-    sampling.dt = s.dt();  // plan on the scenario's time grid
-    const double dt = s.dt();
+    sampling.dt = dt;  // plan on the scenario's time grid
     const int horizon = sampling.horizon_steps();
     ProblemRun run;
     run.planning_problem_id = p.id;
@@ -308,8 +309,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         const prediction::Occupancy occupancy =
             world(step, horizon + 1, reach_of({cx, cy}, ego.v, horizon, dt, veh, loop));
         if ((step > p.initial_state.time.start && collides(occupancy, step, ego, bare, run)) ||
-            run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step,
-                     std::chrono::duration<double>(Clock::now() - started).count(),
+            run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step, clock() - started,
                      loop.wall_time_limit_s, run))
             break;
         if (since_replan >= loop.replan_every_steps || plan_index + 1 >= plan.size()) {

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -13,18 +12,18 @@
 
 namespace frenetix::planner {
 
-double TrackingCache::reset(std::size_t candidates, std::size_t steps) {
+std::size_t TrackingCache::reset(std::size_t candidates, std::size_t steps) {
     steps_ = steps;
     done_.assign(candidates, 0);
     state_.resize(candidates);
     memo_.assign(candidates, Memo{});
     clear_box_ = {};
     if (x_.size() >= candidates * steps)
-        return 0.0;
-    const auto grow_start = std::chrono::steady_clock::now();
+        return 0;
+    const std::size_t grown = candidates * steps - x_.size();
     for (auto* ch : {&x_, &y_, &psi_, &v_})
         ch->resize(candidates * steps);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - grow_start).count();
+    return grown;
 }
 
 void TrackingCache::use_box(const checks::EgoFootprint& ego) {
@@ -54,11 +53,29 @@ bool stays_on_road(const checks::DrivableArea& road, std::span<const double> x,
 namespace {
 
 /// A candidate's verdict; misses_goal only in the goal pass.
-/// unjudged: the deadline passed before the candidate's turn.
-enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2, misses_goal = 3, unjudged = 4 };
+enum : std::uint8_t { pass = 0, collides = 1, leaves_road = 2, misses_goal = 3 };
 
-bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
-    return deadline && std::chrono::steady_clock::now() >= *deadline;
+/// The work one candidate's judgement did (a task's own: summed after the batch).
+struct JudgeWork {
+    std::uint32_t tracked = 0, collision = 0, road = 0;
+};
+
+/// The states [0, n) checked by first_collision when it returns `hit` (it stops at a hit).
+std::uint32_t collision_states(const std::optional<checks::CollisionHit>& hit, int first_step,
+                               std::size_t n) {
+    return static_cast<std::uint32_t>(hit ? hit->step - first_step + 1 : static_cast<int>(n));
+}
+
+/// stays_on_road over [0, n) that counts the states it checked.
+bool on_road_counted(const checks::DrivableArea& road, std::span<const double> x,
+                     std::span<const double> y, std::span<const double> theta,
+                     const checks::EgoFootprint& box, JudgeWork& work) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        ++work.road;
+        if (!stays_on_road(road, x.subspan(i, 1), y.subspan(i, 1), theta.subspan(i, 1), box))
+            return false;
+    }
+    return true;
 }
 
 /// The states a candidate is judged by: its own, or the simulated tracking of it.
@@ -67,7 +84,8 @@ struct Path {
     std::array<double, kMaxSteps> sx, sy, st, sv;
 };
 
-void path_of(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& p) {
+void path_of(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& p,
+             JudgeWork& work) {
     if (checks.tracking == nullptr || e.steps() > kMaxSteps) {
         p.x = e.x(c);
         p.y = e.y(c);
@@ -76,6 +94,7 @@ void path_of(const Evaluator& e, std::size_t c, const SelectionChecks& checks, P
         return;
     }
     const std::size_t n = e.steps();
+    work.tracked += static_cast<std::uint32_t>(n);
     simulate_tracking(*checks.tracking, checks.start, e.v(c), e.kappa(c), checks.dt,
                       {p.sx.data(), n}, {p.sy.data(), n}, {p.st.data(), n}, {p.sv.data(), n});
     p.x = {p.sx.data(), n};
@@ -127,21 +146,23 @@ bool may_reach_goal(const Evaluator& e, std::size_t c, int first_step,
 /// goal state, when one is reached). The verdict is the first state that fails, in time order
 /// (a collision before leaving the road at the same state): the stepwise searches stop there.
 std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction::Occupancy& world,
-                             int first_step, const SelectionChecks& checks, bool goal_pass) {
+                             int first_step, const SelectionChecks& checks, bool goal_pass,
+                             JudgeWork& work) {
     if (goal_pass && !may_reach_goal(e, c, first_step, checks))
         return misses_goal;
     Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-    path_of(e, c, checks, path);
+    path_of(e, c, checks, path, work);
     const auto g = first_goal_state(path, first_step, checks);
     if (goal_pass && !g)
         return misses_goal;
     const std::size_t n = g ? *g + 1 : path.x.size();
     const auto hit = checks::first_collision(world, first_step, path.x.first(n), path.y.first(n),
                                              path.theta.first(n), checks.ego);
+    work.collision += collision_states(hit, first_step, n);
     const std::size_t before = hit ? static_cast<std::size_t>(hit->step - first_step) : n;
     if (checks.road != nullptr &&
-        !stays_on_road(*checks.road, path.x.first(before), path.y.first(before),
-                       path.theta.first(before), checks.road_box))
+        !on_road_counted(*checks.road, path.x.first(before), path.y.first(before),
+                         path.theta.first(before), checks.road_box, work))
         return leaves_road;
     return hit ? collides : pass;
 }
@@ -151,8 +172,9 @@ std::uint8_t judge_candidate(const Evaluator& e, std::size_t c, const prediction
 /// scratch.
 class TrackedPath {
   public:
-    TrackedPath(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& scratch)
-        : v_(e.v(c)), kappa_(e.kappa(c)), checks_(checks) {
+    TrackedPath(const Evaluator& e, std::size_t c, const SelectionChecks& checks, Path& scratch,
+                JudgeWork& work)
+        : v_(e.v(c)), kappa_(e.kappa(c)), checks_(checks), work_(work) {
         // A cache reset for another evaluation's shape is not used (it would mix candidates).
         if (checks.cache != nullptr && checks.cache->steps() == e.steps() &&
             c < checks.cache->candidates()) {
@@ -178,6 +200,7 @@ class TrackedPath {
     /// Simulates up to step i (inclusive) if not done yet.
     void ensure(std::size_t i) {
         for (std::size_t k = *done_; k <= i; ++k) {
+            ++work_.tracked;
             *state_ = k == 0
                           ? checks_.start
                           : tracking_step(*checks_.tracking, *state_, v_[k], kappa_[k], checks_.dt);
@@ -206,6 +229,7 @@ class TrackedPath {
         const auto hit =
             checks::first_collision(world, first_step + static_cast<int>(k), {x_ + k, n - k},
                                     {y_ + k, n - k}, {psi_ + k, n - k}, checks_.ego);
+        work_.collision += collision_states(hit, first_step + static_cast<int>(k), n - k);
         *clear_ = static_cast<std::uint32_t>(hit ? hit->step - first_step : static_cast<int>(n));
         return hit.has_value();
     }
@@ -214,6 +238,7 @@ class TrackedPath {
         if (*road_off_ >= 0)
             return static_cast<std::size_t>(*road_off_) < n;
         for (std::size_t i = *road_ok_; i < n; ++i) {
+            ++work_.road;
             if (!stays_on_road(*checks_.road, {x_ + i, 1}, {y_ + i, 1}, {psi_ + i, 1},
                                checks_.road_box)) {
                 *road_off_ = static_cast<std::int32_t>(i);
@@ -227,6 +252,7 @@ class TrackedPath {
   private:
     std::span<const double> v_, kappa_;
     const SelectionChecks& checks_;
+    JudgeWork& work_;
     double *x_, *y_, *psi_, *sv_;
     std::size_t* done_;
     KsState* state_;
@@ -272,11 +298,11 @@ std::int32_t first_goal_stepwise(const Evaluator& e, std::size_t c, int first_st
 /// candidate and evaluation: it does not depend on the margin).
 std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
                                  const prediction::Occupancy& world, int first_step,
-                                 const SelectionChecks& checks) {
+                                 const SelectionChecks& checks, JudgeWork& work) {
     if (checks.tracking == nullptr || e.steps() > kMaxSteps)
-        return judge_candidate(e, c, world, first_step, checks, true);
+        return judge_candidate(e, c, world, first_step, checks, true, work);
     Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
-    TrackedPath p(e, c, checks, scratch);
+    TrackedPath p(e, c, checks, scratch, work);
     if (p.goal() == TrackingCache::kGoalUnknown)
         p.goal() = first_goal_stepwise(e, c, first_step, checks, p);
     if (p.goal() == TrackingCache::kNoGoal)
@@ -295,12 +321,12 @@ std::uint8_t judge_goal_stepwise(const Evaluator& e, std::size_t c,
 /// time).
 std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
                                     const prediction::Occupancy& world, int first_step,
-                                    const SelectionChecks& checks) {
+                                    const SelectionChecks& checks, JudgeWork& work) {
     const std::size_t n = e.steps();
     if (checks.tracking == nullptr || n > kMaxSteps)
-        return judge_candidate(e, c, world, first_step, checks, false);
+        return judge_candidate(e, c, world, first_step, checks, false, work);
     Path scratch;  // 32 KB on the task's stack: nothing allocated per candidate
-    TrackedPath p(e, c, checks, scratch);
+    TrackedPath p(e, c, checks, scratch, work);
     for (std::size_t i = 0; i < n; ++i) {
         p.ensure(i);
         if (p.hits(world, first_step, i + 1))
@@ -316,6 +342,9 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
 /// the first few are small, so a cycle whose cheapest candidates pass does little work, and a
 /// long search does not pay a parallel launch per small batch. The decision runs in order over
 /// each batch, so the result (and every count) is the same for any batch size or thread count.
+/// Every candidate of a batch is judged (none is skipped for the budget), and the work limit is
+/// looked at only between batches: the work counted, and so where the budget cuts, is the same
+/// for any thread count and any load.
 /// In the goal pass, candidates that miss the goal are skipped (not counted as checked) and
 /// those checked are marked in `checked_mask`.
 enum class Pass { goal, rest, reference };
@@ -325,42 +354,42 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
     const auto& ranking = e.result().ranking;
     const std::size_t first_batch = std::max<std::size_t>(checks.batch, 1);
     std::vector<std::uint8_t> verdict;
-    auto judge = [&](std::size_t c) {
+    std::vector<JudgeWork> work;
+    auto judge = [&](std::size_t c, JudgeWork& w) {
         if (pass_kind == Pass::rest)
-            return judge_tracked_stepwise(e, c, world, first_step, checks);
+            return judge_tracked_stepwise(e, c, world, first_step, checks, w);
         if (pass_kind == Pass::goal)
-            return judge_goal_stepwise(e, c, world, first_step, checks);
-        return judge_candidate(e, c, world, first_step, checks, false);
+            return judge_goal_stepwise(e, c, world, first_step, checks, w);
+        return judge_candidate(e, c, world, first_step, checks, false, w);
     };
     std::size_t batch = first_batch;
     for (std::size_t begin = 0; begin < order.size();
          begin += batch, batch = std::min(2 * batch, 64 * first_batch)) {
         const std::size_t end = std::min(order.size(), begin + batch);
-        if (past(checks.deadline)) {
+        if (checks.work_limit && work_units(sel.work) >= *checks.work_limit) {
             sel.cut_short = true;
             return;
         }
         verdict.assign(end - begin, pass);
+        work.assign(end - begin, JudgeWork{});
         TsanRegion region;
         e.execute([&] {
             const auto body = [&](const tbb::blocked_range<std::size_t>& r) {
                 const auto task = region.task();
-                // Each task reads the clock itself (a candidate takes microseconds, a clock read
-                // tens of nanoseconds): no flag shared between tasks.
                 for (std::size_t k = r.begin(); k != r.end(); ++k)
-                    verdict[k - begin] =
-                        past(checks.deadline) ? std::uint8_t{unjudged} : judge(ranking[order[k]]);
+                    verdict[k - begin] = judge(ranking[order[k]], work[k - begin]);
             };
             region.fork(body);
             tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4), body);
         });
         region.joined();
+        for (const JudgeWork& w : work) {
+            sel.work.tracked += w.tracked;
+            sel.work.collision += w.collision;
+            sel.work.road += w.road;
+        }
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint8_t v = verdict[k - begin];
-            if (v == unjudged) {
-                sel.cut_short = true;
-                return;
-            }
             if (v == misses_goal)
                 continue;
             ++sel.checked;
@@ -422,7 +451,8 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
                 const auto task = region.task();
                 for (std::size_t k = r.begin(); k != r.end(); ++k) {
                     Path path;  // 32 KB on the task's stack: nothing allocated per candidate
-                    path_of(e, ranking[k], checks, path);
+                    JudgeWork uncounted;  // the reference search has no budget
+                    path_of(e, ranking[k], checks, path, uncounted);
                     reaches[k] = first_goal_state(path, first_step, checks).has_value();
                 }
             };

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -64,33 +63,33 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         throw std::invalid_argument(s.origin() + ": the scenario has no planning problem");
     if (time_limit_s && !(*time_limit_s >= 0.0))
         throw std::invalid_argument("the time limit must be a non-negative number of seconds");
-    using Clock = std::chrono::steady_clock;
-    const auto started = Clock::now();
+    const SecondsClock clock = or_steady(cfg.setup.clock);
+    const double started = clock();
     // Seconds left of the time limit (the configured per-run limit without one).
     auto left = [&] {
         const double configured = cfg.setup.planner.loop.wall_time_limit_s;
         if (!time_limit_s)
             return configured;
-        const double used = std::chrono::duration<double>(Clock::now() - started).count();
-        return std::min(configured, std::max(0.0, *time_limit_s - used));
+        return std::min(configured, std::max(0.0, *time_limit_s - (clock() - started)));
     };
+    // A run the time limit left out: the result is not what the machine-independent search gives.
+    bool skipped = false;
+    auto out_of_time = [&] { return skipped = skipped || (time_limit_s && left() <= 0.0); };
     std::optional<Solved> best;
     std::vector<RunRecord> runs;
-    auto since = [](Clock::time_point t) {
-        return std::chrono::duration<double>(Clock::now() - t).count();
-    };
+    auto since = [&clock](double t) { return clock() - t; };
     bool doomed = false;
     // Every run plans the same routes on the same road: built once.
     PlannerSetup shared = cfg.setup;
     shared.cache = std::make_shared<RunCache>();
     for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
-        if (best && ((time_limit_s && left() <= 0.0) || doomed))
+        if (best && (doomed || out_of_time()))
             break;
         PlannerSetup setup = shared;
         setup.planner.loop.approach_speed_factor = f;
         setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
         setup.planner.loop.wall_time_limit_s = left();
-        const auto run_started = Clock::now();
+        const double run_started = clock();
         ScenarioRun r = plan_scenario(s, setup);
         Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
         runs.push_back(record_of(r, j, f, "none", since(run_started)));
@@ -108,7 +107,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
     for (const auto& variant :
          cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
                                           loop.steered(loop.approach_speed_factors.front()))) {
-        if (best->judgement.verdict.valid() || doomed || (time_limit_s && left() <= 0.0))
+        if (best->judgement.verdict.valid() || doomed || out_of_time())
             break;
         PlannerSetup setup = shared;
         setup.planner.loop.wall_time_limit_s = left();
@@ -117,7 +116,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
             variant.initial_steering_from_reference;
         setup.planner.loop.goal_search_level_max =
             variant.goal_search_level_max.value_or(loop.goal_search_level_max);
-        const auto run_started = Clock::now();
+        const double run_started = clock();
         ScenarioRun r = plan_scenario(s, setup);
         Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
         runs.push_back(record_of(r, j, setup.planner.loop.approach_speed_factor, variant.name,
@@ -128,6 +127,9 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         }
     }
     best->warnings = s.warnings();
+    best->time_limit_hit = skipped;
+    for (const RunRecord& r : runs)
+        best->time_limit_hit = best->time_limit_hit || r.status == "time_limit";
     best->runs = std::move(runs);
     return std::move(*best);
 }

@@ -1,5 +1,4 @@
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <ctime>
@@ -8,6 +7,7 @@
 
 #include <tinyxml2.h>
 
+#include <frenetix/common/clock.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
@@ -78,7 +78,7 @@ std::string lower_prefix(VehicleModel m) {
 }
 
 std::string now_timestamp() {
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    const std::time_t now = file_timestamp();
     std::tm tm{};
     gmtime_r(&now, &tm);
     char buf[32];

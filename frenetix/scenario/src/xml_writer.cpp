@@ -1,10 +1,10 @@
 #include <charconv>
-#include <chrono>
 #include <ctime>
 #include <variant>
 
 #include <tinyxml2.h>
 
+#include <frenetix/common/clock.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
@@ -21,7 +21,7 @@ std::string format_real(double v) {
 namespace {
 
 std::string today() {
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    const std::time_t now = file_timestamp();
     std::tm tm{};
     gmtime_r(&now, &tm);
     char buf[16];

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -56,6 +55,7 @@ struct CycleResult {
     bool reaches_goal = false;   ///< the plan reaches the goal within the horizon
     double margin_m = 0.0;       ///< the collision margin the plan was checked with
     bool over_budget = false;    ///< the cycle budget stopped the ladder climbing
+    CycleWork work;              ///< what the cycle did (the budget's measure)
 };
 
 /// The one-step inputs of a planning cycle besides the world.
@@ -107,6 +107,9 @@ class PlanningCycle {
     [[nodiscard]] const StartState& start() const { return start_; }
 
   private:
+    /// plan() without the work it did.
+    [[nodiscard]] CycleResult plan_budgeted(const CycleRequest& request,
+                                            const prediction::Occupancy& world);
     /// The cycle budget is spent (noted in the result, so the loop can count such cycles).
     [[nodiscard]] bool budget_spent(CycleResult& out) const;
     /// Projects the ego into the frame (false: it lies outside) and sets the Frenet start.
@@ -168,7 +171,7 @@ class PlanningCycle {
     std::map<std::string, Slot> slots_;
     std::uint64_t cycle_ = 0;  ///< plan() calls so far
     const Evaluator* last_ = nullptr;
-    std::chrono::steady_clock::time_point started_;  ///< of the cycle being planned
+    CycleWork work_;  ///< of the cycle being planned
     spdlog::logger* logger_ = nullptr;
     [[nodiscard]] spdlog::logger& logger() const;
     std::vector<CandidateFate> fates_;  ///< last_'s candidates, as the last selection judged them

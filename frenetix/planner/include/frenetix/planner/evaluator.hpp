@@ -65,6 +65,9 @@ struct EvaluationResult {
     std::size_t prefiltered = 0;  ///< pairs removed by the 1-D longitudinal prefilter
     std::size_t evaluated = 0;    ///< pairs converted and checked
     std::size_t feasible = 0;
+    /// States converted over all evaluated pairs (each stops at its first failing state): with
+    /// the feasible ones' costs, what the evaluation's time follows (the cycle budget counts it).
+    std::uint64_t converted_states = 0;
     bool low_velocity_mode = false;
     /// Rejections by reason over all sampled pairs (prefiltered pairs included).
     checks::RejectionCounts rejections{};
@@ -99,10 +102,9 @@ class Evaluator {
 
     [[nodiscard]] std::size_t steps() const { return steps_; }
     [[nodiscard]] std::size_t candidate_count() const { return pairs_.size(); }
-    /// Wall time the last generate() spent growing the candidate channels (0 when they were
-    /// large enough): first-touch page faults of fresh memory, a one-off that the cycle budget
-    /// does not count against the search (it depends on what the process ran before).
-    [[nodiscard]] double growth_seconds() const { return growth_seconds_; }
+    /// Candidate states by which the last evaluate() grew the channels (0 when they were large
+    /// enough): fresh memory, whose first touch costs page faults (the cycle budget counts it).
+    [[nodiscard]] std::size_t grown() const { return grown_; }
 
     /// Channels of evaluated candidate c, one value per step (t = i dt).
     [[nodiscard]] std::span<const double> x(std::size_t c) const { return channel(x_, c); }
@@ -133,7 +135,7 @@ class Evaluator {
     [[nodiscard]] curvilinear::FrenetStateArc frenet_at(std::size_t c, std::size_t i) const;
 
   private:
-    double growth_seconds_ = 0.0;
+    std::size_t grown_ = 0;
     struct Pair {
         std::uint32_t lon, lat;
     };
@@ -219,6 +221,7 @@ class Evaluator {
     std::vector<double> x_, y_, theta_, v_, a_, kappa_;
     std::vector<double> cost_;
     std::vector<checks::Infeasibility> reason_;
+    std::vector<std::uint32_t> converted_;  ///< Scratch::converted per candidate
     EvaluationResult result_;
 };
 

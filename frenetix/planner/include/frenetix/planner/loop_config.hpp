@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <frenetix/common/config.hpp>
@@ -61,11 +62,12 @@ struct LoopConfig {
     int max_extra_steps = 0;
     /// Wall-clock limit per planning problem, seconds (status time_limit beyond it).
     double wall_time_limit_s = 300.0;
-    /// Wall-clock budget of one planning cycle, milliseconds (0: none). Once spent, the ladder
-    /// climbs no further (no denser level, goal search, relaxed or reduced-margin rung): a
-    /// valid plan found so far is kept, else the cheap rungs decide (emergency stop,
-    /// manoeuvres, previous plan, brake). Cycles that hit it depend on the machine's speed.
-    double cycle_budget_ms = 50.0;
+    /// Budget of one planning cycle in work units (work_units(CycleWork); 0: none). Once spent,
+    /// the ladder climbs no further (no denser level, goal search, relaxed or reduced-margin
+    /// rung): a valid plan found so far is kept, else the cheap rungs decide (emergency stop,
+    /// manoeuvres, previous plan, brake). Work, not time: the cycles it cuts are the same on any
+    /// machine, under any load and with any thread count.
+    std::uint64_t cycle_budget_work = 1'900'000;
     /// Candidates per evaluator thread in selection's first parallel batch of collision and road
     /// checks (batches then double, up to 64 times the first). A batch's lowest-ranked pass
     /// wins, so the choice does not depend on it; the speed does: whatever a batch judges past

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include <frenetix/checks/road.hpp>
+#include <frenetix/common/clock.hpp>
 #include <frenetix/common/vehicle.hpp>
 #include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/planner/cycle.hpp>
@@ -40,6 +42,9 @@ struct PlannerSetup {
     /// Routes and road shared by the runs of one scenario (solve sets it); none: each run
     /// builds its own.
     std::shared_ptr<RunCache> cache;
+    /// The clock of the wall-clock safety net (loop.wall_time_limit_s, solve's time limit); none:
+    /// the steady clock. Nothing else in planning reads a clock.
+    SecondsClock clock;
 };
 
 /// How a planning problem's run ended.
@@ -52,6 +57,7 @@ struct ProblemRun {
     std::string message;                          ///< details of the status
     std::vector<scenario::SolutionState> states;  ///< executed, vehicle centre, from the start
     std::vector<double> cycle_ms;                 ///< wall time of every planning cycle
+    std::vector<std::uint64_t> cycle_work;        ///< work units of every planning cycle
     std::size_t cycles = 0;
     std::size_t fallbacks = 0;  ///< cycles that needed a rung beyond the first sampling level
     /// Cycles decided by each rung, indexed by Rung (sampling: the first level chose).

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -11,6 +10,7 @@
 #include <frenetix/checks/road.hpp>
 #include <frenetix/common/ks_model.hpp>
 #include <frenetix/planner/evaluator.hpp>
+#include <frenetix/planner/work.hpp>
 #include <frenetix/prediction/occupancy.hpp>
 
 namespace frenetix::planner {
@@ -31,9 +31,12 @@ struct Selection {
     std::size_t colliding = 0;             ///< of those, how many collided
     std::size_t off_road = 0;              ///< of those, how many left the road (collision-free)
     bool reaches_goal = false;             ///< the candidate reaches the goal within the horizon
-    /// SelectionChecks::deadline passed before every candidate was judged: the choice (if any) is
-    /// the cheapest valid one among those judged, in cost order before the first left unjudged.
+    /// SelectionChecks::work_limit was reached before every candidate was judged: the choice (if
+    /// any) is the cheapest valid one among those judged, in cost order before the first left
+    /// unjudged.
     bool cut_short = false;
+    /// The work of every candidate judged (whole batches, the winner's included), for the budget.
+    CycleWork work;
 };
 
 /// The tracked paths of one evaluation's candidates, as far as a search simulated them: the
@@ -42,8 +45,8 @@ struct Selection {
 /// Each candidate is touched by one task at a time (a batch's candidates are distinct).
 class TrackingCache {
   public:
-    /// Returns the wall time spent growing its arrays (0 when they were large enough).
-    double reset(std::size_t candidates, std::size_t steps);
+    /// Returns the states by which it grew its arrays (0 when they were large enough).
+    std::size_t reset(std::size_t candidates, std::size_t steps);
     [[nodiscard]] std::size_t steps() const { return steps_; }
     [[nodiscard]] std::size_t candidates() const { return done_.size(); }
     /// Steps of candidate c simulated so far, and its arrays (steps() values each).
@@ -90,7 +93,9 @@ struct SelectionChecks {
     checks::EgoFootprint ego;                    ///< box for the collision check
     const checks::DrivableArea* road = nullptr;  ///< road compliance when set
     checks::EgoFootprint road_box;               ///< box that must stay on the road
-    std::size_t batch = 64;                      ///< candidates checked per parallel batch
+    /// Candidates in the first parallel batch (batches then double up to 64 times it). The same
+    /// for any thread count, so that the work counted before each batch is too.
+    std::size_t batch = 64;
     /// Whether a state (absolute step, position, heading, speed of the planned point) reaches the
     /// goal. When set, a candidate is checked only up to its first such state: the solution ends
     /// there, so what would follow (e.g. the end of the road just past the goal) does not count.
@@ -112,9 +117,12 @@ struct SelectionChecks {
     TrackingCache* cache = nullptr;
     /// When set, receives every evaluated candidate's fate (indexed by candidate).
     std::vector<CandidateFate>* fates = nullptr;
-    /// When set, the search judges no candidate once this time has passed (the cycle budget):
-    /// it returns what the candidates judged before the first unjudged one (in cost order) gave.
-    std::optional<std::chrono::steady_clock::time_point> deadline;
+    /// When set, the search starts no further batch once the work of the candidates it judged
+    /// (work_units of Selection::work) reaches this (the cycle budget's rest): it returns what the
+    /// candidates judged before the first unjudged one (in cost order) gave. Batches are judged
+    /// whole and their sizes do not depend on the thread count, so where a search is cut does not
+    /// depend on the machine, its load or the threads.
+    std::optional<std::uint64_t> work_limit;
     /// The reference search, for tests: the goal test on every feasible candidate first, then the
     /// checks in cost order. The lazy search (false) gives the same result with less work.
     bool exhaustive = false;

@@ -33,6 +33,9 @@ struct Solved {
     std::string retry = "none";  ///< the retry variant that produced it ("none": a regular run)
     std::vector<std::string> warnings;  ///< what the scenario reader ignored
     std::vector<RunRecord> runs;        ///< every run made, the kept one among them
+    /// The wall-clock safety net decided something: a run ended at its time limit, or the time
+    /// limit left runs out. Only then can the result depend on the machine and its load.
+    bool time_limit_hit = false;
 };
 
 /// A run's status word: the first problem's run status that is not goal_reached (collision,
