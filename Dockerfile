@@ -2,7 +2,9 @@
 # to /commonroad/solutions, summary and logs to /commonroad/logs when mounted. Build and test:
 # tools/container.sh build|run|test.
 
-# Build stage: the Debian build dependencies, a Release build, the unit tests, the .deb.
+# Build stage: the Debian build dependencies, a Release build, the unit tests, the .deb. The
+# corpus is not in the image, so the tests that need it skip, naming it; the function-size lint
+# (clang-tidy, a minute) is the host CI's.
 FROM debian:bookworm-slim AS build
 ENV DEBIAN_FRONTEND=noninteractive
 WORKDIR /src
@@ -11,7 +13,7 @@ RUN tools/setup_deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN cmake --preset release \
  && cmake --build --preset release -j "$(nproc)" \
- && ctest --preset release -j "$(nproc)" -E "CorpusRegression" --output-on-failure \
+ && ctest --preset release -j "$(nproc)" -E "CorpusRegression|Lint" --output-on-failure \
  && cd build && cpack -G DEB
 
 # Runtime stage: the .deb and its runtime packages (SUMO for interactive scenarios), no
