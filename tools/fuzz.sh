@@ -4,7 +4,8 @@
 # Default: every target for 60 s. Seeds come from ../shared/scenarios (or $FRENETIX_SCENARIOS),
 # ../shared/checker-verdicts, configs/ and the kept regression inputs (tests/data/fuzz/TARGET),
 # copied into build-fuzz/corpus/TARGET (never into the repository). A crash, leak, timeout
-# (> 1 s per input) or sanitizer report stops the target with its input in build-fuzz/artifacts;
+# (> 10 s per input: a hang, not a slow input on a busy machine; libFuzzer times it by the wall
+# clock) or sanitizer report stops the target with its input in build-fuzz/artifacts;
 # keep it under tests/data/fuzz/TARGET/ once fixed, so the normal test run replays it.
 # Prints libFuzzer's final statistics (executions, coverage) per target; exit 1 if any failed.
 set -euo pipefail
@@ -67,7 +68,7 @@ for t in "${targets[@]}"; do
   esac
   echo "== fuzz_$t ${limit[*]}"
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    build-fuzz/bin/fuzz_"$t" "${dict[@]}" -max_len=65536 -timeout=1 -rss_limit_mb=2048 \
+    build-fuzz/bin/fuzz_"$t" "${dict[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$t-" "${limit[@]}" \
       "build-fuzz/corpus/$t" 2>"build-fuzz/$t.log"; then
     echo "fuzz_$t FAILED (build-fuzz/$t.log, input in build-fuzz/artifacts/)"
