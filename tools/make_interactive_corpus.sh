@@ -4,8 +4,47 @@
 # lanelet network read back and validated, SUMO's lanes on the lanelets, a route to the goal,
 # traffic inserted with no teleport); one that fails is moved to OUT/.rejected/ and named.
 #   tools/make_interactive_corpus.sh N OUT [FRENETIX]
+# With --from DIR it converts real maps instead: the first N scenarios (*.xml, by name) of DIR
+# become interactive folders with their recorded traffic (make-interactive --from), each checked
+# (SUMO's lanes on the lanelets, the connections the successors, the vehicles where recorded, a
+# replay without teleport or collision); OUT/converted.jsonl has each one's checks.
+#   tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]
 # Exit 0 when all N pass, 1 when some were rejected, 2 on bad usage.
 set -euo pipefail
+
+if [[ "${1:-}" == "--from" ]]; then
+    dir="${2:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
+    n="${3:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
+    out="${4:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
+    here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+    bin="${5:-${FRENETIX:-$here/../build/bin/frenetix}}"
+    [[ -d "$dir" ]] || { echo "no folder '$dir'" >&2; exit 2; }
+    [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "N must be a positive whole number, not '$n'" >&2; exit 2; }
+    [[ -x "$bin" ]] || { echo "no frenetix binary at '$bin' (build first, or pass it)" >&2; exit 2; }
+    mkdir -p "$out"
+    : > "$out/converted.jsonl"
+    made=0 rejected=0 total=0
+    while IFS= read -r f; do
+        total=$((total + 1))
+        if line="$("$bin" make-interactive --from "$f" --out "$out" 2> "$out/.last.err")"; then
+            made=$((made + 1))
+        else
+            rejected=$((rejected + 1))
+            echo "rejected: $(basename "$f"): $(head -c 600 "$out/.last.err")" >&2
+            id="$(sed -n 's/^{"benchmark_id": "\([^"]*\)".*/\1/p' <<< "$line")"
+            if [[ -n "$id" && -d "$out/$id" ]]; then
+                mkdir -p "$out/.rejected"
+                rm -rf "${out:?}/.rejected/$id"
+                mv "$out/$id" "$out/.rejected/"
+            fi
+        fi
+        [[ -z "$line" ]] || echo "$line" >> "$out/converted.jsonl"
+    done < <(find "$dir" -maxdepth 1 -name '*.xml' | LC_ALL=C sort | head -n "$n")
+    rm -f "$out/.last.err"
+    echo "converted $made of $total real maps in $out ($rejected rejected)"
+    [[ $rejected -eq 0 ]]
+    exit
+fi
 
 n="${1:?usage: tools/make_interactive_corpus.sh N OUT [FRENETIX]}"
 out="${2:?usage: tools/make_interactive_corpus.sh N OUT [FRENETIX]}"

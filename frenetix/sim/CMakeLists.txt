@@ -8,7 +8,14 @@ frenetix_add_library(sim
   src/scenario_generator.cpp
   src/carriageway_templates.cpp
   src/junction_templates.cpp
-  src/net_lanelets.cpp)
+  src/net_lanelets.cpp
+  src/map_geometry.cpp
+  src/map_network.cpp
+  src/map_network_xml.cpp
+  src/recorded_traffic.cpp
+  src/real_map_folder.cpp
+  src/real_map_check.cpp
+  src/tool_run.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
                                    PRIVATE tinyxml2::tinyxml2)
 if(FRENETIX_WITH_SUMO)

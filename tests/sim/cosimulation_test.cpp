@@ -150,3 +150,41 @@ TEST(Cosimulation, ANonFiniteStateFromTheSimulatorEndsTheRunNamingTheVehicle) {
 
 }  // namespace
 }  // namespace frenetix::sim
+
+namespace frenetix::sim {
+namespace {
+
+/// Whether the ego drove through the box of the car standing at (60, 0).
+bool drove_through_standing_car(const CosimResult& r) {
+    for (const auto& st : r.run.states) {
+        if (std::abs(st.x - 60.0) < 4.5 && std::abs(st.y) < 1.7)
+            return true;
+    }
+    return false;
+}
+
+// A converted real map keeps what SUMO does not drive in its .cr.xml, replayed as recorded: the
+// planner avoids it and the simulated scenario keeps it beside SUMO's traffic. Without the key
+// the .cr.xml's obstacles are SUMO's snapshot, which the co-simulation leaves to SUMO.
+TEST(Cosimulation, ObstaclesOfTheScenarioAreReplayedBesideTheTrafficWhenTheFolderSaysSo) {
+    const auto scenario = test::straight_road_scenario(true);  // car 50 standing in lane 1
+    SimulationConfig replay;
+    replay.replay_obstacles = true;
+    ScriptedTraffic traffic(std::numeric_limits<int>::max());
+    const CosimResult r = cosimulate(scenario, traffic, setup(), replay);
+    EXPECT_EQ(r.run.status, planner::RunStatus::goal_reached) << r.run.message;
+    ASSERT_TRUE(r.simulated.has_value());
+    ASSERT_EQ(r.simulated->obstacles().size(), 2u);
+    EXPECT_EQ(r.simulated->obstacles()[0].id, 50);
+    EXPECT_FALSE(drove_through_standing_car(r));
+
+    ScriptedTraffic again(std::numeric_limits<int>::max());
+    const CosimResult snapshot = cosimulate(scenario, again, setup(), SimulationConfig{});
+    ASSERT_TRUE(snapshot.simulated.has_value());
+    ASSERT_EQ(snapshot.simulated->obstacles().size(), 1u);
+    EXPECT_NE(snapshot.simulated->obstacles()[0].id, 50);
+    EXPECT_TRUE(drove_through_standing_car(snapshot)) << "the snapshot is not an obstacle";
+}
+
+}  // namespace
+}  // namespace frenetix::sim

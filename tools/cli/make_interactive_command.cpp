@@ -10,6 +10,7 @@
 #include <frenetix/curvilinear/route_report.hpp>
 #include <frenetix/curvilinear/settings.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/real_map.hpp>
 #include <frenetix/sim/scenario_generator.hpp>
 
 #include "commands.hpp"
@@ -76,6 +77,64 @@ int make_interactive(const std::string& name, const std::string& seed_text, cons
     return ok ? kExitOk : kExitFailure;
 }
 
+std::string problems_json(const std::vector<std::string>& problems) {
+    std::string out = "[";
+    for (const auto& p : problems)
+        out += (out.size() > 1 ? ", " : "") + json_string(p);
+    return out + "]";
+}
+
+/// `--from`: a real map made interactive, with its recorded traffic, and checked.
+int make_from_map(const std::string& file, const std::string& out,
+                  const std::string& route_config) {
+    const auto s = scenario::read_scenario(file);
+    const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
+    const sim::RealMapFolder f = sim::write_real_map(s, out);
+    sim::RealMapCheck c = sim::check_real_map(f);
+    // The goal reachable along a route of the lanelet graph, as the planner will look for it.
+    const auto written = scenario::read_scenario(f.folder / (f.id + ".cr.xml"));
+    const auto route =
+        curvilinear::analyze_route(written, written.planning_problems().front(), settings);
+    if (!route.route.found || !route.frame || !route.goal_covered) {
+        c.problems.push_back("no route to the goal: " + route.reason);
+        c.ok = false;
+    }
+    std::string replayed = "[";
+    for (const auto& [id, why] : f.traffic.replayed)
+        replayed += std::string(replayed.size() > 1 ? ", " : "") +
+                    "{\"obstacle\": " + std::to_string(id) + ", \"reason\": " + json_string(why) +
+                    "}";
+    int repaired = 0;
+    for (const auto& d : f.traffic.departures)
+        repaired += d.repaired ? 1 : 0;
+    std::cout << "{\"benchmark_id\": " << json_string(f.id)
+              << ", \"from\": " << json_string(s.meta().benchmark_id)
+              << ", \"folder\": " << json_string(f.folder.string())
+              << ", \"ok\": " << (c.ok ? "true" : "false") << ", \"traffic\": \"recorded\""
+              << ", \"edges\": " << f.network.edges.size()
+              << ", \"nodes\": " << f.network.nodes.size() << ", \"lanes\": " << c.lanes
+              << ", \"internal_lanes\": " << c.internal_lanes
+              << ", \"max_centre_deviation_m\": " << json_number(c.max_centre_deviation_m)
+              << ", \"max_end_deviation_m\": " << json_number(c.max_end_deviation_m)
+              << ", \"max_internal_deviation_m\": " << json_number(c.max_internal_deviation_m)
+              << ", \"max_width_deviation_m\": " << json_number(c.max_width_deviation_m)
+              << ", \"connections\": " << c.connections_expected
+              << ", \"connections_missing\": " << c.connections_missing
+              << ", \"connections_extra\": " << c.connections_extra
+              << ", \"vehicles\": " << c.vehicles
+              << ", \"placed_as_recorded\": " << c.placed_as_recorded
+              << ", \"max_position_error_m\": " << json_number(c.max_position_error_m)
+              << ", \"max_heading_error_deg\": " << json_number(c.max_heading_error_deg)
+              << ", \"routes_repaired\": " << repaired << ", \"teleports\": " << c.teleports
+              << ", \"collisions\": " << c.collisions << ", \"replayed\": " << replayed << "]"
+              << ", \"notes\": " << problems_json(f.network.notes)
+              << ", \"problems\": " << problems_json(c.problems) << "}\n";
+    if (!c.ok)
+        std::cerr << "error: " << f.id << ": the converted scenario fails " << c.problems.size()
+                  << " check(s); the first: " << c.problems.front() << "\n";
+    return c.ok ? kExitOk : kExitFailure;
+}
+
 }  // namespace
 
 void add_make_interactive_command(CLI::App& app, Action& action) {
@@ -83,6 +142,8 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
     auto seed = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto config = std::make_shared<std::string>();
+    auto from = std::make_shared<std::string>();
+    auto traffic = std::make_shared<std::string>("recorded");
     CLI::App* cmd = app.add_subcommand(
         "make-interactive",
         "Generate an interactive scenario folder OUT/ZAM_<Template>-<seed>_1_I-1/ in the layout of "
@@ -99,13 +160,33 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
         "lane ends), t_junction and crossroads (signal-free, priority to the main road; the ego "
         "turns left across traffic, turns right into it or crosses). The junction templates' "
         "lanelets are the lanes of the network netconvert builds.");
-    cmd->add_option("--template", *name, "scenario template")->required();
-    cmd->add_option("--seed", *seed, "seed (a whole number)")->required();
+    auto* tmpl = cmd->add_option("--template", *name, "scenario template (or --from)");
+    cmd->add_option("--seed", *seed, "with --template: the seed (a whole number)");
+    cmd->add_option("--from", *from,
+                    "a CommonRoad scenario whose map becomes the interactive scenario "
+                    "OUT/<id with I-N for T-N>/: its lanelets as a SUMO network (neighbours as "
+                    "one edge, intersections as junctions, every connection from the "
+                    "successors), its recorded vehicles as SUMO vehicles departing as "
+                    "recorded, bicycles, pedestrians and static obstacles replayed as "
+                    "recorded. Checks: SUMO lanes within 5 cm of the centre lines and ends, "
+                    "widths within 10 cm, connections equal to the successors, every vehicle "
+                    "within 0.3 m and 5 deg at its first step, a replay without teleport or "
+                    "collision, a route to the goal")
+        ->excludes(tmpl)
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--traffic", *traffic, "with --from: the traffic (recorded)")
+        ->check(CLI::IsMember({"recorded"}));
     cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();
     cmd->add_option("--route-config", *config,
                     config_help("YAML with the route settings of the goal check", "route.yaml"));
-    cmd->callback([&action, name, seed, out, config] {
-        action = [name, seed, out, config] {
+    cmd->callback([&action, name, seed, out, config, from] {
+        action = [name, seed, out, config, from] {
+            if (!from->empty())
+                return make_from_map(*from, *out, *config);
+            if (name->empty() || seed->empty())
+                throw std::invalid_argument(
+                    "make-interactive needs --template and --seed, or "
+                    "--from");
             return make_interactive(*name, *seed, *out, *config);
         };
     });

@@ -48,6 +48,8 @@ class Cosimulation {
             }
             obstacles_.push_back(std::move(o));
         }
+        if (config_.replay_obstacles)
+            obstacles_.insert(obstacles_.end(), s_.obstacles().begin(), s_.obstacles().end());
         return prediction::Occupancy::build(obstacles_, s_.dt(), step, steps,
                                             setup_.planner.prediction, reach);
     }
@@ -151,9 +153,12 @@ CosimResult cosimulate(const scenario::Scenario& s, TrafficSimulator& sim,
         out.run.message = out.error;
     }
     out.solution = solution_of(s, p, setup, out);
-    // SUMO owns the traffic: the .cr.xml's obstacles are its snapshot, replaced by the recording.
+    // SUMO owns the traffic: the .cr.xml's obstacles are its snapshot, replaced by the
+    // recording, unless they are the ones replayed beside it.
     scenario::ScenarioData sim_data = s.data();
-    sim_data.obstacles = co.recorded();
+    if (!config.replay_obstacles)
+        sim_data.obstacles.clear();
+    sim_data.obstacles.insert(sim_data.obstacles.end(), co.recorded().begin(), co.recorded().end());
     out.simulated = scenario::Scenario::create(std::move(sim_data), s.origin() + " (simulated)");
     return out;
 }

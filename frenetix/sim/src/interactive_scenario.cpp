@@ -65,6 +65,7 @@ SimulationConfig simulation_config_from(ConfigNode n, const std::string& origin)
     c.random_seed = n.integer("random_seed");
     c.ego_length = n.real_in("ego_veh_length", 0.1, 100.0);
     c.ego_width = n.real_in("ego_veh_width", 0.1, 100.0);
+    c.replay_obstacles = n.has("replay_cr_obstacles") && n.boolean("replay_cr_obstacles");
     if (c.presimulation_steps < 0 || c.simulation_steps <= 0) {
         throw ConfigError(origin +
                           ": simulation_steps must be positive and presimulation_steps not "

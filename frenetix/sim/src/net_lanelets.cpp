@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -51,14 +52,12 @@ std::string attr(const tinyxml2::XMLElement* e, const char* name) {
 
 }  // namespace
 
-NetGraph read_net(const fs::path& net) {
-    tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(net.c_str()) != tinyxml2::XML_SUCCESS)
-        throw std::runtime_error(net.string() + ": not readable XML");
-    const auto* root = doc.FirstChildElement("net");
-    if (root == nullptr)
-        throw std::runtime_error(net.string() + ": no <net> element");
-    NetGraph g;
+namespace {
+
+/// The lanes of a network file's edges. An internal lane of one point (netconvert draws them
+/// where two edges meet at a cross-section) is not a lane: its ID goes to `collapsed`.
+void read_lanes(const fs::path& net, const tinyxml2::XMLElement* root, NetGraph& g,
+                std::set<std::string>& collapsed) {
     for (const auto* e = root->FirstChildElement("edge"); e; e = e->NextSiblingElement("edge")) {
         const std::string edge = attr(e, "id");
         const bool internal = attr(e, "function") == "internal";
@@ -71,7 +70,12 @@ NetGraph read_net(const fs::path& net) {
                          internal,
                          l->DoubleAttribute("width", 3.2),
                          l->DoubleAttribute("speed"),
-                         parse_shape(attr(l, "shape"))};
+                         parse_shape(attr(l, "shape")),
+                         l->DoubleAttribute("length")};
+            if (internal && lane.shape.size() == 1) {
+                collapsed.insert(lane.id);
+                continue;
+            }
             if (lane.shape.size() < 2) {
                 throw std::runtime_error(net.string() + ": <lane id=\"" + lane.id +
                                          "\"> has no shape of two distinct points");
@@ -79,20 +83,49 @@ NetGraph read_net(const fs::path& net) {
             g.lanes.push_back(std::move(lane));
         }
     }
+}
+
+}  // namespace
+
+NetGraph read_net(const fs::path& net) {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(net.c_str()) != tinyxml2::XML_SUCCESS)
+        throw std::runtime_error(net.string() + ": not readable XML");
+    const auto* root = doc.FirstChildElement("net");
+    if (root == nullptr)
+        throw std::runtime_error(net.string() + ": no <net> element");
+    NetGraph g;
+    std::set<std::string> collapsed;
+    read_lanes(net, root, g, collapsed);
     std::map<std::string, int> index;
     for (std::size_t i = 0; i < g.lanes.size(); ++i)
         index[g.lanes[i].id] = static_cast<int>(i);
-    auto lane = [&](const std::string& id) {
-        const auto it = index.find(id);
-        return it == index.end() ? -1 : it->second;
-    };
+    // Links by lane ID; one through a collapsed lane joins what enters it to what leaves it.
+    std::vector<std::pair<std::string, std::string>> links;
+    std::multimap<std::string, std::string> out_of_collapsed;
     for (const auto* c = root->FirstChildElement("connection"); c;
          c = c->NextSiblingElement("connection")) {
-        const int from = lane(attr(c, "from") + "_" + attr(c, "fromLane"));
+        const std::string from = attr(c, "from") + "_" + attr(c, "fromLane");
         const std::string via = attr(c, "via");
-        const int to = via.empty() ? lane(attr(c, "to") + "_" + attr(c, "toLane")) : lane(via);
-        if (from >= 0 && to >= 0)
-            g.links.emplace_back(from, to);
+        const std::string to = via.empty() ? attr(c, "to") + "_" + attr(c, "toLane") : via;
+        if (collapsed.contains(from))
+            out_of_collapsed.emplace(from, to);
+        else
+            links.emplace_back(from, to);
+    }
+    for (const auto& [from, to] : links) {
+        const auto [lo, hi] = collapsed.contains(to)
+                                  ? out_of_collapsed.equal_range(to)
+                                  : std::pair(out_of_collapsed.end(), out_of_collapsed.end());
+        const auto add = [&](const std::string& target) {
+            const auto f = index.find(from), t = index.find(target);
+            if (f != index.end() && t != index.end())
+                g.links.emplace_back(f->second, t->second);
+        };
+        if (!collapsed.contains(to))
+            add(to);
+        for (auto it = lo; it != hi; ++it)
+            add(it->second);
     }
     return g;
 }

@@ -4,17 +4,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <tinyxml2.h>
-#include <unistd.h>
 
-#include <frenetix/common/spawn.hpp>
 #include <frenetix/common/vec2.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
@@ -23,6 +17,7 @@
 #include <frenetix/sim/scenario_generator.hpp>
 
 #include "generator_draw.hpp"
+#include "tool_run.hpp"
 
 namespace frenetix::sim {
 
@@ -97,34 +92,6 @@ ScenarioDraft draft_scenario(ScenarioTemplate t, std::uint64_t seed) {
 }
 
 namespace {
-
-/// Runs a tool to its end with stdout and stderr into `log`; its exit status (-1: a signal).
-int run_tool(const std::vector<std::string>& argv, const fs::path& log) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0)
-        throw std::runtime_error(log.string() + ": cannot be written");
-    SpawnRequest r;
-    r.argv = argv;
-    r.search_path = true;
-    r.stdout_fd = r.stderr_fd = fd;
-    pid_t pid = -1;
-    try {
-        pid = spawn_process(r);
-    } catch (...) {
-        ::close(fd);
-        throw;
-    }
-    ::close(fd);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
 
 std::string sumo_config(const std::string& id) {
     return "<?xml version=\"1.0\" ?>\n<configuration>\n  <input>\n    <net-file value=\"" + id +

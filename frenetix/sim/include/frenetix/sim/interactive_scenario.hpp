@@ -17,6 +17,10 @@ struct SimulationConfig {
     int random_seed = 0;
     double ego_length = 5.0;
     double ego_width = 2.0;
+    /// `replay_cr_obstacles` (frenetix's own key, false when absent): the .cr.xml's obstacles are
+    /// not SUMO's snapshot but what SUMO does not drive (bicycles, pedestrians, static
+    /// obstacles, unplaceable vehicles), replayed as recorded beside SUMO's traffic.
+    bool replay_obstacles = false;
 };
 
 /// An interactive scenario folder: `<id>.cr.xml`, `<id>.sumo.cfg` (with its .net.xml and

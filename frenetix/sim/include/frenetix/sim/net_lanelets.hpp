@@ -17,6 +17,9 @@ struct NetLane {
     bool internal = false;
     double width = 3.2, speed = 0.0;
     std::vector<Vec2> shape;  ///< the centre line
+    /// SUMO's length (positions along the lane are in these units): all lanes of an edge get
+    /// the same one, their mean, so that a lane's own shape may be longer or shorter.
+    double length = 0.0;
 };
 
 /// A SUMO network's lanes and which lane leads into which (through the connections' `via`).

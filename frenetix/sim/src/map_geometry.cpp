@@ -1,0 +1,112 @@
+// Geometry of the lanelet-to-SUMO conversion: node outlines through lane ends, and where a point
+// or a polyline lies against a lane's centre line.
+#include "map_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <frenetix/common/polyline.hpp>
+
+namespace frenetix::sim {
+
+void append_line(std::vector<Vec2>& out, const std::vector<Vec2>& line) {
+    for (const Vec2& p : line) {
+        if (out.empty() || distance(out.back(), p) > 1e-6)
+            out.push_back(p);
+    }
+}
+
+Vec2 centre_of(const std::vector<Segment>& segments) {
+    Vec2 c{};
+    for (const auto& s : segments)
+        c = c + 0.5 * (s.a + s.b);
+    return segments.empty() ? c : (1.0 / static_cast<double>(segments.size())) * c;
+}
+
+namespace {
+
+/// The two points of `pts` farthest apart, in the order they appear.
+std::vector<Vec2> farthest_pair(const std::vector<Vec2>& pts) {
+    std::size_t bi = 0, bj = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        for (std::size_t j = i + 1; j < pts.size(); ++j) {
+            if (distance(pts[i], pts[j]) > best) {
+                best = distance(pts[i], pts[j]);
+                bi = i;
+                bj = j;
+            }
+        }
+    }
+    return {pts[bi], pts[bj]};
+}
+
+}  // namespace
+
+std::vector<Vec2> node_shape(const std::vector<Segment>& segments) {
+    const Vec2 c = centre_of(segments);
+    struct Placed {
+        double angle;
+        Vec2 first, second;
+    };
+    std::vector<Placed> placed;
+    for (const auto& s : segments) {
+        const Vec2 m = 0.5 * (s.a + s.b) - c;
+        // Counter-clockwise around the centre: the end point "before" the other comes first.
+        const bool ccw = cross(s.a - c, s.b - c) >= 0.0;
+        placed.push_back({std::atan2(m.y, m.x), ccw ? s.a : s.b, ccw ? s.b : s.a});
+    }
+    std::stable_sort(placed.begin(), placed.end(),
+                     [](const Placed& x, const Placed& y) { return x.angle < y.angle; });
+    std::vector<Vec2> ring;
+    for (const auto& p : placed)
+        append_line(ring, {p.first, p.second});
+    while (ring.size() > 1 && distance(ring.front(), ring.back()) < 1e-2)
+        ring.pop_back();
+    std::vector<Vec2> distinct;
+    for (const Vec2& p : ring) {
+        if (distinct.empty() || distance(distinct.back(), p) >= 1e-2)
+            distinct.push_back(p);
+    }
+    if (distinct.size() < 2)
+        return distinct;
+    double perimeter = 0.0;
+    for (std::size_t i = 0; i < distinct.size(); ++i)
+        perimeter += distance(distinct[i], distinct[(i + 1) % distinct.size()]);
+    // Thinner than 2 cm on average: a line, which netconvert takes as a cross-section.
+    if (distinct.size() < 3 || std::abs(signed_area(distinct)) < 0.01 * perimeter)
+        return farthest_pair(distinct);
+    return distinct;
+}
+
+LinePlace place_on(const std::vector<Vec2>& line, Vec2 p) {
+    LinePlace best{0.0, 0.0, 0.0, std::numeric_limits<double>::infinity()};
+    double s0 = 0.0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec2 a = line[i], ab = line[i + 1] - a;
+        const double len = norm(ab);
+        if (len <= 0.0)
+            continue;
+        const double t = std::clamp(dot(p - a, ab) / (len * len), 0.0, 1.0);
+        const Vec2 q = a + t * ab;
+        const double d = distance(p, q);
+        if (d < best.distance) {
+            const double side = cross(ab, p - a) >= 0.0 ? 1.0 : -1.0;
+            best = {s0 + t * len, side * d, std::atan2(ab.y, ab.x), d};
+        }
+        s0 += len;
+    }
+    return best;
+}
+
+double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    double worst = 0.0;
+    for (const Vec2& p : a)
+        worst = std::max(worst, place_on(b, p).distance);
+    for (const Vec2& p : b)
+        worst = std::max(worst, place_on(a, p).distance);
+    return worst;
+}
+
+}  // namespace frenetix::sim

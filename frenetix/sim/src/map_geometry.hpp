@@ -1,0 +1,36 @@
+#pragma once
+
+#include <vector>
+
+#include <frenetix/common/vec2.hpp>
+
+namespace frenetix::sim {
+
+/// A lane's end across the road: two bound end points.
+struct Segment {
+    Vec2 a{}, b{};
+};
+
+/// Appends `line` to `out`, leaving out a first point that repeats out's last.
+void append_line(std::vector<Vec2>& out, const std::vector<Vec2>& line);
+
+/// The mean of the segments' midpoints.
+[[nodiscard]] Vec2 centre_of(const std::vector<Segment>& segments);
+
+/// A node's outline through every lane end at it: the segments ordered counter-clockwise around
+/// their centre and joined; where they all lie on one line (a node between two edges that share a
+/// cross-section) the line through its two farthest points.
+[[nodiscard]] std::vector<Vec2> node_shape(const std::vector<Segment>& segments);
+
+/// A point's place along a polyline: arc length of its closest point, signed distance (left
+/// positive) and the polyline's heading there.
+struct LinePlace {
+    double s = 0.0, lateral = 0.0, heading = 0.0, distance = 0.0;
+};
+[[nodiscard]] LinePlace place_on(const std::vector<Vec2>& line, Vec2 p);
+
+/// The larger of the two directed Hausdorff distances between polylines (each vertex of one to
+/// the other polyline).
+[[nodiscard]] double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
+}  // namespace frenetix::sim

@@ -1,0 +1,71 @@
+// The planned network as SUMO's plain XML, the input of netconvert.
+#include <set>
+#include <string>
+
+#include <frenetix/sim/map_network.hpp>
+
+#include "generator_draw.hpp"
+
+namespace frenetix::sim {
+
+namespace {
+
+std::string points(const std::vector<Vec2>& line) {
+    std::string out;
+    for (const Vec2& p : line)
+        out += (out.empty() ? "" : " ") + xml_number(p.x) + "," + xml_number(p.y);
+    return out;
+}
+
+}  // namespace
+
+std::string nodes_xml(const MapNetwork& n) {
+    std::string out = "<nodes>\n";
+    for (const auto& node : n.nodes) {
+        // Priority junctions: netconvert ranks the roads by their edges' priorities (all equal
+        // here: CommonRoad's right-of-way is not converted) and their directions.
+        out += "  <node id=\"" + node.id + "\" x=\"" + xml_number(node.position.x) + "\" y=\"" +
+               xml_number(node.position.y) + "\"" +
+               (node.intersection >= 0 ? " type=\"priority\"" : "") + " shape=\"" +
+               points(node.shape) + "\"/>\n";
+    }
+    return out + "</nodes>\n";
+}
+
+std::string edges_xml(const MapNetwork& n) {
+    std::string out = "<edges>\n";
+    for (const auto& e : n.edges) {
+        out += "  <edge id=\"" + e.id + "\" from=\"" +
+               n.nodes[static_cast<std::size_t>(e.from)].id + "\" to=\"" +
+               n.nodes[static_cast<std::size_t>(e.to)].id + "\" numLanes=\"" +
+               std::to_string(e.lanelets.size()) + "\" spreadType=\"center\" priority=\"1\">\n";
+        for (std::size_t k = 0; k < e.lanelets.size(); ++k) {
+            out += "    <lane index=\"" + std::to_string(k) + "\" width=\"" +
+                   xml_number(e.widths[k]) + "\" speed=\"" + xml_number(e.speeds[k]) +
+                   "\" shape=\"" + points(e.centres[k]) + "\"/>\n";
+        }
+        out += "  </edge>\n";
+    }
+    return out + "</edges>\n";
+}
+
+std::string connections_xml(const MapNetwork& n) {
+    std::string out = "<connections>\n";
+    std::set<int> leaving;
+    for (const auto& c : n.connections) {
+        leaving.insert(c.from_edge);
+        out += "  <connection from=\"" + n.edges[static_cast<std::size_t>(c.from_edge)].id +
+               "\" to=\"" + n.edges[static_cast<std::size_t>(c.to_edge)].id + "\" fromLane=\"" +
+               std::to_string(c.from_lane) + "\" toLane=\"" + std::to_string(c.to_lane) + "\"" +
+               (c.shape.empty() ? "" : " shape=\"" + points(c.shape) + "\"") + "/>\n";
+    }
+    // An edge named without a target has no successors: netconvert would otherwise connect it
+    // to whatever leaves its end node.
+    for (std::size_t e = 0; e < n.edges.size(); ++e) {
+        if (!leaving.contains(static_cast<int>(e)))
+            out += "  <connection from=\"" + n.edges[e].id + "\"/>\n";
+    }
+    return out + "</connections>\n";
+}
+
+}  // namespace frenetix::sim

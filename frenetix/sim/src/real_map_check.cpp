@@ -1,0 +1,248 @@
+// The checks of a real map made interactive: SUMO's lanes where the lanelets are, its
+// connections exactly the lanelets' successors and junction paths, the recorded vehicles where
+// the recording has them when they enter, and a replay without teleports or collisions.
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <tinyxml2.h>
+
+#include <frenetix/common/angle.hpp>
+#include <frenetix/sim/net_lanelets.hpp>
+#include <frenetix/sim/real_map.hpp>
+
+#include "map_geometry.hpp"
+#include "tool_run.hpp"
+
+namespace frenetix::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kLaneTolM = 0.05, kWidthTolM = 0.10, kPlaceTolM = 0.3, kHeadingTolDeg = 5.0;
+
+std::string fixed(double v) {
+    std::ostringstream o;
+    o.precision(3);
+    o << std::fixed << v;
+    return o.str();
+}
+
+/// Per pair of normal lanes connected in SUMO, the internal lanes between them (in order).
+std::map<std::pair<std::string, std::string>, std::vector<int>> net_connections(const NetGraph& g) {
+    std::vector<std::vector<int>> next(g.lanes.size());
+    for (const auto& [from, to] : g.links)
+        next[static_cast<std::size_t>(from)].push_back(to);
+    std::map<std::pair<std::string, std::string>, std::vector<int>> out;
+    for (std::size_t i = 0; i < g.lanes.size(); ++i) {
+        if (g.lanes[i].internal)
+            continue;
+        // Depth-first through internal lanes (netconvert may split one at a conflict point).
+        std::vector<std::pair<int, std::vector<int>>> stack{{static_cast<int>(i), {}}};
+        while (!stack.empty()) {
+            auto [lane, via] = std::move(stack.back());
+            stack.pop_back();
+            for (const int n : next[static_cast<std::size_t>(lane)]) {
+                if (!g.lanes[static_cast<std::size_t>(n)].internal) {
+                    out.emplace(std::pair(g.lanes[i].id, g.lanes[static_cast<std::size_t>(n)].id),
+                                via);
+                } else if (via.size() < 8) {
+                    auto longer = via;
+                    longer.push_back(n);
+                    stack.emplace_back(n, std::move(longer));
+                }
+            }
+        }
+    }
+    return out;
+}
+
+class Checker {
+  public:
+    Checker(const RealMapFolder& f, RealMapCheck& c)
+        : f_(f), c_(c), net_(read_net(f.folder / (f.id + ".net.xml"))) {}
+
+    void lanes() {
+        const auto& s = f_.original;
+        for (const auto& [lanelet, at] : f_.network.lane_of) {
+            const auto& l = *s.find_lanelet(lanelet);
+            const std::string id = f_.network.lane_id(lanelet);
+            const int k = net_.find(id);
+            if (k < 0) {
+                problem("lanelet " + std::to_string(lanelet) + ": SUMO has no lane " + id);
+                continue;
+            }
+            ++c_.lanes;
+            const NetLane& lane = net_.lanes[static_cast<std::size_t>(k)];
+            const double dev = hausdorff(lane.shape, l.center);
+            const double ends = std::max(distance(lane.shape.front(), l.center.front()),
+                                         distance(lane.shape.back(), l.center.back()));
+            const double width = std::abs(lane.width - lanelet_width(l));
+            c_.max_centre_deviation_m = std::max(c_.max_centre_deviation_m, dev);
+            c_.max_end_deviation_m = std::max(c_.max_end_deviation_m, ends);
+            c_.max_width_deviation_m = std::max(c_.max_width_deviation_m, width);
+            if (dev > kLaneTolM || ends > kLaneTolM)
+                problem("lanelet " + std::to_string(lanelet) + ": SUMO lane " + id + " is " +
+                        fixed(dev) + " m off its centre line, its ends " + fixed(ends) + " m");
+            if (width > kWidthTolM)
+                problem("lanelet " + std::to_string(lanelet) + ": SUMO lane " + id + " is " +
+                        fixed(width) + " m wider or narrower");
+        }
+    }
+
+    void connections() {
+        const auto found = net_connections(net_);
+        std::set<std::pair<std::string, std::string>> expected;
+        for (const auto& c : f_.network.connections) {
+            const auto& from = f_.network.edges[static_cast<std::size_t>(c.from_edge)];
+            const auto& to = f_.network.edges[static_cast<std::size_t>(c.to_edge)];
+            const std::pair key(from.id + "_" + std::to_string(c.from_lane),
+                                to.id + "_" + std::to_string(c.to_lane));
+            expected.insert(key);
+            const auto it = found.find(key);
+            if (it == found.end()) {
+                ++c_.connections_missing;
+                problem("no SUMO connection " + key.first + " -> " + key.second);
+            } else if (!c.shape.empty()) {
+                internal(c.shape, it->second, key);
+            }
+        }
+        c_.connections_expected = static_cast<int>(expected.size());
+        for (const auto& [key, via] : found) {
+            if (!expected.contains(key)) {
+                ++c_.connections_extra;
+                problem("SUMO connects " + key.first + " -> " + key.second +
+                        ", which the lanelets do not");
+            }
+        }
+    }
+
+    void replay(const std::string& sumo);
+
+  private:
+    void problem(std::string what) { c_.problems.push_back(std::move(what)); }
+
+    void internal(const std::vector<Vec2>& shape, const std::vector<int>& via,
+                  const std::pair<std::string, std::string>& key) {
+        std::vector<Vec2> joined;
+        for (const int v : via)
+            append_line(joined, net_.lanes[static_cast<std::size_t>(v)].shape);
+        c_.internal_lanes += static_cast<int>(via.size());
+        const double dev = joined.size() < 2 ? 1e9 : hausdorff(joined, shape);
+        c_.max_internal_deviation_m = std::max(c_.max_internal_deviation_m, dev);
+        if (dev > kLaneTolM)
+            problem("internal lane " + key.first + " -> " + key.second + " is " + fixed(dev) +
+                    " m off the interior lanelets' centre line");
+    }
+
+    const RealMapFolder& f_;
+    RealMapCheck& c_;
+    NetGraph net_;
+};
+
+/// Where SUMO's floating-car output first has a vehicle: time, front, angle (degrees,
+/// clockwise from north).
+struct FirstSeen {
+    double time = 0.0, x = 0.0, y = 0.0, angle = 0.0;
+};
+
+std::map<std::string, FirstSeen> first_seen(const fs::path& fcd) {
+    tinyxml2::XMLDocument doc;
+    std::map<std::string, FirstSeen> out;
+    if (doc.LoadFile(fcd.c_str()) != tinyxml2::XML_SUCCESS)
+        return out;
+    const auto* root = doc.FirstChildElement("fcd-export");
+    for (const auto* t = root ? root->FirstChildElement("timestep") : nullptr; t;
+         t = t->NextSiblingElement("timestep")) {
+        for (const auto* v = t->FirstChildElement("vehicle"); v;
+             v = v->NextSiblingElement("vehicle")) {
+            const char* id = v->Attribute("id");
+            if (id != nullptr && !out.contains(id))
+                out[id] = {t->DoubleAttribute("time"), v->DoubleAttribute("x"),
+                           v->DoubleAttribute("y"), v->DoubleAttribute("angle")};
+        }
+    }
+    return out;
+}
+
+int statistic(const fs::path& stats, const char* element, const char* attribute) {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(stats.c_str()) != tinyxml2::XML_SUCCESS)
+        return -1;
+    const auto* root = doc.RootElement();
+    const auto* e = root ? root->FirstChildElement(element) : nullptr;
+    return e ? e->IntAttribute(attribute, -1) : -1;
+}
+
+void Checker::replay(const std::string& sumo) {
+    const auto& s = f_.original;
+    const auto& p = s.planning_problems().front();
+    int last = p.initial_state.time.start + 1;
+    for (const auto& g : p.goal_states)
+        last = std::max(last, g.time.end);
+    const fs::path fcd = f_.folder / ".check_fcd.xml", stats = f_.folder / ".check_stats.xml",
+                   log = f_.folder / ".check_sumo.log";
+    const int rc = run_tool(
+        {sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
+         std::to_string((last + 1) * s.dt()), "--fcd-output", fcd.string(), "--statistic-output",
+         stats.string(), "--time-to-teleport", "60", "--collision.action", "warn",
+         "--collision.check-junctions", "true", "--seed", "0"},
+        log);
+    const std::string messages = read_text(log);
+    const auto seen = first_seen(fcd);
+    c_.teleports = statistic(stats, "teleports", "total");
+    c_.collisions = statistic(stats, "safety", "collisions");
+    for (const auto& path : {fcd, stats, log})
+        fs::remove(path);
+    if (rc != 0) {
+        problem("sumo failed on the replay (exit " + std::to_string(rc) +
+                "): " + messages.substr(0, 400));
+        return;
+    }
+    if (c_.teleports != 0)
+        problem("the replay teleports " + std::to_string(c_.teleports) + " vehicles");
+    if (c_.collisions != 0)
+        problem("the replay has " + std::to_string(c_.collisions) + " collisions");
+    for (const auto& d : f_.traffic.departures) {
+        ++c_.vehicles;
+        const auto& o = *s.find_obstacle(d.obstacle);
+        const auto it = seen.find(std::to_string(d.obstacle));
+        const std::string who = "vehicle " + std::to_string(d.obstacle);
+        if (it == seen.end() || std::abs(it->second.time - d.step * s.dt()) > 1e-6) {
+            problem(who + ": not in SUMO at its first step " + std::to_string(d.step));
+            continue;
+        }
+        const double theta = (90.0 - it->second.angle) * kPi / 180.0;
+        const double half = 0.5 * (o.shape.empty() ? 4.5
+                                                   : bounds_in_frame(o.shape, 0.0).max_x -
+                                                         bounds_in_frame(o.shape, 0.0).min_x);
+        const Vec2 centre =
+            Vec2{it->second.x, it->second.y} - half * Vec2{std::cos(theta), std::sin(theta)};
+        const double err = distance(centre, o.initial_state->position);
+        const double heading =
+            std::abs(wrap_to_pi(theta - o.initial_state->orientation.value())) * 180.0 / kPi;
+        c_.max_position_error_m = std::max(c_.max_position_error_m, err);
+        c_.max_heading_error_deg = std::max(c_.max_heading_error_deg, heading);
+        if (err <= kPlaceTolM && heading <= kHeadingTolDeg)
+            ++c_.placed_as_recorded;
+        else
+            problem(who + ": enters " + fixed(err) + " m and " + fixed(heading) +
+                    " deg from its recorded state");
+    }
+}
+
+}  // namespace
+
+RealMapCheck check_real_map(const RealMapFolder& f, const std::string& sumo) {
+    RealMapCheck c;
+    Checker k(f, c);
+    k.lanes();
+    k.connections();
+    k.replay(sumo);
+    c.ok = c.problems.empty();
+    return c;
+}
+
+}  // namespace frenetix::sim

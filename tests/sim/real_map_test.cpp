@@ -1,0 +1,285 @@
+// Real maps made interactive: the lanelet network planned as SUMO edges, nodes and connections
+// (checked by hand on a constructed T junction), built by netconvert and read back, the
+// recorded vehicles placed as recorded, the checks failing when SUMO's network is off, the same
+// input giving the same files, and corpus maps of different kinds converted with every check.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <frenetix/common/angle.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
+#include <frenetix/sim/map_network.hpp>
+#include <frenetix/sim/net_lanelets.hpp>
+#include <frenetix/sim/real_map.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::Lanelet;
+
+/// A lanelet of width 3.5 m along `centre`.
+Lanelet strip(int id, const std::vector<Vec2>& centre) {
+    Lanelet l;
+    l.id = id;
+    l.left.points = offset_polyline(centre, 1.75);
+    l.right.points = offset_polyline(centre, -1.75);
+    l.types = {scenario::LaneletType::urban};
+    return l;
+}
+
+std::vector<Vec2> line(Vec2 a, Vec2 b, int n = 10) {
+    std::vector<Vec2> out;
+    for (int i = 0; i <= n; ++i)
+        out.push_back(a + (static_cast<double>(i) / n) * (b - a));
+    return out;
+}
+
+void neighbours(Lanelet& right, Lanelet& left) {
+    right.adjacent_left = scenario::Adjacent{left.id, scenario::DrivingDirection::same};
+    left.adjacent_right = scenario::Adjacent{right.id, scenario::DrivingDirection::same};
+}
+
+scenario::Obstacle car(int id, Vec2 start, Vec2 velocity, int first, int last) {
+    std::vector<scenario::State> states;
+    for (int k = first; k <= last; ++k) {
+        const double t = (k - first) * 0.1;
+        states.push_back(scenario::exact_state(start + t * velocity,
+                                               std::atan2(velocity.y, velocity.x),
+                                               std::hypot(velocity.x, velocity.y), k));
+    }
+    return scenario::rectangle_obstacle(id, scenario::ObstacleRole::dynamic_obstacle,
+                                        scenario::ObstacleType::car, 4.5, 1.8, std::move(states));
+}
+
+/// A T junction: two eastbound lanes (1 right, 2 left) into intersection 20 (straight 3 and 4,
+/// a left turn 5 of radius 10 m from lane 2), out on two eastbound lanes (6, 7) or north (8).
+/// Car 50 drives lane 1 straight through at 8 m/s from step 0; car 52 enters lane 2 at step 20;
+/// pedestrian 60 stands beside the road.
+scenario::Scenario t_junction() {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_RealMapTest-1_1_T-1";
+    d.meta.format_version = scenario::FormatVersion::v2020a;
+    std::vector<Vec2> turn;
+    for (int i = 0; i <= 18; ++i) {
+        const double phi = i * 5.0 * kPi / 180.0;
+        turn.push_back({90.0 + 10.0 * std::sin(phi), 13.5 - 10.0 * std::cos(phi)});
+    }
+    d.lanelets = {strip(1, line({0, 0}, {90, 0})),
+                  strip(2, line({0, 3.5}, {90, 3.5})),
+                  strip(3, line({90, 0}, {110, 0}, 4)),
+                  strip(4, line({90, 3.5}, {110, 3.5}, 4)),
+                  strip(5, turn),
+                  strip(6, line({110, 0}, {200, 0})),
+                  strip(7, line({110, 3.5}, {200, 3.5})),
+                  strip(8, line({100, 13.5}, {100, 100}))};
+    auto& l = d.lanelets;
+    neighbours(l[0], l[1]);
+    neighbours(l[2], l[3]);
+    neighbours(l[5], l[6]);
+    auto link = [&](int a, int b) {
+        l[static_cast<std::size_t>(a - 1)].successors.push_back(b);
+        l[static_cast<std::size_t>(b - 1)].predecessors.push_back(a);
+    };
+    link(1, 3), link(2, 4), link(2, 5), link(3, 6), link(4, 7), link(5, 8);
+    scenario::Intersection x;
+    x.id = 20;
+    x.incomings.push_back({21, {1, 2}, {}, {3, 4}, {5}, std::nullopt});
+    d.intersections.push_back(x);
+    d.obstacles.push_back(car(50, {40, 0}, {8, 0}, 0, 100));
+    d.obstacles.push_back(car(52, {5, 3.5}, {10, 0}, 20, 100));
+    auto walker = car(60, {50, -4}, {0, 0}, 0, 100);
+    walker.type = scenario::ObstacleType::pedestrian;
+    d.obstacles.push_back(walker);
+    scenario::PlanningProblem p;
+    p.id = 30;
+    p.initial_state = scenario::exact_state({10, 3.5}, 0.0, 8.0, 0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 150);
+    g.position = scenario::GoalRegion{{}, {scenario::Rectangle{20, 7, {100, 60}, kPi / 2}}, {}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d), "t_junction");
+}
+
+bool has_vertex(const std::vector<Vec2>& shape, Vec2 p) {
+    return std::any_of(shape.begin(), shape.end(), [p](Vec2 q) { return distance(p, q) < 1e-6; });
+}
+
+TEST(RealMap, InteractiveIdsWriteTheirPredictionPartAsI) {
+    EXPECT_EQ(interactive_id("DEU_Muc-2_1_T-1"), "DEU_Muc-2_1_I-1");
+    EXPECT_EQ(interactive_id("C-DEU_B471-1_3_T-1"), "C-DEU_B471-1_3_I-1");
+    EXPECT_EQ(interactive_id("USA_US101-1_1_S-1"), "USA_US101-1_1_I-1");
+    EXPECT_EQ(interactive_id("DEU_AAH1-2_76900_T-7049"), "DEU_AAH1-2_76900_I-7049");
+    EXPECT_EQ(interactive_id("ZAM_Test-1_2"), "ZAM_Test-1_2_I-1");
+    EXPECT_THROW((void)interactive_id("not an id"), std::invalid_argument);
+}
+
+TEST(RealMap, NetconvertsHeaderIsReplacedByAFixedOne) {
+    const std::string net =
+        "<?xml version=\"1.0\"?>\n\n<!-- generated on 2026-12-22 08:21:02 by "
+        "netconvert\n <input value=\"/tmp/x\"/> -->\n<net/>\n";
+    const std::string fixed = fixed_net_header(net, "a b");
+    EXPECT_EQ(fixed,
+              "<?xml version=\"1.0\"?>\n\n<!-- built from a CommonRoad map by frenetix "
+              "make-interactive with netconvert, options: a b -->\n<net/>\n");
+    EXPECT_EQ(fixed_net_header("<net/>", "--a"), "<net/>");
+}
+
+TEST(RealMap, NeighboursBecomeOneEdgeAndAnIntersectionOneJunctionWithItsPathsAsConnections) {
+    const auto s = t_junction();
+    const MapNetwork n = plan_network(s);
+    ASSERT_EQ(n.edges.size(), 3U);
+    EXPECT_EQ(n.edges[0].id, "1");
+    EXPECT_EQ(n.edges[0].lanelets, (std::vector<int>{1, 2}));
+    EXPECT_EQ(n.edges[1].lanelets, (std::vector<int>{6, 7}));
+    EXPECT_EQ(n.edges[2].lanelets, (std::vector<int>{8}));
+    EXPECT_EQ(n.interior, (std::vector<int>{3, 4, 5}));
+    EXPECT_EQ(n.lane_id(7), "6_1");
+    EXPECT_EQ(n.lane_id(5), "");
+    EXPECT_NEAR(n.edges[0].widths[1], 3.5, 1e-9);
+    EXPECT_NEAR(n.edges[0].speeds[0], 50.0 / 3.6, 1e-9);  // urban, no sign
+    // Dead ends at the three outer ends and one junction, every edge between two of them.
+    ASSERT_EQ(n.nodes.size(), 4U);
+    const MapNode& j = n.nodes[static_cast<std::size_t>(n.edges[0].to)];
+    EXPECT_EQ(j.intersection, 20);
+    EXPECT_EQ(n.edges[1].from, n.edges[0].to);
+    EXPECT_EQ(n.edges[2].from, n.edges[0].to);
+    // The junction's outline runs through every lane end at it.
+    for (const Vec2 p : {Vec2{90, -1.75}, Vec2{90, 1.75}, Vec2{90, 5.25}, Vec2{110, -1.75},
+                         Vec2{110, 5.25}, Vec2{101.75, 13.5}, Vec2{98.25, 13.5}})
+        EXPECT_TRUE(has_vertex(j.shape, p)) << p.x << "," << p.y;
+    // A dead end's outline is its cross-section.
+    const MapNode& start = n.nodes[static_cast<std::size_t>(n.edges[0].from)];
+    ASSERT_EQ(start.shape.size(), 2U);
+    EXPECT_TRUE(has_vertex(start.shape, {0, -1.75}) && has_vertex(start.shape, {0, 5.25}));
+    // Exactly the three paths through the junction, each with its interior lanelet's shape.
+    ASSERT_EQ(n.connections.size(), 3U);
+    const MapConnection left = n.connections[2];
+    EXPECT_EQ(left.from_edge, 0);
+    EXPECT_EQ(left.from_lane, 1);
+    EXPECT_EQ(left.to_edge, 2);
+    EXPECT_EQ(left.via, (std::vector<int>{5}));
+    EXPECT_EQ(left.shape, s.find_lanelet(5)->center);
+    EXPECT_TRUE(n.notes.empty());
+    EXPECT_NE(connections_xml(n).find("<connection from=\"8\"/>"), std::string::npos)
+        << "an edge without successors is said to have none";
+}
+
+TEST(RealMap, NeighboursThatDoNotShareTheirEndsStayApartAndAreNamed) {
+    auto d = t_junction().data();
+    d.lanelets[1].left.points.front().x += 2.0;  // lane 2 starts 2 m after lane 1
+    d.lanelets[1].right.points.front().x += 2.0;
+    const auto s = scenario::Scenario::create(std::move(d));
+    const MapNetwork n = plan_network(s);
+    EXPECT_EQ(n.edges.size(), 4U);
+    ASSERT_EQ(n.notes.size(), 1U);
+    EXPECT_NE(n.notes[0].find("lanelets 1 and 2"), std::string::npos) << n.notes[0];
+}
+
+class RealMapFolderTest : public ::testing::Test {
+  protected:
+    test::TempDir dir;
+};
+
+TEST_F(RealMapFolderTest, TheTJunctionConvertsWithEveryCheckPassingAndTheSameFilesTwice) {
+    const auto s = t_junction();
+    const RealMapFolder f = write_real_map(s, dir.path() / "a");
+    EXPECT_EQ(f.id, "ZAM_RealMapTest-1_1_I-1");
+    const RealMapCheck c = check_real_map(f);
+    std::string problems;
+    for (const auto& p : c.problems)
+        problems += p + "\n";
+    EXPECT_TRUE(c.ok) << problems;
+    EXPECT_EQ(c.lanes, 5);
+    EXPECT_GE(c.internal_lanes, 3);
+    EXPECT_LE(c.max_centre_deviation_m, 0.01);
+    EXPECT_LE(c.max_end_deviation_m, 0.01);
+    EXPECT_LE(c.max_internal_deviation_m, 0.01);
+    EXPECT_EQ(c.connections_expected, 3);
+    EXPECT_EQ(c.vehicles, 2);
+    EXPECT_EQ(c.placed_as_recorded, 2);
+    EXPECT_EQ(c.teleports, 0);
+    EXPECT_EQ(c.collisions, 0);
+    // Car 50 departs with its front on lane 1_0 where the recording has it, at 8 m/s.
+    ASSERT_EQ(f.traffic.departures.size(), 2U);
+    const auto& d = f.traffic.departures[0];
+    EXPECT_EQ(d.obstacle, 50);
+    EXPECT_EQ(d.lane, "1_0");
+    EXPECT_NEAR(d.pos, 42.25, 0.01);
+    EXPECT_EQ(d.route, (std::vector<std::string>{"1", "6"}));
+    EXPECT_EQ(f.traffic.departures[1].step, 20);
+    // The pedestrian stays in the scenario, replayed; the cars are SUMO's.
+    const auto in = load_interactive(f.folder);
+    EXPECT_TRUE(in.config.replay_obstacles);
+    EXPECT_EQ(in.config.presimulation_steps, 1);
+    ASSERT_EQ(in.scenario.obstacles().size(), 1U);
+    EXPECT_EQ(in.scenario.obstacles()[0].id, 60);
+    EXPECT_EQ(in.scenario.meta().benchmark_id, f.id);
+    // The same input, the same files.
+    const RealMapFolder again = write_real_map(s, dir.path() / "b");
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(f.folder)) {
+        names.insert(e.path().filename().string());
+        EXPECT_EQ(test::read_text(e.path()), test::read_text(again.folder / e.path().filename()))
+            << e.path().filename();
+    }
+    EXPECT_EQ(names,
+              (std::set<std::string>{f.id + ".cr.xml", f.id + ".net.xml", f.id + ".vehicle.rou.xml",
+                                     f.id + ".sumo.cfg", "simulation_config.yaml"}));
+}
+
+/// The net.xml with `from` replaced once by `to` (the test fails when it does not occur).
+void edit_net(const RealMapFolder& f, const std::string& from, const std::string& to) {
+    const fs::path net = f.folder / (f.id + ".net.xml");
+    const std::string edited = test::replace_once(test::read_text(net), from, to);
+    std::ofstream(net, std::ios::binary) << edited;  // opened after reading: it truncates
+}
+
+TEST_F(RealMapFolderTest, TheChecksFailForAShiftedLaneAndAMissingConnection) {
+    const RealMapFolder f = write_real_map(t_junction(), dir.path());
+    const std::string net = test::read_text(f.folder / (f.id + ".net.xml"));
+    // Lane 8_0 moved 20 cm east.
+    const std::regex lane8("<lane id=\"8_0\"[^>]*shape=\"([^\"]*)\"");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(net, m, lane8));
+    std::string moved;
+    std::istringstream pts(m[1].str());
+    for (std::string xy; pts >> xy;) {
+        const auto comma = xy.find(',');
+        moved += (moved.empty() ? "" : " ") + std::to_string(std::stod(xy.substr(0, comma)) + 0.2) +
+                 "," + xy.substr(comma + 1);
+    }
+    const std::string original = m[0].str();
+    const std::string shifted = test::replace_once(original, m[1].str(), moved);
+    edit_net(f, original, shifted);
+    RealMapCheck c = check_real_map(f);
+    EXPECT_FALSE(c.ok);
+    EXPECT_NEAR(c.max_centre_deviation_m, 0.2, 0.01);
+    EXPECT_TRUE(std::any_of(c.problems.begin(), c.problems.end(), [](const std::string& p) {
+        return p.find("lanelet 8: SUMO lane 8_0 is 0.200 m off") != std::string::npos;
+    }));
+    // The straight connection of lane 1_0 removed.
+    edit_net(f, shifted, original);
+    const std::regex straight("\\n *<connection from=\"1\" to=\"6\" fromLane=\"0\"[^\\n]*");
+    ASSERT_TRUE(std::regex_search(net, m, straight));
+    edit_net(f, m[0].str(), "");
+    c = check_real_map(f);
+    EXPECT_FALSE(c.ok);
+    EXPECT_EQ(c.connections_missing, 1);
+    EXPECT_NE(std::find(c.problems.begin(), c.problems.end(), "no SUMO connection 1_0 -> 6_0"),
+              c.problems.end());
+}
+
+}  // namespace
+}  // namespace frenetix::sim
