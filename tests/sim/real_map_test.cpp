@@ -159,10 +159,12 @@ TEST(RealMap, NeighboursBecomeOneEdgeAndAnIntersectionOneJunctionWithItsPathsAsC
     for (const Vec2 p : {Vec2{90, -1.75}, Vec2{90, 1.75}, Vec2{90, 5.25}, Vec2{110, -1.75},
                          Vec2{110, 5.25}, Vec2{101.75, 13.5}, Vec2{98.25, 13.5}})
         EXPECT_TRUE(has_vertex(j.shape, p)) << p.x << "," << p.y;
-    // A dead end's outline is its cross-section.
+    // A dead end's outline is its cross-section through its lanes' ends, in order, and back.
     const MapNode& start = n.nodes[static_cast<std::size_t>(n.edges[0].from)];
-    ASSERT_EQ(start.shape.size(), 2U);
-    EXPECT_TRUE(has_vertex(start.shape, {0, -1.75}) && has_vertex(start.shape, {0, 5.25}));
+    ASSERT_EQ(start.shape.size(), 4U);
+    EXPECT_NEAR(distance(start.shape[1], {0, 1.75}), 0.0, 1e-9);
+    EXPECT_NEAR(distance(start.shape[0], start.shape[2]), 7.0, 1e-9);
+    EXPECT_EQ(start.shape[3], start.shape[1]);
     // Exactly the three paths through the junction, each with its interior lanelet's shape.
     ASSERT_EQ(n.connections.size(), 3U);
     const MapConnection left = n.connections[2];
@@ -279,6 +281,34 @@ TEST_F(RealMapFolderTest, TheChecksFailForAShiftedLaneAndAMissingConnection) {
     EXPECT_EQ(c.connections_missing, 1);
     EXPECT_NE(std::find(c.problems.begin(), c.problems.end(), "no SUMO connection 1_0 -> 6_0"),
               c.problems.end());
+}
+
+// Three corpus maps of different kinds (a multi-lane highway, an urban T junction, a merge)
+// convert with every check passing, and the junction co-simulates to a valid solution.
+TEST_F(RealMapFolderTest, CorpusMapsOfThreeKindsConvertWithEveryCheckAndOneSimulatesValid) {
+    const auto corpus = test::corpus_dir();
+    if (!corpus)
+        GTEST_SKIP() << "no scenario corpus (../shared/scenarios or FRENETIX_SCENARIOS)";
+    for (const std::string id :
+         {"DEU_A9-1_2_T-1", "ZAM_Tjunction-1_129_T-1", "ZAM_Merge-1_1_T-1"}) {
+        const auto s = scenario::read_scenario(*corpus / "noninteractive" / (id + ".xml"));
+        const RealMapFolder f = write_real_map(s, dir.path());
+        const RealMapCheck c = check_real_map(f);
+        std::string problems;
+        for (const auto& p : c.problems)
+            problems += p + "\n";
+        EXPECT_TRUE(c.ok) << id << ":\n" << problems;
+        EXPECT_GT(c.lanes, 2) << id;
+        EXPECT_GT(c.vehicles, 1) << id;
+        EXPECT_EQ(c.placed_as_recorded, c.vehicles) << id;
+        EXPECT_EQ(c.connections_missing + c.connections_extra, 0) << id;
+    }
+    const fs::path folder = dir.path() / "ZAM_Tjunction-1_129_I-1";
+    const auto r =
+        test::run_command(std::string(FRENETIX_CLI_PATH) + " simulate '" + folder.string() +
+                          "' --out '" + (dir.path() / "out").string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
 }
 
 }  // namespace

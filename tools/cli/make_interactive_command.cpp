@@ -161,7 +161,7 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
         "turns left across traffic, turns right into it or crosses). The junction templates' "
         "lanelets are the lanes of the network netconvert builds.");
     auto* tmpl = cmd->add_option("--template", *name, "scenario template (or --from)");
-    cmd->add_option("--seed", *seed, "with --template: the seed (a whole number)");
+    auto* seed_opt = cmd->add_option("--seed", *seed, "with --template: the seed (a whole number)");
     cmd->add_option("--from", *from,
                     "a CommonRoad scenario whose map becomes the interactive scenario "
                     "OUT/<id with I-N for T-N>/: its lanelets as a SUMO network (neighbours as "
@@ -179,11 +179,12 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
     cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();
     cmd->add_option("--route-config", *config,
                     config_help("YAML with the route settings of the goal check", "route.yaml"));
-    cmd->callback([&action, name, seed, out, config, from] {
-        action = [name, seed, out, config, from] {
+    cmd->callback([&action, name, seed, out, config, from, tmpl, seed_opt] {
+        const bool generate = tmpl->count() > 0 && seed_opt->count() > 0;
+        action = [name, seed, out, config, from, generate] {
             if (!from->empty())
                 return make_from_map(*from, *out, *config);
-            if (name->empty() || seed->empty())
+            if (!generate)
                 throw std::invalid_argument(
                     "make-interactive needs --template and --seed, or "
                     "--from");

@@ -26,8 +26,9 @@ Vec2 centre_of(const std::vector<Segment>& segments) {
 
 namespace {
 
-/// The two points of `pts` farthest apart, in the order they appear.
-std::vector<Vec2> farthest_pair(const std::vector<Vec2>& pts) {
+/// The distinct points (1 cm apart) in their order along the line through the two farthest apart,
+/// then back to the second.
+std::vector<Vec2> along_section(const std::vector<Vec2>& pts) {
     std::size_t bi = 0, bj = 0;
     double best = -1.0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -39,12 +40,33 @@ std::vector<Vec2> farthest_pair(const std::vector<Vec2>& pts) {
             }
         }
     }
-    return {pts[bi], pts[bj]};
+    const Vec2 a = pts[bi], axis = pts[bj] - pts[bi];
+    std::vector<std::pair<double, Vec2>> placed;
+    for (const Vec2& p : pts)
+        placed.emplace_back(dot(p - a, axis), p);
+    std::stable_sort(placed.begin(), placed.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Vec2> out;
+    for (const auto& item : placed) {
+        const Vec2 p = item.second;
+        if (std::none_of(out.begin(), out.end(), [p](Vec2 q) { return distance(p, q) < 1e-2; }))
+            out.push_back(p);
+    }
+    // And back again: netconvert closes an outline from its last point to its first, and that
+    // chord would cut the lanes where the cross-section is not straight.
+    for (std::size_t i = out.size() - 1; i-- > 1;)
+        out.push_back(out[i]);
+    return out;
 }
 
 }  // namespace
 
-std::vector<Vec2> node_shape(const std::vector<Segment>& segments) {
+std::vector<Vec2> node_shape(const std::vector<Segment>& segments, bool junction) {
+    std::vector<Vec2> ends;
+    for (const auto& s : segments)
+        ends.insert(ends.end(), {s.a, s.b});
+    if (!junction)
+        return along_section(ends);
     const Vec2 c = centre_of(segments);
     struct Placed {
         double angle;
@@ -69,14 +91,14 @@ std::vector<Vec2> node_shape(const std::vector<Segment>& segments) {
         if (distinct.empty() || distance(distinct.back(), p) >= 1e-2)
             distinct.push_back(p);
     }
-    if (distinct.size() < 2)
-        return distinct;
+    if (distinct.size() < 3)
+        return along_section(ends);
     double perimeter = 0.0;
     for (std::size_t i = 0; i < distinct.size(); ++i)
         perimeter += distance(distinct[i], distinct[(i + 1) % distinct.size()]);
     // Thinner than 2 cm on average: a line, which netconvert takes as a cross-section.
-    if (distinct.size() < 3 || std::abs(signed_area(distinct)) < 0.01 * perimeter)
-        return farthest_pair(distinct);
+    if (std::abs(signed_area(distinct)) < 0.01 * perimeter)
+        return along_section(ends);
     return distinct;
 }
 

@@ -17,10 +17,11 @@ void append_line(std::vector<Vec2>& out, const std::vector<Vec2>& line);
 /// The mean of the segments' midpoints.
 [[nodiscard]] Vec2 centre_of(const std::vector<Segment>& segments);
 
-/// A node's outline through every lane end at it: the segments ordered counter-clockwise around
-/// their centre and joined; where they all lie on one line (a node between two edges that share a
-/// cross-section) the line through its two farthest points.
-[[nodiscard]] std::vector<Vec2> node_shape(const std::vector<Segment>& segments);
+/// A node's outline through every lane end at it. At a junction the segments ordered
+/// counter-clockwise around their centre and joined; where they all lie on one line, and at a
+/// node that is not a junction (edges meeting at one cross-section, splitting or merging), the
+/// polyline through the distinct end points in their order along the cross-section and back.
+[[nodiscard]] std::vector<Vec2> node_shape(const std::vector<Segment>& segments, bool junction);
 
 /// A point's place along a polyline: arc length of its closest point, signed distance (left
 /// positive) and the polyline's heading there.

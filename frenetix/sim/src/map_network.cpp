@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include <frenetix/common/polyline.hpp>
 #include <frenetix/sim/map_network.hpp>
 
 #include "map_geometry.hpp"
@@ -78,6 +79,7 @@ class Planner {
             for (const int p : l.predecessors)
                 successors_[p].insert(l.id);
         }
+        absorb_stubs();
     }
 
     MapNetwork run() {
@@ -116,6 +118,33 @@ class Planner {
     }
 
   private:
+    /// Lanelets shorter than a metre next to an intersection's interior belong to it: netconvert
+    /// cannot keep an edge that short (it cuts it to 0.1 m), a connection's shape can.
+    void absorb_stubs() {
+        constexpr double kStubM = 1.0;
+        std::map<int, std::vector<int>> predecessors;
+        for (const auto& [from, tos] : successors_)
+            for (const int to : tos)
+                predecessors[to].push_back(from);
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (const Lanelet& l : s_.lanelets()) {
+                if (interior_.contains(l.id) || polyline_length(l.center) >= kStubM)
+                    continue;
+                std::vector<int> near = predecessors[l.id];
+                if (const auto it = successors_.find(l.id); it != successors_.end())
+                    near.insert(near.end(), it->second.begin(), it->second.end());
+                for (const int n : near) {
+                    if (const auto x = interior_.find(n); x != interior_.end()) {
+                        interior_.emplace(l.id, x->second);
+                        grew = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
     [[nodiscard]] bool normal(int id) const {
         return s_.find_lanelet(id) != nullptr && !interior_.contains(id);
     }
@@ -310,7 +339,7 @@ class Planner {
         }
         for (std::size_t i = 0; i < net_.nodes.size(); ++i) {
             net_.nodes[i].position = centre_of(sections[i]);
-            net_.nodes[i].shape = node_shape(sections[i]);
+            net_.nodes[i].shape = node_shape(sections[i], net_.nodes[i].intersection >= 0);
         }
     }
 

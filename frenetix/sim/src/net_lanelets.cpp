@@ -113,7 +113,9 @@ NetGraph read_net(const fs::path& net) {
         else
             links.emplace_back(from, to);
     }
-    for (const auto& [from, to] : links) {
+    for (const auto& link : links) {
+        const std::string& from = link.first;
+        const std::string& to = link.second;
         const auto [lo, hi] = collapsed.contains(to)
                                   ? out_of_collapsed.equal_range(to)
                                   : std::pair(out_of_collapsed.end(), out_of_collapsed.end());
