@@ -184,12 +184,14 @@ void Checker::replay(const std::string& sumo) {
         last = std::max(last, g.time.end);
     const fs::path fcd = f_.folder / ".check_fcd.xml", stats = f_.folder / ".check_stats.xml",
                    log = f_.folder / ".check_sumo.log";
-    const int rc = run_tool(
-        {sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
-         std::to_string((last + 1) * s.dt()), "--fcd-output", fcd.string(), "--statistic-output",
-         stats.string(), "--time-to-teleport", "60", "--collision.action", "warn",
-         "--collision.check-junctions", "true", "--seed", "0"},
-        log);
+    const int rc = run_tool({sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
+                             std::to_string((last + 1) * s.dt()), "--fcd-output", fcd.string(),
+                             "--statistic-output", stats.string(), "--time-to-teleport", "60",
+                             "--collision.action", "warn", "--collision.check-junctions", "true",
+                             // A collision is two boxes overlapping, as the checker has it (by
+                             // default SUMO counts any gap under a vehicle's minGap).
+                             "--collision.mingap-factor", "0", "--seed", "0"},
+                            log);
     const std::string messages = read_text(log);
     const auto seen = first_seen(fcd);
     c_.teleports = statistic(stats, "teleports", "total");
