@@ -64,8 +64,8 @@ scenario::Obstacle car(int id, Vec2 start, Vec2 velocity, int first, int last) {
 
 /// A T junction: two eastbound lanes (1 right, 2 left) into intersection 20 (straight 3 and 4,
 /// a left turn 5 of radius 10 m from lane 2), out on two eastbound lanes (6, 7) or north (8).
-/// Car 50 drives lane 1 straight through at 8 m/s from step 0; car 52 enters lane 2 at step 20;
-/// pedestrian 60 stands beside the road.
+/// Car 50 drives lane 1 straight through at 8 m/s from step 0; car 52 enters lane 2 at step 20,
+/// car 53 lane 1 at step 160 (after the goal's last step); pedestrian 60 stands beside the road.
 scenario::Scenario t_junction() {
     scenario::ScenarioData d;
     d.meta.benchmark_id = "ZAM_RealMapTest-1_1_T-1";
@@ -98,6 +98,7 @@ scenario::Scenario t_junction() {
     d.intersections.push_back(x);
     d.obstacles.push_back(car(50, {40, 0}, {8, 0}, 0, 100));
     d.obstacles.push_back(car(52, {5, 3.5}, {10, 0}, 20, 100));
+    d.obstacles.push_back(car(53, {5, 0}, {10, 0}, 160, 170));  // after the goal's last step
     auto walker = car(60, {50, -4}, {0, 0}, 0, 100);
     walker.type = scenario::ObstacleType::pedestrian;
     d.obstacles.push_back(walker);
@@ -209,12 +210,12 @@ TEST_F(RealMapFolderTest, TheTJunctionConvertsWithEveryCheckPassingAndTheSameFil
     EXPECT_LE(c.max_end_deviation_m, 0.01);
     EXPECT_LE(c.max_internal_deviation_m, 0.01);
     EXPECT_EQ(c.connections_expected, 3);
-    EXPECT_EQ(c.vehicles, 2);
-    EXPECT_EQ(c.placed_as_recorded, 2);
+    EXPECT_EQ(c.vehicles, 3);
+    EXPECT_EQ(c.placed_as_recorded, 3);
     EXPECT_EQ(c.teleports, 0);
     EXPECT_EQ(c.collisions, 0);
     // Car 50 departs with its front on lane 1_0 where the recording has it, at 8 m/s.
-    ASSERT_EQ(f.traffic.departures.size(), 2U);
+    ASSERT_EQ(f.traffic.departures.size(), 3U);
     const auto& d = f.traffic.departures[0];
     EXPECT_EQ(d.obstacle, 50);
     EXPECT_EQ(d.lane, "1_0");

@@ -179,9 +179,12 @@ int statistic(const fs::path& stats, const char* element, const char* attribute)
 void Checker::replay(const std::string& sumo) {
     const auto& s = f_.original;
     const auto& p = s.planning_problems().front();
+    // To the goal's last step and every recorded vehicle's departure.
     int last = p.initial_state.time.start + 1;
     for (const auto& g : p.goal_states)
         last = std::max(last, g.time.end);
+    for (const auto& d : f_.traffic.departures)
+        last = std::max(last, d.step);
     const fs::path fcd = f_.folder / ".check_fcd.xml", stats = f_.folder / ".check_stats.xml",
                    log = f_.folder / ".check_sumo.log";
     const int rc = run_tool({sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
