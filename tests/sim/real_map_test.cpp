@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -242,6 +241,24 @@ TEST_F(RealMapFolderTest, TheTJunctionConvertsWithEveryCheckPassingAndTheSameFil
                                      f.id + ".sumo.cfg", "simulation_config.yaml"}));
 }
 
+/// The whole line of `text` holding `key` (the test fails when none does).
+std::string line_with(const std::string& text, const std::string& key) {
+    const auto at = text.find(key);
+    if (at == std::string::npos)
+        throw std::logic_error("no line with '" + key + "'");
+    const auto start = text.rfind('\n', at) + 1;
+    return text.substr(start, text.find('\n', at) - start);
+}
+
+/// The text between `open` and the next `close` after it.
+std::string between(const std::string& text, const std::string& open, const std::string& close) {
+    const auto a = text.find(open);
+    if (a == std::string::npos)
+        throw std::logic_error("no '" + open + "' in '" + text + "'");
+    const auto b = a + open.size();
+    return text.substr(b, text.find(close, b) - b);
+}
+
 /// The net.xml with `from` replaced once by `to` (the test fails when it does not occur).
 void edit_net(const RealMapFolder& f, const std::string& from, const std::string& to) {
     const fs::path net = f.folder / (f.id + ".net.xml");
@@ -252,19 +269,18 @@ void edit_net(const RealMapFolder& f, const std::string& from, const std::string
 TEST_F(RealMapFolderTest, TheChecksFailForAShiftedLaneAndAMissingConnection) {
     const RealMapFolder f = write_real_map(t_junction(), dir.path());
     const std::string net = test::read_text(f.folder / (f.id + ".net.xml"));
-    // Lane 8_0 moved 20 cm east.
-    const std::regex lane8("<lane id=\"8_0\"[^>]*shape=\"([^\"]*)\"");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(net, m, lane8));
+    // Lane 8_0 moved 20 cm east. (Found by hand, not std::regex: GCC 12 warns inside <regex> at
+    // -O1 with the sanitizers, which fails the ASan build.)
+    const std::string original = line_with(net, "<lane id=\"8_0\"");
+    const std::string shape = between(original, "shape=\"", "\"");
     std::string moved;
-    std::istringstream pts(m[1].str());
+    std::istringstream pts(shape);
     for (std::string xy; pts >> xy;) {
         const auto comma = xy.find(',');
         moved += (moved.empty() ? "" : " ") + std::to_string(std::stod(xy.substr(0, comma)) + 0.2) +
                  "," + xy.substr(comma + 1);
     }
-    const std::string original = m[0].str();
-    const std::string shifted = test::replace_once(original, m[1].str(), moved);
+    const std::string shifted = test::replace_once(original, shape, moved);
     edit_net(f, original, shifted);
     RealMapCheck c = check_real_map(f);
     EXPECT_FALSE(c.ok);
@@ -274,9 +290,7 @@ TEST_F(RealMapFolderTest, TheChecksFailForAShiftedLaneAndAMissingConnection) {
     }));
     // The straight connection of lane 1_0 removed.
     edit_net(f, shifted, original);
-    const std::regex straight("\\n *<connection from=\"1\" to=\"6\" fromLane=\"0\"[^\\n]*");
-    ASSERT_TRUE(std::regex_search(net, m, straight));
-    edit_net(f, m[0].str(), "");
+    edit_net(f, line_with(net, "<connection from=\"1\" to=\"6\" fromLane=\"0\"") + "\n", "");
     c = check_real_map(f);
     EXPECT_FALSE(c.ok);
     EXPECT_EQ(c.connections_missing, 1);
