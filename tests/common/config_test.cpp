@@ -41,6 +41,15 @@ TEST(Config, MissingUnknownAndMistypedKeysFailNamingThem) {
             n.finish();
         },
         "unknown key(s): typo");
+    // YAML allows a sequence as a key; it is none of ours (and used to escape as yaml-cpp's
+    // exception: the fuzzer's input tests/data/fuzz/route_config/non_scalar_key.yaml).
+    expect_message(
+        [] {
+            ConfigNode n = ConfigNode::load_text("a: 1\n? [x, y]\n: 2\n", "f.yaml");
+            (void)n.real("a");
+            n.finish();
+        },
+        "f.yaml: unknown key(s): <a non-scalar key>");
     expect_message(
         [] {
             ConfigNode n = ConfigNode::load_text("a: fast\n", "f.yaml");

@@ -142,7 +142,10 @@ bool ConfigNode::has(const std::string& key) const {
 void ConfigNode::finish() const {
     std::string unknown;
     for (const auto& kv : impl_->node) {
-        const std::string k = kv.first.as<std::string>();
+        // A key that is no scalar (a sequence or map as a key: YAML allows it) cannot be one of
+        // ours; as<std::string>() would throw yaml-cpp's own exception instead of ConfigError.
+        const std::string k =
+            kv.first.IsScalar() ? kv.first.as<std::string>() : "<a non-scalar key>";
         if (!impl_->read.count(k))
             unknown += (unknown.empty() ? "" : ", ") + k;
     }
