@@ -91,7 +91,8 @@ target_link_libraries(prediction_tests PRIVATE frenetix::prediction)
 
 if(FRENETIX_WITH_SUMO)
   frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp sim/cosimulation_test.cpp
-                    sim/generator_test.cpp sim/net_lanelets_test.cpp sim/real_map_test.cpp)
+                    sim/generator_test.cpp sim/net_lanelets_test.cpp sim/real_map_test.cpp
+                    sim/map_fixtures.cpp sim/random_traffic_test.cpp)
   target_link_libraries(sim_tests PRIVATE frenetix::sim)
   target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
     FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -13,6 +13,7 @@ frenetix_add_library(sim
   src/map_network.cpp
   src/map_network_xml.cpp
   src/recorded_traffic.cpp
+  src/random_traffic.cpp
   src/real_map_folder.cpp
   src/real_map_check.cpp
   src/tool_run.cpp)

@@ -84,20 +84,20 @@ std::string problems_json(const std::vector<std::string>& problems) {
     return out + "]";
 }
 
-/// `--from`: a real map made interactive, with its recorded traffic, and checked.
-int make_from_map(const std::string& file, const std::string& out,
-                  const std::string& route_config) {
-    const auto s = scenario::read_scenario(file);
-    const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
-    const sim::RealMapFolder f = sim::write_real_map(s, out);
-    sim::RealMapCheck c = sim::check_real_map(f);
-    // The goal reachable along a route of the lanelet graph, as the planner will look for it.
-    const auto written = scenario::read_scenario(f.folder / (f.id + ".cr.xml"));
-    const auto route =
-        curvilinear::analyze_route(written, written.planning_problems().front(), settings);
-    if (!route.route.found || !route.frame || !route.goal_covered) {
-        c.problems.push_back("no route to the goal: " + route.reason);
-        c.ok = false;
+/// What the traffic became: the recorded vehicles replayed (and why) and the routes repaired,
+/// or what the random traffic drew.
+std::string traffic_json(const sim::RealMapFolder& f) {
+    if (f.kind == sim::MapTraffic::random) {
+        const auto& r = f.random;
+        std::string entries = "[";
+        for (const auto& e : r.entries)
+            entries += (entries.size() > 1 ? ", " : "") + json_string(e);
+        return "\"traffic\": \"random\", \"seed\": " + std::to_string(r.seed) +
+               ", \"density_per_km\": " + json_number(r.density_per_km) +
+               ", \"entries\": " + entries +
+               "], \"departures\": " + std::to_string(r.departures.size()) +
+               ", \"cleared\": " + std::to_string(r.cleared.size()) +
+               ", \"presimulation_steps\": " + std::to_string(r.presimulation_steps);
     }
     std::string replayed = "[";
     for (const auto& [id, why] : f.traffic.replayed)
@@ -107,10 +107,29 @@ int make_from_map(const std::string& file, const std::string& out,
     int repaired = 0;
     for (const auto& d : f.traffic.departures)
         repaired += d.repaired ? 1 : 0;
+    return "\"traffic\": \"recorded\", \"routes_repaired\": " + std::to_string(repaired) +
+           ", \"replayed\": " + replayed + "]";
+}
+
+/// `--from`: a real map made interactive, with its recorded or random traffic, and checked.
+int make_from_map(const std::string& file, const std::string& out, const std::string& route_config,
+                  const sim::RealMapOptions& options) {
+    const auto s = scenario::read_scenario(file);
+    const auto settings = curvilinear::load_route_settings(config_file(route_config, "route.yaml"));
+    const sim::RealMapFolder f = sim::write_real_map(s, out, options);
+    sim::RealMapCheck c = sim::check_real_map(f);
+    // The goal reachable along a route of the lanelet graph, as the planner will look for it.
+    const auto written = scenario::read_scenario(f.folder / (f.id + ".cr.xml"));
+    const auto route =
+        curvilinear::analyze_route(written, written.planning_problems().front(), settings);
+    if (!route.route.found || !route.frame || !route.goal_covered) {
+        c.problems.push_back("no route to the goal: " + route.reason);
+        c.ok = false;
+    }
     std::cout << "{\"benchmark_id\": " << json_string(f.id)
               << ", \"from\": " << json_string(s.meta().benchmark_id)
               << ", \"folder\": " << json_string(f.folder.string())
-              << ", \"ok\": " << (c.ok ? "true" : "false") << ", \"traffic\": \"recorded\""
+              << ", \"ok\": " << (c.ok ? "true" : "false") << ", " << traffic_json(f)
               << ", \"edges\": " << f.network.edges.size()
               << ", \"nodes\": " << f.network.nodes.size() << ", \"lanes\": " << c.lanes
               << ", \"internal_lanes\": " << c.internal_lanes
@@ -125,8 +144,8 @@ int make_from_map(const std::string& file, const std::string& out,
               << ", \"placed_as_recorded\": " << c.placed_as_recorded
               << ", \"max_position_error_m\": " << json_number(c.max_position_error_m)
               << ", \"max_heading_error_deg\": " << json_number(c.max_heading_error_deg)
-              << ", \"routes_repaired\": " << repaired << ", \"teleports\": " << c.teleports
-              << ", \"collisions\": " << c.collisions << ", \"replayed\": " << replayed << "]"
+              << ", \"inserted\": " << c.inserted << ", \"teleports\": " << c.teleports
+              << ", \"collisions\": " << c.collisions
               << ", \"notes\": " << problems_json(f.network.notes)
               << ", \"problems\": " << problems_json(c.problems) << "}\n";
     if (!c.ok)
@@ -161,7 +180,10 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
         "turns left across traffic, turns right into it or crosses). The junction templates' "
         "lanelets are the lanes of the network netconvert builds.");
     auto* tmpl = cmd->add_option("--template", *name, "scenario template (or --from)");
-    auto* seed_opt = cmd->add_option("--seed", *seed, "with --template: the seed (a whole number)");
+    auto* seed_opt = cmd->add_option(
+        "--seed", *seed,
+        "the seed (a whole number): of the template, or with --from and --traffic random of the "
+        "traffic");
     cmd->add_option("--from", *from,
                     "a CommonRoad scenario whose map becomes the interactive scenario "
                     "OUT/<id with I-N for T-N>/: its lanelets as a SUMO network (neighbours as "
@@ -174,16 +196,29 @@ void add_make_interactive_command(CLI::App& app, Action& action) {
                     "collision, a route to the goal")
         ->excludes(tmpl)
         ->check(CLI::ExistingFile);
-    cmd->add_option("--traffic", *traffic, "with --from: the traffic (recorded)")
-        ->check(CLI::IsMember({"recorded"}));
+    cmd->add_option("--traffic", *traffic,
+                    "with --from: the traffic, recorded (default: the scenario's vehicles) or "
+                    "random (seeded by --seed, default 0: arrivals on every entry edge at the "
+                    "templates' densities and drivers, random routes, presimulated until the "
+                    "map is filled, the ego's entry kept clear; no obstacle of the scenario "
+                    "kept)")
+        ->check(CLI::IsMember({"recorded", "random"}));
     cmd->add_option("--out", *out, "folder to write the scenario folder into")->required();
     cmd->add_option("--route-config", *config,
                     config_help("YAML with the route settings of the goal check", "route.yaml"));
-    cmd->callback([&action, name, seed, out, config, from, tmpl, seed_opt] {
+    cmd->callback([&action, name, seed, out, config, from, traffic, tmpl, seed_opt] {
         const bool generate = tmpl->count() > 0 && seed_opt->count() > 0;
-        action = [name, seed, out, config, from, generate] {
-            if (!from->empty())
-                return make_from_map(*from, *out, *config);
+        const bool seeded = seed_opt->count() > 0;
+        action = [name, seed, out, config, from, traffic, generate, seeded] {
+            if (!from->empty()) {
+                sim::RealMapOptions options;
+                options.traffic =
+                    *traffic == "random" ? sim::MapTraffic::random : sim::MapTraffic::recorded;
+                if (seeded && options.traffic == sim::MapTraffic::recorded)
+                    throw std::invalid_argument("--seed: recorded traffic draws nothing");
+                options.seed = seeded ? parse_seed(*seed) : 0;
+                return make_from_map(*from, *out, *config, options);
+            }
             if (!generate)
                 throw std::invalid_argument(
                     "make-interactive needs --template and --seed, or "

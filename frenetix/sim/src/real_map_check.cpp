@@ -12,6 +12,7 @@
 #include <frenetix/sim/net_lanelets.hpp>
 #include <frenetix/sim/real_map.hpp>
 
+#include "generator_draw.hpp"
 #include "map_geometry.hpp"
 #include "tool_run.hpp"
 
@@ -178,27 +179,22 @@ int statistic(const fs::path& stats, const char* element, const char* attribute)
 
 void Checker::replay(const std::string& sumo) {
     const auto& s = f_.original;
-    const auto& p = s.planning_problems().front();
-    // To the goal's last step and every recorded vehicle's departure.
-    int last = p.initial_state.time.start + 1;
-    for (const auto& g : p.goal_states)
-        last = std::max(last, g.time.end);
-    for (const auto& d : f_.traffic.departures)
-        last = std::max(last, d.step);
     const fs::path fcd = f_.folder / ".check_fcd.xml", stats = f_.folder / ".check_stats.xml",
                    log = f_.folder / ".check_sumo.log";
-    const int rc = run_tool({sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
-                             std::to_string((last + 1) * s.dt()), "--fcd-output", fcd.string(),
-                             "--statistic-output", stats.string(), "--time-to-teleport", "60",
-                             "--collision.action", "warn", "--collision.check-junctions", "true",
-                             // A collision is two boxes overlapping, as the checker has it (by
-                             // default SUMO counts any gap under a vehicle's minGap).
-                             "--collision.mingap-factor", "0", "--seed", "0"},
-                            log);
+    const int rc =
+        run_tool({sumo, "-c", (f_.folder / (f_.id + ".sumo.cfg")).string(), "--end",
+                  xml_number(f_.replay_steps * s.dt()), "--fcd-output", fcd.string(),
+                  "--statistic-output", stats.string(), "--time-to-teleport", "60",
+                  "--collision.action", "warn", "--collision.check-junctions", "true",
+                  // A collision is two boxes overlapping, as the checker has it (by
+                  // default SUMO counts any gap under a vehicle's minGap).
+                  "--collision.mingap-factor", "0", "--seed", std::to_string(f_.sumo_seed)},
+                 log);
     const std::string messages = read_text(log);
     const auto seen = first_seen(fcd);
     c_.teleports = statistic(stats, "teleports", "total");
     c_.collisions = statistic(stats, "safety", "collisions");
+    c_.inserted = statistic(stats, "vehicles", "inserted");
     for (const auto& path : {fcd, stats, log})
         fs::remove(path);
     if (rc != 0) {
@@ -210,6 +206,8 @@ void Checker::replay(const std::string& sumo) {
         problem("the replay teleports " + std::to_string(c_.teleports) + " vehicles");
     if (c_.collisions != 0)
         problem("the replay has " + std::to_string(c_.collisions) + " collisions");
+    if (f_.kind == MapTraffic::random && c_.inserted <= 0)
+        problem("SUMO inserted none of the random traffic's vehicles");
     for (const auto& d : f_.traffic.departures) {
         ++c_.vehicles;
         const auto& o = *s.find_obstacle(d.obstacle);

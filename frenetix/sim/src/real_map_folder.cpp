@@ -106,58 +106,131 @@ int last_goal_step(const scenario::PlanningProblem& p) {
     return last;
 }
 
-std::string simulation_yaml(const std::string& id, const scenario::Scenario& s) {
+std::string simulation_yaml(const RealMapFolder& f) {
+    const auto& s = f.original;
     const auto& p = s.planning_problems().front();
-    // One presimulation step: SUMO inserts the vehicles departing at 0 in its first step, so
-    // that after it they stand where the recording has them at the scenario's first step.
+    const bool recorded = f.kind == MapTraffic::recorded;
+    // Recorded traffic: one presimulation step, since SUMO inserts the vehicles departing at 0 in
+    // its first step, so that after it they stand where the recording has them at the
+    // scenario's first step. Random traffic: long enough to fill the map.
     return "# Written by frenetix make-interactive --from " + s.meta().benchmark_id +
-           " (recorded traffic; the fields frenetix simulate reads, named as in CommonRoad's "
+           (recorded ? " (recorded traffic"
+                     : " (random traffic, seed " + std::to_string(f.random.seed)) +
+           "; the fields frenetix simulate reads, named as in CommonRoad's "
            "simulation_config.p).\ndt: " +
-           xml_number(s.dt()) + "\npresimulation_steps: 1\nsimulation_steps: " +
+           xml_number(s.dt()) + "\npresimulation_steps: " + std::to_string(f.presimulation_steps) +
+           "\nsimulation_steps: " +
            std::to_string(last_goal_step(p) - p.initial_state.time.start + 10) +
-           "\nrandom_seed: 0\nego_veh_length: 4.508\nego_veh_width: 1.61\n"
-           "replay_cr_obstacles: true\nscenario_name: " +
-           id + "\n";
+           "\nrandom_seed: " + std::to_string(f.sumo_seed) +
+           "\nego_veh_length: 4.508\nego_veh_width: 1.61\nreplay_cr_obstacles: " +
+           (recorded ? "true" : "false") + "\nscenario_name: " + f.id + "\n";
 }
 
 /// The scenario as the folder's .cr.xml: its interactive ID, of the obstacles only the
-/// replayed ones.
-scenario::Scenario interactive_scenario(const scenario::Scenario& s, const std::string& id,
-                                        const RecordedTraffic& t) {
+/// replayed ones (with random traffic none).
+scenario::Scenario interactive_scenario(const RealMapFolder& f) {
+    const auto& s = f.original;
     scenario::ScenarioData d = s.data();
-    d.meta.benchmark_id = id;
+    d.meta.benchmark_id = f.id;
     d.meta.format_version = scenario::FormatVersion::v2020a;
     d.meta.source += " | made interactive by frenetix make-interactive --from " +
-                     s.meta().benchmark_id + " (recorded traffic)";
+                     s.meta().benchmark_id +
+                     (f.kind == MapTraffic::recorded
+                          ? std::string(" (recorded traffic)")
+                          : " (random traffic, seed " + std::to_string(f.random.seed) + ")");
+    // Random traffic replaces all of the recording: SUMO's vehicles would drive through a
+    // replayed one.
     std::set<int> replayed;
-    for (const auto& [obstacle, why] : t.replayed)
+    for (const auto& [obstacle, why] : f.traffic.replayed)
         replayed.insert(obstacle);
     std::erase_if(d.obstacles,
                   [&](const scenario::Obstacle& o) { return !replayed.contains(o.id); });
     return scenario::Scenario::create(std::move(d), s.origin() + " (interactive)");
 }
 
+/// Random traffic: SUMO to the end of the presimulation, the vehicles then in the ego's way
+/// removed, again until none is (at most six rounds, as the templates do).
+void clear_ego_entry(RealMapFolder& f, const EgoEntry& ego, const std::string& sumo) {
+    const fs::path rou = f.folder / (f.id + ".vehicle.rou.xml"), fcd = f.folder / ".clear_fcd.xml",
+                   log = f.folder / ".clear_sumo.log";
+    for (int round = 0;; ++round) {
+        write_file_atomically(rou, random_routes_xml(f.random));
+        const int rc =
+            run_tool({sumo, "-c", (f.folder / (f.id + ".sumo.cfg")).string(), "--end",
+                      xml_number(f.presimulation_steps * f.original.dt()), "--fcd-output",
+                      fcd.string(), "--seed", std::to_string(f.sumo_seed)},
+                     log);
+        if (rc != 0) {
+            throw std::runtime_error(f.id + ": sumo failed over the presimulation (exit " +
+                                     std::to_string(rc) + "): " + read_text(log).substr(0, 2000));
+        }
+        const auto ids = in_the_ego_way(ego, last_fcd_poses(fcd));
+        if (ids.empty() || round == 6)
+            break;
+        const std::set<std::string> out(ids.begin(), ids.end());
+        std::erase_if(f.random.departures,
+                      [&](const RandomDeparture& d) { return out.contains(d.id); });
+        f.random.cleared.insert(f.random.cleared.end(), ids.begin(), ids.end());
+    }
+    fs::remove(fcd);
+    fs::remove(log);
+}
+
+void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& o) {
+    const auto& s = f.original;
+    const auto& p = s.planning_problems().front();
+    const int simulation_steps = last_goal_step(p) - p.initial_state.time.start + 10;
+    if (o.traffic == MapTraffic::recorded) {
+        f.traffic = recorded_traffic(s, f.network, net);
+        int last = p.initial_state.time.start + 1;
+        for (const auto& g : p.goal_states)
+            last = std::max(last, g.time.end);
+        for (const auto& d : f.traffic.departures)
+            last = std::max(last, d.step);
+        f.replay_steps = last + 1;
+        write_file_atomically(f.folder / (f.id + ".vehicle.rou.xml"), f.traffic.routes_xml);
+        write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
+        return;
+    }
+    const EgoEntry ego{p.initial_state.position, p.initial_state.orientation.value(),
+                       p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0};
+    f.random = draw_random_traffic(f.network, o.seed, simulation_steps, s.dt());
+    f.presimulation_steps = f.random.presimulation_steps;
+    f.replay_steps = f.presimulation_steps + simulation_steps;
+    write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
+    clear_ego_entry(f, ego, o.sumo);
+}
+
 }  // namespace
 
 RealMapFolder write_real_map(const scenario::Scenario& s, const fs::path& out,
-                             const std::string& netconvert) {
+                             const RealMapOptions& options) {
     if (s.planning_problems().size() != 1) {
         throw std::runtime_error(s.origin() + ": has " +
                                  std::to_string(s.planning_problems().size()) +
                                  " planning problems; an interactive scenario has one");
     }
-    RealMapFolder r{{}, interactive_id(s.meta().benchmark_id), {}, {}, s};
+    RealMapFolder r{.folder = {},
+                    .id = interactive_id(s.meta().benchmark_id),
+                    .network = {},
+                    .traffic = {},
+                    .original = s,
+                    .kind = options.traffic,
+                    .random = {},
+                    .presimulation_steps = 1,
+                    .replay_steps = 0,
+                    .sumo_seed = 0};
+    // SUMO's seed: a whole number it takes (as the templates write theirs).
+    r.sumo_seed = static_cast<int>(options.seed % 100000);
     r.folder = out / r.id;
     fs::create_directories(r.folder);
-    r.network = plan_network(s, recorded_speeds(s));
-    build_net(r.network, r.folder, r.id, netconvert);
+    r.network = plan_network(
+        s, options.traffic == MapTraffic::recorded ? recorded_speeds(s) : std::map<int, double>{});
+    build_net(r.network, r.folder, r.id, options.netconvert);
     const NetGraph net = read_net(r.folder / (r.id + ".net.xml"));
-    r.traffic = recorded_traffic(s, r.network, net);
-    scenario::write_scenario(interactive_scenario(s, r.id, r.traffic),
-                             r.folder / (r.id + ".cr.xml"));
-    write_file_atomically(r.folder / (r.id + ".vehicle.rou.xml"), r.traffic.routes_xml);
-    write_file_atomically(r.folder / (r.id + ".sumo.cfg"), sumo_config(r.id, s.dt()));
-    write_file_atomically(r.folder / "simulation_config.yaml", simulation_yaml(r.id, s));
+    write_traffic(r, net, options);
+    scenario::write_scenario(interactive_scenario(r), r.folder / (r.id + ".cr.xml"));
+    write_file_atomically(r.folder / "simulation_config.yaml", simulation_yaml(r));
     return r;
 }
 

@@ -1,0 +1,150 @@
+// Random traffic on a converted map: arrivals on every entry edge at the drawn density, routes
+// along the network's connections, the presimulation as long as the traffic takes to reach the
+// ego, the ego's entry cleared, and the folder passing its checks with the same files twice.
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <frenetix/common/angle.hpp>
+#include <frenetix/sim/interactive_scenario.hpp>
+#include <frenetix/sim/map_network.hpp>
+#include <frenetix/sim/random_traffic.hpp>
+#include <frenetix/sim/real_map.hpp>
+
+#include "../support/test_support.hpp"
+#include "map_fixtures.hpp"
+
+namespace frenetix::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using test_maps::t_junction;
+
+constexpr double kDt = 0.1;
+const EgoEntry kEgo{{10.0, 3.5}, 0.0, 8.0};  // the T junction's planning problem
+
+TEST(RandomTraffic, ArrivalsEnterAtTheEntryAtTheDrawnDensityAndFollowTheConnections) {
+    const MapNetwork n = plan_network(t_junction());
+    const RandomTraffic t = draw_random_traffic(n, 11, 20000, kDt);
+    EXPECT_EQ(t.entries, (std::vector<std::string>{"1"}));  // 6 and 8 are successors
+    EXPECT_GE(t.density_per_km, 8.0);
+    EXPECT_LT(t.density_per_km, 20.0);
+    // Poisson arrivals: two lanes at density x 80 % of 50 km/h, within four standard deviations.
+    const double duration = (t.presimulation_steps + 20000) * kDt;
+    const double expected = 2.0 * t.density_per_km / 1000.0 * 0.8 * (50.0 / 3.6) * duration;
+    EXPECT_NEAR(static_cast<double>(t.departures.size()), expected, 4.0 * std::sqrt(expected));
+    std::map<std::vector<std::string>, int> routes;
+    int trucks = 0;
+    double last = 0.0;
+    for (const auto& d : t.departures) {
+        EXPECT_GE(d.time, last);
+        EXPECT_LT(d.time, duration);
+        last = d.time;
+        ++routes[d.route];
+        trucks += d.truck ? 1 : 0;
+    }
+    // Straight on or the left turn, the only two ways through the junction, both drawn.
+    ASSERT_EQ(routes.size(), 2U);
+    EXPECT_GT((routes[{"1", "6"}]), 0);
+    EXPECT_GT((routes[{"1", "8"}]), 0);
+    const double share = static_cast<double>(trucks) / static_cast<double>(t.departures.size());
+    EXPECT_NEAR(share, 0.1, 0.03);
+}
+
+TEST(RandomTraffic, TheSameSeedDrawsTheSameTrafficAndAnotherSeedOther) {
+    const MapNetwork n = plan_network(t_junction());
+    const auto a = random_routes_xml(draw_random_traffic(n, 5, 200, kDt));
+    EXPECT_EQ(a, random_routes_xml(draw_random_traffic(n, 5, 200, kDt)));
+    EXPECT_NE(a, random_routes_xml(draw_random_traffic(n, 6, 200, kDt)));
+    EXPECT_NE(a.find("<vType id=\"car\""), std::string::npos);
+    EXPECT_NE(a.find("<route edges=\"1 "), std::string::npos);
+}
+
+TEST(RandomTraffic, ThePresimulationLastsWhatTrafficTakesToReachEveryEdgesEnd) {
+    // The farthest end is edge 6's: 90 m of edge 1, the 20 m straight through the junction and
+    // 90 m of edge 6 at 50 km/h, 14.4 s; the left turn's end (90 + 15.7 + 86.5 m) is nearer.
+    // ceil(1.2 x 14.4 s / 0.1 s) = 173 steps, plus 50.
+    EXPECT_EQ(draw_random_traffic(plan_network(t_junction()), 1, 100, kDt).presimulation_steps,
+              223);
+    // At half the speed twice as long: ceil(1.2 x 28.8 / 0.1) = 346, plus 50.
+    SpeedDefaults slow;
+    slow.urban_mps = 25.0 / 3.6;
+    const MapNetwork n = plan_network(t_junction(), {}, slow);
+    EXPECT_EQ(draw_random_traffic(n, 1, 100, kDt).presimulation_steps, 396);
+}
+
+TEST(RandomTraffic, VehiclesInTheEgosWayAreThoseItCouldNotAvoidOrTheyCouldNotBrakeFor) {
+    // The ego at the origin heading east (SUMO's angle 90: clockwise from north); a vehicle's
+    // pose is its front, its centre 2.3 m behind.
+    const EgoEntry ego{{0.0, 0.0}, 0.0, 8.0};
+    const std::vector<FcdPose> vs = {
+        {"behind", {-12.0, 0.0}, 90.0, 5.0},        // centre 14.3 m behind, within 2.5+10+8
+        {"far_behind", {-30.0, 0.0}, 90.0, 5.0},    // 32.3 m behind, beyond 20.5
+        {"fast_behind", {-30.0, 0.0}, 90.0, 20.0},  // beyond 20.5 but within 2.5+40+8
+        {"ahead", {20.0, 3.5}, 90.0, 10.0},         // 17.7 m ahead in the next lane
+        {"far_ahead", {30.0, 0.0}, 90.0, 10.0},     // 27.7 m ahead: beyond 22.5
+        {"oncoming", {10.0, -3.5}, 270.0, 10.0},    // opposite way, 12.8 m off: not in the way
+        {"crossing", {2.0, -1.5}, 0.0, 3.0},        // northbound, centre 4.3 m from the ego
+        {"beside", {10.0, 6.0}, 90.0, 8.0}};        // 6 m across: another lane than the next
+    EXPECT_EQ(in_the_ego_way(ego, vs),
+              (std::vector<std::string>{"behind", "fast_behind", "ahead", "crossing"}));
+}
+
+class RandomMapFolderTest : public ::testing::Test {
+  protected:
+    test::TempDir dir;
+};
+
+/// SUMO run over the folder's presimulation, the vehicles at its end.
+std::vector<FcdPose> at_presimulation_end(const RealMapFolder& f, const fs::path& fcd) {
+    const auto r = test::run_command("sumo -c '" + (f.folder / (f.id + ".sumo.cfg")).string() +
+                                     "' --end " + std::to_string(f.presimulation_steps * kDt) +
+                                     " --fcd-output '" + fcd.string() + "' --seed " +
+                                     std::to_string(f.sumo_seed) + " --no-step-log true");
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    return last_fcd_poses(fcd);
+}
+
+TEST_F(RandomMapFolderTest, TheTJunctionWithRandomTrafficPassesItsChecksWithTheEgosEntryClear) {
+    std::size_t cleared = 0;
+    for (const std::uint64_t seed : {1U, 2U, 3U}) {
+        RealMapOptions o;
+        o.traffic = MapTraffic::random;
+        o.seed = seed;
+        const fs::path out = dir.path() / std::to_string(seed);
+        const RealMapFolder f = write_real_map(t_junction(), out, o);
+        const RealMapCheck c = check_real_map(f);
+        std::string problems;
+        for (const auto& p : c.problems)
+            problems += p + "\n";
+        EXPECT_TRUE(c.ok) << "seed " << seed << ":\n" << problems;
+        EXPECT_GT(c.inserted, 0);
+        EXPECT_EQ(c.teleports, 0);
+        EXPECT_EQ(c.collisions, 0);
+        EXPECT_EQ(c.vehicles, 0);  // no recorded vehicle to place
+        EXPECT_TRUE(in_the_ego_way(kEgo, at_presimulation_end(f, out / "fcd.xml")).empty())
+            << "seed " << seed;
+        cleared += f.random.cleared.size();
+        // No obstacle of the recording stays: SUMO's vehicles would drive through it.
+        const auto in = load_interactive(f.folder);
+        EXPECT_TRUE(in.scenario.obstacles().empty());
+        EXPECT_FALSE(in.config.replay_obstacles);
+        EXPECT_EQ(in.config.presimulation_steps, 223);
+        EXPECT_EQ(in.config.random_seed, static_cast<int>(seed));
+        // The same options, the same files.
+        const RealMapFolder again = write_real_map(t_junction(), out / "again", o);
+        for (const auto& e : fs::directory_iterator(f.folder)) {
+            EXPECT_EQ(test::read_text(e.path()),
+                      test::read_text(again.folder / e.path().filename()))
+                << e.path().filename();
+        }
+    }
+    EXPECT_GT(cleared, 0U) << "no seed put a vehicle in the ego's way: the clearing is untested";
+}
+
+}  // namespace
+}  // namespace frenetix::sim
