@@ -8,16 +8,25 @@
 # become interactive folders with their recorded traffic (make-interactive --from), each checked
 # (SUMO's lanes on the lanelets, the connections the successors, the vehicles where recorded, a
 # replay without teleport or collision); OUT/converted.jsonl has each one's checks.
-#   tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]
+#   tools/make_interactive_corpus.sh --from DIR [--random] N OUT [FRENETIX]
+# With --random the traffic is random instead (make-interactive --traffic random), the k-th
+# scenario seeded k: the same N gives the same corpus.
 # Exit 0 when all N pass, 1 when some were rejected, 2 on bad usage.
 set -euo pipefail
 
 if [[ "${1:-}" == "--from" ]]; then
-    dir="${2:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
-    n="${3:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
-    out="${4:?usage: tools/make_interactive_corpus.sh --from DIR N OUT [FRENETIX]}"
+    usage="usage: tools/make_interactive_corpus.sh --from DIR [--random] N OUT [FRENETIX]"
+    dir="${2:?$usage}"
+    shift 2
+    random=0
+    if [[ "${1:-}" == "--random" ]]; then
+        random=1
+        shift
+    fi
+    n="${1:?$usage}"
+    out="${2:?$usage}"
     here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-    bin="${5:-${FRENETIX:-$here/../build/bin/frenetix}}"
+    bin="${3:-${FRENETIX:-$here/../build/bin/frenetix}}"
     [[ -d "$dir" ]] || { echo "no folder '$dir'" >&2; exit 2; }
     [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "N must be a positive whole number, not '$n'" >&2; exit 2; }
     [[ -x "$bin" ]] || { echo "no frenetix binary at '$bin' (build first, or pass it)" >&2; exit 2; }
@@ -26,7 +35,10 @@ if [[ "${1:-}" == "--from" ]]; then
     made=0 rejected=0 total=0
     while IFS= read -r f; do
         total=$((total + 1))
-        if line="$("$bin" make-interactive --from "$f" --out "$out" 2> "$out/.last.err")"; then
+        traffic=()
+        [[ $random -eq 0 ]] || traffic=(--traffic random --seed "$total")
+        if line="$("$bin" make-interactive --from "$f" "${traffic[@]}" --out "$out" \
+            2> "$out/.last.err")"; then
             made=$((made + 1))
         else
             rejected=$((rejected + 1))

@@ -182,6 +182,32 @@ void edit_net(const RealMapFolder& f, const std::string& from, const std::string
     std::ofstream(net, std::ios::binary) << edited;  // opened after reading: it truncates
 }
 
+TEST_F(RealMapFolderTest, VerticesCloserThanNetconvertKeepsAreMergedSoTheLaneStaysOnItsLanelet) {
+    // Lanelet 8 (north from the junction) with a kink of two vertices 9.4 cm apart: netconvert
+    // drops a vertex within 0.1 m of the one before, which would move the lane 8 cm there.
+    auto d = t_junction().data();
+    std::vector<Vec2> centre = test_maps::line({100, 13.5}, {100, 100});
+    centre.insert(centre.begin() + 6, Vec2{100.08, centre[5].y + 0.05});
+    d.lanelets[7] = test_maps::strip(8, centre);
+    d.lanelets[7].predecessors = {5};
+    const auto s = scenario::Scenario::create(std::move(d));
+    // The pair becomes its midpoint, each of the two within 4.7 cm of the shape written.
+    const std::string edges = edges_xml(plan_network(s));
+    EXPECT_NE(
+        line_with(edges,
+                  "<lane index=\"0\" width=\"3.5000\" speed=\"13.8889\" shape=\"100.0000,13.5000")
+            .find(" 100.0400,56.7750 "),
+        std::string::npos)
+        << edges;
+    const RealMapFolder f = write_real_map(s, dir.path());
+    const RealMapCheck c = check_real_map(f);
+    std::string problems;
+    for (const auto& p : c.problems)
+        problems += p + "\n";
+    EXPECT_TRUE(c.ok) << problems;
+    EXPECT_LE(c.max_centre_deviation_m, 0.05);
+}
+
 TEST_F(RealMapFolderTest, TheChecksFailForAShiftedLaneAndAMissingConnection) {
     const RealMapFolder f = write_real_map(t_junction(), dir.path());
     const std::string net = test::read_text(f.folder / (f.id + ".net.xml"));

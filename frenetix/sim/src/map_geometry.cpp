@@ -131,4 +131,17 @@ double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     return worst;
 }
 
+std::vector<Vec2> merge_close_vertices(const std::vector<Vec2>& line, double gap) {
+    if (line.size() < 3)
+        return line;
+    std::vector<Vec2> out = {line.front()};
+    for (std::size_t i = 1; i < line.size(); ++i) {
+        if (distance(out.back(), line[i]) >= gap || (out.size() == 1 && i + 1 == line.size()))
+            out.push_back(line[i]);  // far enough, or the two ends of a line shorter than gap
+        else
+            out.back() = 0.5 * (out.back() + line[i]);
+    }
+    return out;
+}
+
 }  // namespace frenetix::sim

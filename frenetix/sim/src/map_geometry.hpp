@@ -30,6 +30,13 @@ struct LinePlace {
 };
 [[nodiscard]] LinePlace place_on(const std::vector<Vec2>& line, Vec2 p);
 
+/// The polyline with every two consecutive vertices at least `gap` apart, as netconvert needs
+/// them: it drops a vertex within 0.1 m of the one before, which moves the lane by up to the
+/// kink there. A close pair becomes its midpoint, both within gap / 2 of the result (an end too:
+/// it moves by less than gap / 2, where dropping the vertex beside it would move the lane by up
+/// to gap).
+[[nodiscard]] std::vector<Vec2> merge_close_vertices(const std::vector<Vec2>& line, double gap);
+
 /// The larger of the two directed Hausdorff distances between polylines (each vertex of one to
 /// the other polyline).
 [[nodiscard]] double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b);

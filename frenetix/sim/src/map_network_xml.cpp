@@ -5,6 +5,7 @@
 #include <frenetix/sim/map_network.hpp>
 
 #include "generator_draw.hpp"
+#include "map_geometry.hpp"
 
 namespace frenetix::sim {
 
@@ -15,6 +16,13 @@ std::string points(const std::vector<Vec2>& line) {
     for (const Vec2& p : line)
         out += (out.empty() ? "" : " ") + xml_number(p.x) + "," + xml_number(p.y);
     return out;
+}
+
+/// A lane's or connection's shape: netconvert drops a vertex within 0.1 m (its POSITION_EPS) of
+/// the one before, so close pairs are merged first (0.1 mm of margin for the rounding to 4
+/// decimals).
+std::string line_points(const std::vector<Vec2>& line) {
+    return points(merge_close_vertices(line, 0.1001));
 }
 
 }  // namespace
@@ -42,7 +50,7 @@ std::string edges_xml(const MapNetwork& n) {
         for (std::size_t k = 0; k < e.lanelets.size(); ++k) {
             out += "    <lane index=\"" + std::to_string(k) + "\" width=\"" +
                    xml_number(e.widths[k]) + "\" speed=\"" + xml_number(e.speeds[k]) +
-                   "\" shape=\"" + points(e.centres[k]) + "\"/>\n";
+                   "\" shape=\"" + line_points(e.centres[k]) + "\"/>\n";
         }
         out += "  </edge>\n";
     }
@@ -57,7 +65,7 @@ std::string connections_xml(const MapNetwork& n) {
         out += "  <connection from=\"" + n.edges[static_cast<std::size_t>(c.from_edge)].id +
                "\" to=\"" + n.edges[static_cast<std::size_t>(c.to_edge)].id + "\" fromLane=\"" +
                std::to_string(c.from_lane) + "\" toLane=\"" + std::to_string(c.to_lane) + "\"" +
-               (c.shape.empty() ? "" : " shape=\"" + points(c.shape) + "\"") + "/>\n";
+               (c.shape.empty() ? "" : " shape=\"" + line_points(c.shape) + "\"") + "/>\n";
     }
     // An edge named without a target has no successors: netconvert would otherwise connect it
     // to whatever leaves its end node.
