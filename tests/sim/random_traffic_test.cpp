@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/common/angle.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
 #include <frenetix/sim/interactive_scenario.hpp>
 #include <frenetix/sim/map_network.hpp>
 #include <frenetix/sim/random_traffic.hpp>
@@ -89,9 +90,15 @@ TEST(RandomTraffic, VehiclesInTheEgosWayAreThoseItCouldNotAvoidOrTheyCouldNotBra
         {"far_ahead", {30.0, 0.0}, 90.0, 10.0},     // 27.7 m ahead: beyond 22.5
         {"oncoming", {10.0, -3.5}, 270.0, 10.0},    // opposite way, 12.8 m off: not in the way
         {"crossing", {2.0, -1.5}, 0.0, 3.0},        // northbound, centre 4.3 m from the ego
-        {"beside", {10.0, 6.0}, 90.0, 8.0}};        // 6 m across: another lane than the next
-    EXPECT_EQ(in_the_ego_way(ego, vs),
-              (std::vector<std::string>{"behind", "fast_behind", "ahead", "crossing"}));
+        {"beside", {10.0, 6.0}, 90.0, 8.0},         // 6 m across: another lane than the next
+        // Standing 25 m ahead, turned away: the ego at 8 m/s passes it 1.3 m off after 3 s.
+        {"standing", {25.0, 1.0}, 0.0, 0.0},
+        // Northbound at 8 m/s from 24 m south of the ego's path at x = 24: both there at 3 s.
+        {"meets", {24.0, -21.7}, 0.0, 8.0},
+        // The same 6 m further east: it crosses the path at 3 s, 6 m ahead of the ego.
+        {"crosses_ahead", {30.0, -21.7}, 0.0, 8.0}};
+    EXPECT_EQ(in_the_ego_way(ego, vs), (std::vector<std::string>{"behind", "fast_behind", "ahead",
+                                                                 "crossing", "standing", "meets"}));
 }
 
 class RandomMapFolderTest : public ::testing::Test {
@@ -144,6 +151,32 @@ TEST_F(RandomMapFolderTest, TheTJunctionWithRandomTrafficPassesItsChecksWithTheE
         }
     }
     EXPECT_GT(cleared, 0U) << "no seed put a vehicle in the ego's way: the clearing is untested";
+}
+
+// The command line: --traffic random with --seed writes a folder that passes its checks and
+// co-simulates to its last step; a seed for recorded traffic is bad usage.
+TEST_F(RandomMapFolderTest, MakeInteractiveWritesRandomTrafficThatSimulateRuns) {
+    const fs::path file = dir.path() / "t_junction.xml";
+    scenario::write_scenario(t_junction(), file);
+    const std::string cli = std::string(FRENETIX_CLI_PATH) + " make-interactive --from '" +
+                            file.string() + "' --out '" + (dir.path() / "out").string() + "'";
+    const auto made = test::run_command(cli + " --traffic random --seed 4");
+    EXPECT_EQ(made.exit_code, 0) << made.out << made.err;
+    EXPECT_NE(made.out.find("\"ok\": true, \"traffic\": \"random\", \"seed\": 4"),
+              std::string::npos)
+        << made.out;
+    EXPECT_NE(made.out.find("\"entries\": [\"1\"]"), std::string::npos) << made.out;
+    const auto bad = test::run_command(cli + " --seed 4");
+    EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
+    EXPECT_NE(bad.err.find("--seed: recorded traffic draws nothing"), std::string::npos) << bad.err;
+    const auto sim = test::run_command(std::string(FRENETIX_CLI_PATH) + " simulate '" +
+                                       (dir.path() / "out" / "ZAM_RealMapTest-1_1_I-1").string() +
+                                       "' --out '" + (dir.path() / "sim").string() + "'");
+    // It runs to its end with SUMO (exit 0 valid, 1 not: here the left turn through the random
+    // traffic misses the goal window) and writes the simulated scenario.
+    EXPECT_TRUE(sim.exit_code == 0 || sim.exit_code == 1) << sim.out << sim.err;
+    EXPECT_NE(sim.out.find("\"steps\": 150"), std::string::npos) << sim.out << sim.err;
+    EXPECT_TRUE(fs::exists(dir.path() / "sim" / "ZAM_RealMapTest-1_1_I-1_simulated.xml"));
 }
 
 }  // namespace

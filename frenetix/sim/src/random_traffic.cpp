@@ -201,21 +201,42 @@ std::vector<FcdPose> last_fcd_poses(const std::filesystem::path& fcd) {
     return out;
 }
 
+namespace {
+
+/// Whether two bodies moving straight at constant speed from `a` and `b` come within `gap` of
+/// each other over `horizon` seconds (sampled every 0.1 s).
+bool meet(Vec2 a, Vec2 va, Vec2 b, Vec2 vb, double horizon, double gap) {
+    for (int k = 0; k * 0.1 <= horizon + 1e-9; ++k) {
+        const double t = k * 0.1;
+        if (distance(a + t * va, b + t * vb) < gap)
+            return true;
+    }
+    return false;
+}
+
+}  // namespace
+
 std::vector<std::string> in_the_ego_way(const EgoEntry& ego, const std::vector<FcdPose>& vehicles) {
     constexpr double kEgoHalf = 2.5, kCentreBehindFront = 2.3;
+    constexpr double kHorizonS = 3.0, kMeetGapM = 3.0;
     const Vec2 along{std::cos(ego.heading), std::sin(ego.heading)};
     const Vec2 left{-along.y, along.x};
     std::vector<std::string> ids;
     for (const auto& v : vehicles) {
         const double theta = (90.0 - v.angle_deg) * kPi / 180.0;
-        const Vec2 centre = v.front - kCentreBehindFront * Vec2{std::cos(theta), std::sin(theta)};
+        const Vec2 heading{std::cos(theta), std::sin(theta)};
+        const Vec2 centre = v.front - kCentreBehindFront * heading;
         const Vec2 rel = centre - ego.position;
         const double dx = dot(rel, along), dy = dot(rel, left);
         const bool same_way = std::abs(wrap_to_pi(theta - ego.heading)) < kPi / 3.0;
         const double behind = kEgoHalf + 2.0 * v.speed + 8.0;
         const bool close = std::hypot(dx, dy) < 6.0;
         const bool in_lane = same_way && std::abs(dy) < 5.0 && dx > -behind && dx < kEgoHalf + 20.0;
-        if (close || in_lane)
+        // Crossing, oncoming or standing in its path: the two driving straight on meet within
+        // 3 s (a vehicle in the neighbouring lane, 3.5 m across, passes).
+        const bool crossing =
+            meet(ego.position, ego.speed * along, centre, v.speed * heading, kHorizonS, kMeetGapM);
+        if (close || in_lane || crossing)
             ids.push_back(v.id);
     }
     return ids;

@@ -64,9 +64,11 @@ struct FcdPose {
 [[nodiscard]] std::vector<FcdPose> last_fcd_poses(const std::filesystem::path& fcd);
 
 /// The vehicles too close to where the ego enters, as the templates keep it clear: within 6 m of
-/// its centre whatever their heading, or driving its way (heading within 60 degrees) within
-/// 5 m across its heading and from 2.5 m + 2 s at their speed + 8 m behind it (they could not
-/// brake for it) to 22.5 m ahead of it.
+/// its centre whatever their heading; driving its way (heading within 60 degrees) within 5 m
+/// across its heading and from 2.5 m + 2 s at their speed + 8 m behind it (they could not brake
+/// for it) to 22.5 m ahead of it; or, whatever their heading, within 3 m of it at some time of
+/// the next 3 s when both drive straight on at their speeds (crossing its path, or standing in
+/// it where it turns).
 [[nodiscard]] std::vector<std::string> in_the_ego_way(const EgoEntry& ego,
                                                       const std::vector<FcdPose>& vehicles);
 
