@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 #include <frenetix/sim/traffic_record.hpp>
 
@@ -184,6 +185,50 @@ TEST(Cosimulation, ObstaclesOfTheScenarioAreReplayedBesideTheTrafficWhenTheFolde
     ASSERT_EQ(snapshot.simulated->obstacles().size(), 1u);
     EXPECT_NE(snapshot.simulated->obstacles()[0].id, 50);
     EXPECT_TRUE(drove_through_standing_car(snapshot)) << "the snapshot is not an obstacle";
+}
+
+/// From step `from` on, a car standing at x = 40 m in lane 1: SUMO's once it takes over.
+class StandingFrom : public TrafficSimulator {
+  public:
+    explicit StandingFrom(int from) : from_(from) {}
+    void insert_ego(const EgoPose&, double, double) override {}
+    void move_ego(const EgoPose&) override {}
+    void step() override { ++steps_; }
+    std::vector<VehicleState> vehicles() override {
+        if (steps_ < from_)
+            return {};
+        return {{"51", {40.0, 0.0}, 0.0, 0.0, 4.5, 1.8, "passenger"}};
+    }
+
+  private:
+    int from_;
+    int steps_ = 0;
+};
+
+// A vehicle replayed until step 20 and SUMO's from step 21 (a handover, standing 30 m ahead of
+// the ego at 10 m/s): predicted on past its replay's end, the planner stops or passes in time;
+// taken for gone after step 20, the ego reaches it when SUMO inserts it with 4.5 m left.
+TEST(Cosimulation, AHandedOverVehicleIsPredictedPastItsReplaysEnd) {
+    auto d = test::straight_road_scenario(false).data();
+    std::vector<scenario::State> states;
+    for (int k = 0; k <= 20; ++k)
+        states.push_back(scenario::exact_state({40.0, 0.0}, 0.0, 0.0, k));
+    d.obstacles.push_back(scenario::rectangle_obstacle(51, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, 4.5, 1.8,
+                                                       std::move(states)));
+    const auto scenario = scenario::Scenario::create(std::move(d));
+    SimulationConfig config;
+    config.replay_obstacles = true;
+    config.handed_over = {51};
+    StandingFrom traffic(21);
+    const CosimResult r = cosimulate(scenario, traffic, setup(), config);
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ(r.run.status, planner::RunStatus::goal_reached) << r.run.message;
+
+    config.handed_over.clear();
+    StandingFrom again(21);
+    const CosimResult blind = cosimulate(scenario, again, setup(), config);
+    EXPECT_EQ(blind.run.status, planner::RunStatus::collision) << blind.run.message;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -155,6 +156,64 @@ TEST_F(RealMapFolderTest, TheTJunctionConvertsWithEveryCheckPassingAndTheSameFil
     EXPECT_EQ(names,
               (std::set<std::string>{f.id + ".cr.xml", f.id + ".net.xml", f.id + ".vehicle.rou.xml",
                                      f.id + ".sumo.cfg", "simulation_config.yaml"}));
+}
+
+TEST_F(RealMapFolderTest, AVehicleSumoCannotInsertAsRecordedDepartsWhereItCanReplayedUntilThen) {
+    auto d = t_junction().data();
+    // Car 54 changes from lane 1 to lane 2 over its first 30 steps (7.1 degrees to its lane,
+    // which SUMO cannot insert), then drives on along lane 2.
+    const double angle = std::atan2(1.0, 8.0);
+    std::vector<scenario::State> states;
+    for (int k = 0; k <= 100; ++k) {
+        const bool changing = k < 30;
+        const Vec2 at = changing ? Vec2{20.0 + 0.8 * k, 0.5 + 0.1 * k} : Vec2{20.0 + 0.8 * k, 3.5};
+        states.push_back(scenario::exact_state(at, changing ? angle : 0.0,
+                                               changing ? std::hypot(8.0, 1.0) : 8.0, k));
+    }
+    d.obstacles.push_back(scenario::rectangle_obstacle(54, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, 4.5, 1.8,
+                                                       std::move(states)));
+    // Car 55 starts inside the junction (lanelet 3, from x = 90 to 110); its centre reaches
+    // lanelet 6 at step 19 (x = 110.2). Car 56 drifts across lane 1 for all its 11 steps.
+    d.obstacles.push_back(test_maps::car(55, {95, 0}, {8, 0}, 0, 100));
+    d.obstacles.push_back(test_maps::car(56, {60, -0.5}, {8, 1}, 0, 10));
+    const auto s = scenario::Scenario::create(std::move(d));
+    const RealMapFolder f = write_real_map(s, dir.path());
+    const RealMapCheck c = check_real_map(f);
+    std::string problems;
+    for (const auto& p : c.problems)
+        problems += p + "\n";
+    EXPECT_TRUE(c.ok) << problems;
+    EXPECT_EQ(c.vehicles, 5);
+    EXPECT_EQ(c.placed_as_recorded, 5);
+    auto departure = [&](int id) {
+        const auto it = std::find_if(f.traffic.departures.begin(), f.traffic.departures.end(),
+                                     [id](const RecordedDeparture& x) { return x.obstacle == id; });
+        if (it == f.traffic.departures.end())
+            throw std::logic_error("no departure of " + std::to_string(id));
+        return *it;
+    };
+    EXPECT_EQ(departure(54).step, 30);
+    EXPECT_EQ(departure(54).lane, "1_1");
+    EXPECT_NEAR(departure(54).lateral, 0.0, 1e-6);
+    EXPECT_EQ(departure(55).step, 19);
+    EXPECT_EQ(departure(55).lane, "6_0");
+    EXPECT_EQ(departure(55).route, (std::vector<std::string>{"6"}));
+    // The .cr.xml replays 54 and 55 up to the step before SUMO departs them, 56 all its life.
+    std::map<int, std::string> why;
+    for (const auto& [id, reason] : f.traffic.replayed)
+        why[id] = reason;
+    EXPECT_NE(why[54].find("replayed until step 29, then driven by SUMO"), std::string::npos)
+        << why[54];
+    EXPECT_NE(why[55].find("starts inside a junction (lanelet 3)"), std::string::npos) << why[55];
+    EXPECT_NE(why[56].find("at its first step and every later one"), std::string::npos) << why[56];
+    const auto in = load_interactive(f.folder);
+    std::map<int, int> last;
+    for (const auto& o : in.scenario.obstacles())
+        last[o.id] =
+            o.trajectory.empty() ? o.initial_state->time.start : o.trajectory.back().time.start;
+    EXPECT_EQ(last, (std::map<int, int>{{54, 29}, {55, 18}, {56, 10}, {60, 100}}));
+    EXPECT_EQ(in.config.handed_over, (std::vector<int>{55, 54})) << "by departure";
 }
 
 /// The whole line of `text` holding `key` (the test fails when none does).

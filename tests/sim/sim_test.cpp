@@ -99,6 +99,19 @@ TEST(InteractiveScenario, LoadsTheFolderAndNamesWhatIsMissing) {
 
 // The co-simulation on the project's own fixture: the solution is valid by `frenetix check`
 // against the simulated scenario the command wrote.
+TEST(InteractiveScenario, HandedOverObstaclesAreReadAsWholeIdsAndAnythingElseFails) {
+    const std::string base =
+        "dt: 0.1\npresimulation_steps: 1\nsimulation_steps: 50\nrandom_seed: 0\n"
+        "ego_veh_length: 4.5\nego_veh_width: 1.6\n";
+    auto load = [&](const std::string& extra) {
+        return simulation_config_from(ConfigNode::load_text(base + extra, "sc.yaml"), "sc.yaml");
+    };
+    EXPECT_TRUE(load("").handed_over.empty());
+    EXPECT_EQ(load("handed_over: [55, 7]\n").handed_over, (std::vector<int>{55, 7}));
+    EXPECT_THROW((void)load("handed_over: [5.5]\n"), ConfigError);
+    EXPECT_THROW((void)load("handed_over: [x]\n"), ConfigError);
+}
+
 TEST(Simulate, FixtureEndToEndIsValidAgainstTheSimulatedScenario) {
     test::TempDir dir;
     const auto folder = test::write_sumo_fixture(dir.path());

@@ -15,13 +15,37 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+int final_step(const scenario::Obstacle& o) {
+    return o.trajectory.empty() ? o.initial_state->time.start : o.trajectory.back().time.start;
+}
+
+/// `o` driven on from its last recorded state at constant velocity for 10 s: a replayed
+/// vehicle SUMO departs where its replay ends, predicted past that end.
+scenario::Obstacle extended(scenario::Obstacle o, double dt) {
+    if (!o.initial_state)
+        return o;
+    const scenario::State last = o.trajectory.empty() ? *o.initial_state : o.trajectory.back();
+    const double heading = last.orientation.value();
+    const double v = last.velocity ? last.velocity->value() : 0.0;
+    const Vec2 u{std::cos(heading), std::sin(heading)};
+    for (int k = 1; k <= static_cast<int>(std::lround(10.0 / dt)); ++k) {
+        o.trajectory.push_back(scenario::exact_state(last.position + (k * dt * v) * u, heading, v,
+                                                     last.time.start + k));
+    }
+    return o;
+}
+
 /// One co-simulation run: the traffic as the simulator reports it, the world the planner sees,
 /// and what the ego's executed states do to the simulation.
 class Cosimulation {
   public:
     Cosimulation(const scenario::Scenario& s, TrafficSimulator& sim,
                  const planner::PlannerSetup& setup, const SimulationConfig& config)
-        : s_(s), sim_(sim), setup_(setup), config_(config), recorder_(s.max_id() + 1) {}
+        : s_(s), sim_(sim), setup_(setup), config_(config), recorder_(s.max_id() + 1) {
+        for (const int id : config.handed_over)
+            if (const auto* o = s.find_obstacle(id))
+                extended_.emplace(id, extended(*o, config.dt));
+    }
 
     /// Inserts the ego and reads the traffic at the end of the presimulation (= step t0).
     void start(const EgoPose& ego, int t0, CosimResult& out) {
@@ -48,8 +72,13 @@ class Cosimulation {
             }
             obstacles_.push_back(std::move(o));
         }
-        if (config_.replay_obstacles)
-            obstacles_.insert(obstacles_.end(), s_.obstacles().begin(), s_.obstacles().end());
+        if (config_.replay_obstacles) {
+            for (const auto& o : s_.obstacles()) {
+                const auto it = extended_.find(o.id);
+                const bool replayed_now = it != extended_.end() && final_step(o) >= step;
+                obstacles_.push_back(replayed_now ? it->second : o);
+            }
+        }
         return prediction::Occupancy::build(obstacles_, s_.dt(), step, steps,
                                             setup_.planner.prediction, reach);
     }
@@ -96,6 +125,8 @@ class Cosimulation {
     std::vector<VehicleState> current_;
     std::map<std::string, double> previous_heading_;  ///< of current_'s vehicles a step earlier
     std::vector<scenario::Obstacle> obstacles_;       ///< world()'s, reused every step
+    /// The handed-over obstacles predicted on past their replay (while it lasts).
+    std::map<int, scenario::Obstacle> extended_;
     Clock::time_point step_start_ = Clock::now();
 };
 

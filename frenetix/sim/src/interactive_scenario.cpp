@@ -1,3 +1,4 @@
+#include <cmath>
 #include <stdexcept>
 
 #include <frenetix/common/config.hpp>
@@ -66,6 +67,13 @@ SimulationConfig simulation_config_from(ConfigNode n, const std::string& origin)
     c.ego_length = n.real_in("ego_veh_length", 0.1, 100.0);
     c.ego_width = n.real_in("ego_veh_width", 0.1, 100.0);
     c.replay_obstacles = n.has("replay_cr_obstacles") && n.boolean("replay_cr_obstacles");
+    if (n.has("handed_over")) {
+        for (const double id : n.reals("handed_over")) {
+            if (id != std::floor(id) || std::abs(id) > 2e9)
+                throw ConfigError(origin + ": handed_over must list obstacle IDs (whole numbers)");
+            c.handed_over.push_back(static_cast<int>(id));
+        }
+    }
     if (c.presimulation_steps < 0 || c.simulation_steps <= 0) {
         throw ConfigError(origin +
                           ": simulation_steps must be positive and presimulation_steps not "

@@ -13,6 +13,7 @@
 #include <frenetix/sim/real_map.hpp>
 
 #include "generator_draw.hpp"
+#include "insertion_poses.hpp"
 #include "map_geometry.hpp"
 #include "tool_run.hpp"
 
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kLaneTolM = 0.05, kWidthTolM = 0.10, kPlaceTolM = 0.3, kHeadingTolDeg = 5.0;
+constexpr double kLaneTolM = 0.05, kWidthTolM = 0.10;
 
 std::string fixed(double v) {
     std::ostringstream o;
@@ -143,31 +144,6 @@ class Checker {
     NetGraph net_;
 };
 
-/// Where SUMO's floating-car output first has a vehicle: time, front, angle (degrees,
-/// clockwise from north).
-struct FirstSeen {
-    double time = 0.0, x = 0.0, y = 0.0, angle = 0.0;
-};
-
-std::map<std::string, FirstSeen> first_seen(const fs::path& fcd) {
-    tinyxml2::XMLDocument doc;
-    std::map<std::string, FirstSeen> out;
-    if (doc.LoadFile(fcd.c_str()) != tinyxml2::XML_SUCCESS)
-        return out;
-    const auto* root = doc.FirstChildElement("fcd-export");
-    for (const auto* t = root ? root->FirstChildElement("timestep") : nullptr; t;
-         t = t->NextSiblingElement("timestep")) {
-        for (const auto* v = t->FirstChildElement("vehicle"); v;
-             v = v->NextSiblingElement("vehicle")) {
-            const char* id = v->Attribute("id");
-            if (id != nullptr && !out.contains(id))
-                out[id] = {t->DoubleAttribute("time"), v->DoubleAttribute("x"),
-                           v->DoubleAttribute("y"), v->DoubleAttribute("angle")};
-        }
-    }
-    return out;
-}
-
 int statistic(const fs::path& stats, const char* element, const char* attribute) {
     tinyxml2::XMLDocument doc;
     if (doc.LoadFile(stats.c_str()) != tinyxml2::XML_SUCCESS)
@@ -211,27 +187,18 @@ void Checker::replay(const std::string& sumo) {
     for (const auto& d : f_.traffic.departures) {
         ++c_.vehicles;
         const auto& o = *s.find_obstacle(d.obstacle);
-        const auto it = seen.find(std::to_string(d.obstacle));
         const std::string who = "vehicle " + std::to_string(d.obstacle);
-        if (it == seen.end() || std::abs(it->second.time - d.step * s.dt()) > 1e-6) {
+        const InsertionError e = insertion_error(o, d, seen, s.dt());
+        if (!e.present) {
             problem(who + ": not in SUMO at its first step " + std::to_string(d.step));
             continue;
         }
-        const double theta = (90.0 - it->second.angle) * kPi / 180.0;
-        const double half = 0.5 * (o.shape.empty() ? 4.5
-                                                   : bounds_in_frame(o.shape, 0.0).max_x -
-                                                         bounds_in_frame(o.shape, 0.0).min_x);
-        const Vec2 centre =
-            Vec2{it->second.x, it->second.y} - half * Vec2{std::cos(theta), std::sin(theta)};
-        const double err = distance(centre, o.initial_state->position);
-        const double heading =
-            std::abs(wrap_to_pi(theta - o.initial_state->orientation.value())) * 180.0 / kPi;
-        c_.max_position_error_m = std::max(c_.max_position_error_m, err);
-        c_.max_heading_error_deg = std::max(c_.max_heading_error_deg, heading);
-        if (err <= kPlaceTolM && heading <= kHeadingTolDeg)
+        c_.max_position_error_m = std::max(c_.max_position_error_m, e.position_m);
+        c_.max_heading_error_deg = std::max(c_.max_heading_error_deg, e.heading_deg);
+        if (e.ok())
             ++c_.placed_as_recorded;
         else
-            problem(who + ": enters " + fixed(err) + " m and " + fixed(heading) +
+            problem(who + ": enters " + fixed(e.position_m) + " m and " + fixed(e.heading_deg) +
                     " deg from its recorded state");
     }
 }

@@ -1,6 +1,8 @@
 // A real CommonRoad map as an interactive folder: the lanelets through netconvert into a SUMO
 // network, the recorded vehicles into SUMO routes, the rest of the scenario kept.
 #include <algorithm>
+#include <charconv>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -9,6 +11,7 @@
 #include <frenetix/sim/real_map.hpp>
 
 #include "generator_draw.hpp"
+#include "insertion_poses.hpp"
 #include "tool_run.hpp"
 
 namespace frenetix::sim {
@@ -110,6 +113,13 @@ std::string simulation_yaml(const RealMapFolder& f) {
     const auto& s = f.original;
     const auto& p = s.planning_problems().front();
     const bool recorded = f.kind == MapTraffic::recorded;
+    std::string handed_over;
+    for (const auto& d : f.traffic.departures) {
+        if (d.step > s.find_obstacle(d.obstacle)->initial_state->time.start)
+            handed_over += (handed_over.empty() ? "" : ", ") + std::to_string(d.obstacle);
+    }
+    if (!handed_over.empty())
+        handed_over = "handed_over: [" + handed_over + "]\n";
     // Recorded traffic: one presimulation step, since SUMO inserts the vehicles departing at 0 in
     // its first step, so that after it they stand where the recording has them at the
     // scenario's first step. Random traffic: long enough to fill the map.
@@ -123,7 +133,7 @@ std::string simulation_yaml(const RealMapFolder& f) {
            std::to_string(last_goal_step(p) - p.initial_state.time.start + 10) +
            "\nrandom_seed: " + std::to_string(f.sumo_seed) +
            "\nego_veh_length: 4.508\nego_veh_width: 1.61\nreplay_cr_obstacles: " +
-           (recorded ? "true" : "false") + "\nscenario_name: " + f.id + "\n";
+           (recorded ? "true" : "false") + "\nscenario_name: " + f.id + "\n" + handed_over;
 }
 
 /// The scenario as the folder's .cr.xml: its interactive ID, of the obstacles only the
@@ -145,6 +155,16 @@ scenario::Scenario interactive_scenario(const RealMapFolder& f) {
         replayed.insert(obstacle);
     std::erase_if(d.obstacles,
                   [&](const scenario::Obstacle& o) { return !replayed.contains(o.id); });
+    // A vehicle SUMO departs after its first step is replayed until the step before.
+    for (const auto& dep : f.traffic.departures) {
+        const auto o =
+            std::find_if(d.obstacles.begin(), d.obstacles.end(),
+                         [&](const scenario::Obstacle& x) { return x.id == dep.obstacle; });
+        if (o != d.obstacles.end()) {
+            std::erase_if(o->trajectory,
+                          [&](const scenario::State& st) { return st.time.start >= dep.step; });
+        }
+    }
     return scenario::Scenario::create(std::move(d), s.origin() + " (interactive)");
 }
 
@@ -176,20 +196,87 @@ void clear_ego_entry(RealMapFolder& f, const EgoEntry& ego, const std::string& s
     fs::remove(log);
 }
 
+/// Whether a vehicle SUMO takes over from the replay after its first step would enter within
+/// 1 m of one SUMO drives there then: SUMO's vehicles drive differently from their recordings
+/// and did not see it while it was replayed.
+bool blocked(const scenario::Scenario& s, const RecordedDeparture& d,
+             const std::vector<std::pair<std::string, FirstSeen>>& others) {
+    const auto& o = *s.find_obstacle(d.obstacle);
+    for (const auto& [id, pose] : others) {
+        if (id == std::to_string(d.obstacle))
+            continue;
+        int other = 0;  // the route file's vehicles are named by their obstacle IDs
+        const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), other);
+        const auto* v =
+            ec == std::errc{} && end == id.data() + id.size() ? s.find_obstacle(other) : nullptr;
+        if (v != nullptr && overlaps_recorded(pose, *v, o, d.step, 1.0))
+            return true;
+    }
+    return false;
+}
+
+/// Recorded traffic: each vehicle departs at the first step it can be inserted as recorded.
+/// SUMO runs the departures, and one it inserted off its recorded state (its back on another
+/// lane than the placement assumes, a lateral offset it did not take) is deferred to a later
+/// step (1, 2, 4, ... steps in the rounds), again until SUMO inserts each within the check's
+/// tolerances (at most eight rounds).
+void write_recorded_traffic(RealMapFolder& f, const NetGraph& net, const std::string& sumo) {
+    const auto& s = f.original;
+    const auto& p = s.planning_problems().front();
+    const fs::path rou = f.folder / (f.id + ".vehicle.rou.xml"), fcd = f.folder / ".place_fcd.xml",
+                   log = f.folder / ".place_sumo.log";
+    write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
+    std::map<int, int> not_before;
+    for (int round = 0;; ++round) {
+        f.traffic = recorded_traffic(s, f.network, net, not_before);
+        int last = p.initial_state.time.start + 1;
+        for (const auto& g : p.goal_states)
+            last = std::max(last, g.time.end);
+        int last_departure = 0;
+        for (const auto& d : f.traffic.departures)
+            last_departure = std::max(last_departure, d.step);
+        f.replay_steps = std::max(last, last_departure) + 1;
+        write_file_atomically(rou, f.traffic.routes_xml);
+        if (round == 8 || f.traffic.departures.empty())
+            break;
+        const int rc = run_tool({sumo, "-c", (f.folder / (f.id + ".sumo.cfg")).string(), "--end",
+                                 xml_number((last_departure + 1) * s.dt()), "--fcd-output",
+                                 fcd.string(), "--seed", std::to_string(f.sumo_seed)},
+                                log);
+        if (rc != 0) {
+            throw std::runtime_error(f.id + ": sumo failed placing the recorded vehicles (exit " +
+                                     std::to_string(rc) + "): " + read_text(log).substr(0, 2000));
+        }
+        const auto seen = first_seen(fcd);
+        std::set<int> handovers;
+        for (const auto& d : f.traffic.departures)
+            if (d.step > s.find_obstacle(d.obstacle)->initial_state->time.start)
+                handovers.insert(d.step);
+        const auto others = fcd_at(fcd, handovers, s.dt());
+        std::size_t deferred = 0;
+        for (const auto& d : f.traffic.departures) {
+            const auto& o = *s.find_obstacle(d.obstacle);
+            const InsertionError e = insertion_error(o, d, seen, s.dt());
+            if ((e.present && !e.ok()) ||
+                (handovers.contains(d.step) && o.initial_state->time.start < d.step &&
+                 blocked(s, d, others.at(d.step)))) {
+                not_before[d.obstacle] = d.step + (1 << round);
+                ++deferred;
+            }
+        }
+        if (deferred == 0)
+            break;
+    }
+    fs::remove(fcd);
+    fs::remove(log);
+}
+
 void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& o) {
     const auto& s = f.original;
     const auto& p = s.planning_problems().front();
     const int simulation_steps = last_goal_step(p) - p.initial_state.time.start + 10;
     if (o.traffic == MapTraffic::recorded) {
-        f.traffic = recorded_traffic(s, f.network, net);
-        int last = p.initial_state.time.start + 1;
-        for (const auto& g : p.goal_states)
-            last = std::max(last, g.time.end);
-        for (const auto& d : f.traffic.departures)
-            last = std::max(last, d.step);
-        f.replay_steps = last + 1;
-        write_file_atomically(f.folder / (f.id + ".vehicle.rou.xml"), f.traffic.routes_xml);
-        write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
+        write_recorded_traffic(f, net, o.sumo);
         return;
     }
     const EgoEntry ego{p.initial_state.position, p.initial_state.orientation.value(),

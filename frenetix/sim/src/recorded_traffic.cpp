@@ -222,57 +222,118 @@ class Router {
     std::vector<std::set<int>> next_;
 };
 
+/// The point at arc length `s` along `line`, before its start along its first segment.
+Vec2 extended_point_along(const std::vector<Vec2>& line, double s) {
+    if (s >= 0.0 || line.size() < 2)
+        return point_along(line, s).first;
+    const Vec2 u = line[1] - line[0];
+    return line[0] + (s / std::max(norm(u), 1e-9)) * u;
+}
+
+/// Where SUMO has a vehicle of `length` with its front at `s` along `shape` (in the shape's
+/// units) and `lateral` to its left: its heading the direction from its back to its front
+/// along the lane (not the lane's at the front: on a bend they differ by half its length's
+/// curvature), its centre half its length behind the front along that heading.
+std::pair<Vec2, double> sumo_pose(const std::vector<Vec2>& shape, double s, double lateral,
+                                  double length) {
+    const auto [front_on_lane, h_front] = point_along(shape, s);
+    const Vec2 back_on_lane = extended_point_along(shape, s - length);
+    const Vec2 chord = front_on_lane - back_on_lane;
+    const double h = norm(chord) > 1e-6 ? std::atan2(chord.y, chord.x) : h_front;
+    const Vec2 u{std::cos(h), std::sin(h)};
+    const Vec2 front = front_on_lane + lateral * Vec2{-std::sin(h_front), std::cos(h_front)};
+    return {front - 0.5 * length * u, h};
+}
+
 /// Places one vehicle, or says why it cannot be placed.
 class Placer {
   public:
     Placer(const Scenario& s, const MapNetwork& plan, const NetGraph& net)
         : s_(s), plan_(plan), net_(net), where_(s), router_(plan) {}
 
-    /// The departure of `o`, or the reason it cannot depart (then `reason` is set).
-    RecordedDeparture place(const Obstacle& o, std::string& reason) const {
+    /// The departure of `o`, or the reason it cannot depart (then `reason` is set). A vehicle
+    /// SUMO cannot insert as recorded at its first step (inside a junction, changing lanes at an
+    /// angle to its lane) departs at the first step it can: the .cr.xml replays it until then.
+    /// `handover` is set to why its first step could not be the departure where it is later.
+    /// No departure before step `not_before`.
+    RecordedDeparture place(const Obstacle& o, int not_before, std::string& reason,
+                            std::string& handover) const {
+        const auto states = states_of(o);
+        const auto ids = driven(s_, where_, o);
+        const double top = top_speed(o);
+        std::string first_reason;
+        for (std::size_t i = 0; i + 1 < states.size() || i == 0; ++i) {
+            std::string why;
+            RecordedDeparture d = place_at(o, states, ids, i, why);
+            if (why.empty() && d.step < not_before)
+                why = "SUMO inserted it off its recorded state at step " + std::to_string(d.step);
+            if (why.empty()) {
+                d.standing = top < 0.5;
+                if (i > 0)
+                    handover = first_reason;
+                return d;
+            }
+            if (i == 0)
+                first_reason = why;
+        }
+        reason = first_reason + ", at its first step and every later one";
+        return {};
+    }
+
+  private:
+    /// The departure at state `i` (`ids` the lanelets driven per state), or why there is none.
+    RecordedDeparture place_at(const Obstacle& o, const std::vector<State>& states,
+                               const std::vector<int>& ids, std::size_t i, std::string& why) const {
         RecordedDeparture d;
         d.obstacle = o.id;
-        const State& first = *o.initial_state;
-        d.step = first.time.start;
-        d.speed = std::max(0.0, first.velocity ? first.velocity->value() : 0.0);
-        d.standing = top_speed(o) < 0.5;
-        const auto ids = driven(s_, where_, o);
-        if (ids.front() < 0) {
-            reason = "on no lanelet in its direction at its first step";
+        const State& at = states[i];
+        d.step = at.time.start;
+        d.speed = std::max(0.0, at.velocity ? at.velocity->value() : 0.0);
+        if (ids[i] < 0) {
+            why = "on no lanelet in its direction at its first step";
             return d;
         }
-        if (plan_.lane_of.find(ids.front()) == plan_.lane_of.end()) {
-            reason = "starts inside a junction (lanelet " + std::to_string(ids.front()) + ")";
+        if (plan_.lane_of.find(ids[i]) == plan_.lane_of.end()) {
+            why = "starts inside a junction (lanelet " + std::to_string(ids[i]) + ")";
             return d;
         }
-        const double heading = first.orientation.value();
-        const Vec2 front = first.position + 0.5 * length_of_shape(o, false) *
-                                                Vec2{std::cos(heading), std::sin(heading)};
-        const int front_lanelet = lanelet_of_front(ids.front(), front, heading);
+        const double heading = at.orientation.value(), length = length_of_shape(o, false);
+        const Vec2 front = at.position + 0.5 * length * Vec2{std::cos(heading), std::sin(heading)};
+        const int front_lanelet = lanelet_of_front(ids[i], front, heading);
         if (front_lanelet < 0) {
-            reason = "its front is past the end of lanelet " + std::to_string(ids.front()) +
-                     ", inside a junction or off the road";
+            why = "its front is past the end of lanelet " + std::to_string(ids[i]) +
+                  ", inside a junction or off the road";
             return d;
         }
         const int lane = net_.find(plan_.lane_id(front_lanelet));
         if (lane < 0) {
-            reason = "SUMO's network has no lane " + plan_.lane_id(front_lanelet);
+            why = "SUMO's network has no lane " + plan_.lane_id(front_lanelet);
             return d;
         }
         const NetLane& l = net_.lanes[static_cast<std::size_t>(lane)];
         const double shape_length = length_of(l.shape);
+        const LinePlace on = place_on(l.shape, front);
         d.lane = l.id;
-        d.pos = std::clamp(
-            place_on(l.shape, front).s * (shape_length > 0 ? l.length / shape_length : 1.0), 0.1,
-            l.length);
+        const double scale = shape_length > 0 ? l.length / shape_length : 1.0;
+        d.pos = std::clamp(on.s * scale, 0.1, l.length);
         // Where it drives within its lane (SUMO's sublane model keeps it there: latAlignment
         // arbitrary); its centre is on the lane, a part of it may be beside (changing lanes).
-        d.lateral = std::clamp(place_on(l.shape, front).lateral, -0.5 * l.width, 0.5 * l.width);
-        d.route = route(front_lanelet, ids, d.repaired);
+        d.lateral = std::clamp(on.lateral, -0.5 * l.width, 0.5 * l.width);
+        // SUMO inserts it along its lane, its front there: within 4 degrees and 0.25 m of the
+        // recorded state (the check allows 5 and 0.3), else it waits for a step where it is.
+        const auto [centre, h] = sumo_pose(l.shape, d.pos / scale, d.lateral, length);
+        const double angle = std::abs(wrap_to_pi(h - heading)), off = distance(centre, at.position);
+        if (angle > 4.0 * kPi / 180.0 || off > 0.25) {
+            why = "SUMO would insert it " + xml_number(off) + " m and " +
+                  xml_number(angle * 180.0 / kPi) + " deg from its recorded state on lane " + l.id +
+                  " (changing lanes, or its front past the lane's end)";
+            return d;
+        }
+        const std::vector<int> rest(ids.begin() + static_cast<std::ptrdiff_t>(i), ids.end());
+        d.route = route(front_lanelet, rest, d.repaired);
         return d;
     }
 
-  private:
     /// The lanelet under the front: the centre's own or a normal successor of it.
     [[nodiscard]] int lanelet_of_front(int centre, Vec2 front, double heading) const {
         int best = -1, rank = 4;
@@ -346,7 +407,8 @@ std::string vehicle_xml(const RecordedDeparture& d, double dt) {
 
 }  // namespace
 
-RecordedTraffic recorded_traffic(const Scenario& s, const MapNetwork& plan, const NetGraph& net) {
+RecordedTraffic recorded_traffic(const Scenario& s, const MapNetwork& plan, const NetGraph& net,
+                                 const std::map<int, int>& not_before) {
     RecordedTraffic out;
     const Placer placer(s, plan, net);
     std::string types;
@@ -357,11 +419,17 @@ RecordedTraffic recorded_traffic(const Scenario& s, const MapNetwork& plan, cons
                                                 : "not a dynamic obstacle");
             continue;
         }
-        std::string reason;
-        RecordedDeparture d = placer.place(o, reason);
+        std::string reason, handover;
+        const auto after = not_before.find(o.id);
+        RecordedDeparture d =
+            placer.place(o, after == not_before.end() ? 0 : after->second, reason, handover);
         if (!reason.empty()) {
             out.replayed.emplace_back(o.id, reason);
             continue;
+        }
+        if (!handover.empty()) {
+            out.replayed.emplace_back(o.id, "replayed until step " + std::to_string(d.step - 1) +
+                                                ", then driven by SUMO: " + handover);
         }
         types += vtype_xml(o);
         out.departures.push_back(std::move(d));

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/scenario/scenario.hpp>
@@ -21,6 +22,11 @@ struct SimulationConfig {
     /// not SUMO's snapshot but what SUMO does not drive (bicycles, pedestrians, static
     /// obstacles, unplaceable vehicles), replayed as recorded beside SUMO's traffic.
     bool replay_obstacles = false;
+    /// `handed_over` (frenetix's own key, empty when absent): replayed obstacles whose recording
+    /// the .cr.xml ends where SUMO departs them as vehicles of the same ID. Until SUMO has them
+    /// the planner predicts them on past their replay's end at constant velocity, so that they do
+    /// not seem to vanish a step before SUMO inserts them.
+    std::vector<int> handed_over;
 };
 
 /// An interactive scenario folder: `<id>.cr.xml`, `<id>.sumo.cfg` (with its .net.xml and

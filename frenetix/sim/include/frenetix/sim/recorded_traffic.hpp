@@ -27,7 +27,9 @@ namespace frenetix::sim {
 /// One recorded vehicle as SUMO departs it.
 struct RecordedDeparture {
     int obstacle = 0;
-    int step = 0;          ///< its first time step
+    /// Its first time step, or the first at which SUMO can insert it as recorded (it starts
+    /// inside a junction or at an angle to its lane): the .cr.xml replays it until then.
+    int step = 0;
     std::string lane;      ///< the SUMO lane of its front at that step
     double pos = 0.0;      ///< its front along that lane, in the lane's length units
     double lateral = 0.0;  ///< its centre's offset from the lane's centre line, left positive
@@ -41,7 +43,8 @@ struct RecordedDeparture {
 struct RecordedTraffic {
     std::vector<RecordedDeparture> departures;  ///< by step, then obstacle ID
     /// Obstacles the .cr.xml keeps and the co-simulation replays as recorded: those SUMO does not
-    /// drive and the vehicles it cannot place, each with the reason.
+    /// drive, the vehicles it cannot place, and those it departs after their first step (kept up
+    /// to the step before their departure), each with the reason.
     std::vector<std::pair<int, std::string>> replayed;
     std::string routes_xml;  ///< the .rou.xml: a vType per vehicle, vehicles sorted by departure
 };
@@ -51,7 +54,10 @@ struct RecordedTraffic {
 /// shortest path of at most four edges, else the route ends there), its departure at its first
 /// step with its front at its recorded front and its recorded speed, its own vType (its length
 /// and width, no driver imperfection, its top speed the fastest it was recorded at).
+/// `not_before` defers vehicles (by obstacle ID) to that step or later: those SUMO inserted off
+/// their recorded state in a replay of an earlier attempt.
 [[nodiscard]] RecordedTraffic recorded_traffic(const scenario::Scenario& s, const MapNetwork& plan,
-                                               const NetGraph& net);
+                                               const NetGraph& net,
+                                               const std::map<int, int>& not_before = {});
 
 }  // namespace frenetix::sim
