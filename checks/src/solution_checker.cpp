@@ -179,8 +179,10 @@ SolutionVerdict check_solution(const scenario::Scenario& s, const scenario::Solu
         if (!pp.states.empty())
             last_step = std::max(last_step, pp.states.back().time);
     }
-    const auto world =
-        prediction::Occupancy::build(s, 0, last_step + 1, prediction::PredictionConfig{0.0, true});
+    // An obstacle known only by its initial state (an interactive snapshot, a vehicle SUMO had
+    // for one step) is there at that step only, as the public checker has it.
+    const auto world = prediction::Occupancy::build(s, 0, last_step + 1,
+                                                    prediction::PredictionConfig::as_recorded());
     const DrivableArea area = DrivableArea::build(s, road);
     const CheckContext ctx{s, world, area, vehicles_dir};
     for (const auto& pp : sol.problems) {

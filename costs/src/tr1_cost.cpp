@@ -171,7 +171,7 @@ std::vector<double> nearest_ahead(const scenario::Scenario& s,
                                   double r) {
     const std::size_t n = states.size();
     const auto world = prediction::Occupancy::build(s, states.front().time, static_cast<int>(n),
-                                                    prediction::PredictionConfig{0.0, true});
+                                                    prediction::PredictionConfig::as_recorded());
     std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < n; ++k) {
         const auto& f = frames[rc.frame_of[k]];

@@ -300,7 +300,10 @@ Occupancy Occupancy::build(std::span<const scenario::Obstacle> obstacles, double
         } else {
             // Known only by its current state: predict from it, inflating with time.
             const auto& st = *o.initial_state;
-            for (int k = std::max(first_step, st.time.start); k < first_step + steps; ++k) {
+            const int last = config.predict_from_state
+                                 ? first_step + steps - 1
+                                 : std::min(first_step + steps - 1, st.time.start);
+            for (int k = std::max(first_step, st.time.start); k <= last; ++k) {
                 const double t = (k - st.time.start) * dt;
                 const Pose pose = ctrv(st, t, config.use_turn_rate);
                 const double grow = config.inflation_per_s * t;

@@ -9,6 +9,7 @@
 #include <frenetix/costs/tr1.hpp>
 #include <frenetix/costs/tr1_cost.hpp>
 #include <frenetix/scenario/ks_solution_state.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/scenario/scenario_error.hpp>
 
 #include "../support/test_support.hpp"
@@ -76,6 +77,44 @@ TEST(SolutionChecker, CollisionNamesTheObstacleAndStep) {
     EXPECT_NE(joined(v).find("collision with obstacle 50 at time step 46"), std::string::npos)
         << joined(v);
     EXPECT_FALSE(v.valid());
+}
+
+// An obstacle known only by its initial state (an interactive snapshot, a vehicle SUMO had for
+// one step) is there at that step and at no other, as the public checker has it (no
+// prediction, no occupancy): driving through where it stood is no collision, standing on it
+// at its step is.
+TEST(SolutionChecker, AnObstacleWithOnlyAnInitialStateIsThereAtItsStepOnly) {
+    // Turned 0.01 rad: the checker's window query misses a box at exactly 0 (see below).
+    auto with_snapshot = [](Vec2 at) {
+        auto d = road(false).data();
+        d.obstacles.push_back(scenario::rectangle_obstacle(
+            51, scenario::ObstacleRole::dynamic_obstacle, scenario::ObstacleType::car, 4.5, 1.8,
+            {scenario::exact_state(at, 0.01, 0.0, 0)}));
+        return scenario::Scenario::create(std::move(d));
+    };
+    const auto sol = driven(std::vector<KsInput>(100));
+    const SolutionVerdict through = check_solution(with_snapshot({40, 0}), sol, kVehicles, {});
+    EXPECT_TRUE(through.valid()) << joined(through);
+    const SolutionVerdict on = check_solution(with_snapshot({12, 0}), sol, kVehicles, {});
+    EXPECT_NE(joined(on).find("collision with obstacle 51 at time step 0"), std::string::npos)
+        << joined(on);
+    // TR1's distance term sees it only at step 0 too (15 m ahead): as one recorded there then and
+    // far off the road from step 1.
+    auto d = road(false).data();
+    std::vector<scenario::State> gone{scenario::exact_state({25, 0}, 0.01, 0.0, 0)};
+    for (int k = 1; k <= 100; ++k)
+        gone.push_back(scenario::exact_state({40, 1000}, 0.01, 0.0, k));
+    d.obstacles.push_back(scenario::rectangle_obstacle(51, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, 4.5, 1.8,
+                                                       std::move(gone)));
+    const auto leaves = scenario::Scenario::create(std::move(d));
+    const auto c = costs::compute_tr1(with_snapshot({25, 0}), sol.problems[0].states, 1.674,
+                                      costs::Tr1Weights{});
+    const auto c_leaves =
+        costs::compute_tr1(leaves, sol.problems[0].states, 1.674, costs::Tr1Weights{});
+    ASSERT_TRUE(c.computed && c_leaves.computed) << c.reason << c_leaves.reason;
+    EXPECT_GT(c.distance_obstacles, 0.0);
+    EXPECT_NEAR(c.distance_obstacles, c_leaves.distance_obstacles, 1e-12);
 }
 
 TEST(SolutionChecker, LeavingTheRoad) {

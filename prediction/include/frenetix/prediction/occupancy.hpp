@@ -33,7 +33,20 @@ struct PredictionConfig {
     double lateral_margin = 0.0;
     /// Use the obstacle's yaw rate (constant turn rate) when the state has one.
     bool use_turn_rate = true;
+    /// False: a dynamic obstacle known only by its initial state occupies its place at that step
+    /// and no other, as CommonRoad's checker has it (an obstacle without a prediction has no
+    /// occupancy after its initial step). Not a planner setting: the solution checker's.
+    bool predict_from_state = true;
     friend bool operator==(const PredictionConfig&, const PredictionConfig&) = default;
+    /// The obstacles exactly as the scenario has them, as CommonRoad's checker and cost
+    /// functions take them: no inflation or margin, one known only by its initial state there at
+    /// that step only.
+    [[nodiscard]] static PredictionConfig as_recorded() {
+        return {.inflation_per_s = 0.0,
+                .lateral_margin = 0.0,
+                .use_turn_rate = true,
+                .predict_from_state = false};
+    }
     [[nodiscard]] static PredictionConfig from_config(ConfigNode node);
 };
 
