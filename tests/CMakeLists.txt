@@ -94,6 +94,8 @@ if(FRENETIX_WITH_SUMO)
                     sim/generator_test.cpp sim/net_lanelets_test.cpp sim/real_map_test.cpp
                     sim/map_fixtures.cpp sim/random_traffic_test.cpp)
   target_link_libraries(sim_tests PRIVATE frenetix::sim)
+  # The map geometry's helpers (node outlines) are internal to the library; tested directly.
+  target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/frenetix/sim/src)
   target_compile_definitions(sim_tests PRIVATE FRENETIX_CLI_PATH="$<TARGET_FILE:frenetix>"
     FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
   add_dependencies(sim_tests frenetix)

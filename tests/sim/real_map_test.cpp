@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <frenetix/common/angle.hpp>
+#include <frenetix/common/polygon.hpp>
 #include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/sim/interactive_scenario.hpp>
@@ -22,6 +23,7 @@
 
 #include "../support/test_support.hpp"
 #include "map_fixtures.hpp"
+#include "map_geometry.hpp"
 
 namespace frenetix::sim {
 namespace {
@@ -104,6 +106,27 @@ TEST(RealMap, NeighboursThatDoNotShareTheirEndsStayApartAndAreNamed) {
     EXPECT_EQ(n.edges.size(), 4U);
     ASSERT_EQ(n.notes.size(), 1U);
     EXPECT_NE(n.notes[0].find("lanelets 1 and 2"), std::string::npos) << n.notes[0];
+}
+
+// A lane ending with its cross-section pointing at the junction's centre (it turns left into
+// a junction beside it, its neighbour ending 12 m earlier): the outline takes each end as
+// given, the junction on its left, so no chord cuts back across the lane (ordered by the ends'
+// angles around the centre it ran (10,-12) -> (13.5,0) -> (10,0), through the lane's last
+// 12 m, where netconvert then cut it: ESP_Berga-10 lost 2.3 m so).
+TEST(RealMap, AJunctionOutlineNeverCutsALaneEndingThere) {
+    const std::vector<Segment> ends{
+        {{10, 0}, {13.5, 0}},         // A, northbound, ends at y = 0: its left end, then its right
+        {{6.5, -12}, {10, -12}},      // B, A's left neighbour, ends 12 m earlier
+        {{-10, 1.75}, {-10, -1.75}},  // C starts westbound: its right start, then its left
+        {{0, 10}, {-3.5, 10}}};       // D starts northbound
+    const std::vector<Vec2> outline = node_shape(ends, true);
+    for (const auto& e : ends) {
+        EXPECT_TRUE(has_vertex(outline, e.a));
+        EXPECT_TRUE(has_vertex(outline, e.b));
+    }
+    for (const Vec2 p : {Vec2{11.75, -0.5}, Vec2{11.75, -6}, Vec2{13.4, -11.9}, Vec2{8.25, -13}})
+        EXPECT_FALSE(point_in_polygon(p, outline, 0.0)) << p.x << "," << p.y << " is on a lane";
+    EXPECT_TRUE(point_in_polygon({5, 0}, outline, 0.0)) << "the junction's middle";
 }
 
 class RealMapFolderTest : public ::testing::Test {

@@ -75,9 +75,10 @@ std::vector<Vec2> node_shape(const std::vector<Segment>& segments, bool junction
     std::vector<Placed> placed;
     for (const auto& s : segments) {
         const Vec2 m = 0.5 * (s.a + s.b) - c;
-        // Counter-clockwise around the centre: the end point "before" the other comes first.
-        const bool ccw = cross(s.a - c, s.b - c) >= 0.0;
-        placed.push_back({std::atan2(m.y, m.x), ccw ? s.a : s.b, ccw ? s.b : s.a});
+        // Each segment as given, the junction on its left: not by the angles of its ends around
+        // the centre, which turn the wrong way round for a lane pointing at the centre (then the
+        // chord from the neighbouring end cuts across it: ESP_Berga-10 lost 2.3 m of a lane).
+        placed.push_back({std::atan2(m.y, m.x), s.a, s.b});
     }
     std::stable_sort(placed.begin(), placed.end(),
                      [](const Placed& x, const Placed& y) { return x.angle < y.angle; });

@@ -6,7 +6,9 @@
 
 namespace frenetix::sim {
 
-/// A lane's end across the road: two bound end points.
+/// A lane's end across the road: two bound end points, ordered with the node on the left of
+/// a -> b (a lane ending there: its left bound's end, then its right's; a lane starting there:
+/// its right bound's start, then its left's), as the node's outline runs counter-clockwise.
 struct Segment {
     Vec2 a{}, b{};
 };

@@ -262,7 +262,9 @@ class Placer {
         const auto ids = driven(s_, where_, o);
         const double top = top_speed(o);
         std::string first_reason;
-        for (std::size_t i = 0; i + 1 < states.size() || i == 0; ++i) {
+        // Not at its second state: the replay before it would be its initial state alone, which
+        // a .cr.xml reader takes for a snapshot to predict from, not for a vehicle gone after it.
+        for (std::size_t i = 0; i + 1 < states.size() || i == 0; i += i == 0 ? 2 : 1) {
             std::string why;
             RecordedDeparture d = place_at(o, states, ids, i, why);
             if (why.empty() && d.step < not_before)
