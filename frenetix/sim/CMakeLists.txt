@@ -17,6 +17,7 @@ frenetix_add_library(sim
   src/real_map_folder.cpp
   src/real_map_check.cpp
   src/insertion_poses.cpp
+  src/replay_faults.cpp
   src/tool_run.cpp)
 target_link_libraries(frenetix_sim PUBLIC frenetix::planner frenetix::scenario
                                    PRIVATE tinyxml2::tinyxml2)

@@ -18,6 +18,7 @@
 
 #include "../support/test_support.hpp"
 #include "map_fixtures.hpp"
+#include "replay_faults.hpp"
 
 namespace frenetix::sim {
 namespace {
@@ -116,6 +117,28 @@ std::vector<FcdPose> at_presimulation_end(const RealMapFolder& f, const fs::path
     return last_fcd_poses(fcd);
 }
 
+// What a replay's outputs say went wrong: colliders (not their victims) and teleported
+// vehicles, as SUMO 1.15 writes them.
+TEST(RandomTraffic, TheVehiclesThatCrashAreTheCollidersAndTheTeleported) {
+    const std::string collisions =
+        "<?xml version=\"1.0\"?>\n<collisions>\n"
+        "    <collision time=\"29.40\" type=\"junction\" lane=\":n0_5_0\" pos=\"13.19\" "
+        "collider=\"8\" victim=\"6\" colliderType=\"car\" victimType=\"truck\"/>\n"
+        "    <collision time=\"29.50\" type=\"junction\" lane=\":n0_5_0\" pos=\"13.19\" "
+        "collider=\"8\" victim=\"6\"/>\n"
+        "    <collision time=\"31.00\" type=\"collision\" lane=\"3_0\" collider=\"r12\" "
+        "victim=\"8\"/>\n</collisions>\n";
+    const std::string log =
+        "Warning: Teleporting vehicle 'r40'; waited too long (yield), lane=':n3_2_0', "
+        "time=88.00.\nWarning: Vehicle 'r40' ends teleporting on edge '7', time=88.00.\n"
+        "Warning: Teleporting vehicle 'r41'; waited too long (jam), lane='5_0', time=90.00.\n";
+    EXPECT_EQ(crashing_vehicles(collisions, log),
+              (std::set<std::string>{"8", "r12", "r40", "r41"}));
+    EXPECT_EQ(crashing_vehicles(collisions, ""), (std::set<std::string>{"8", "r12"}));
+    EXPECT_TRUE(crashing_vehicles("", "").empty());
+    EXPECT_TRUE(crashing_vehicles("<collisions", "Teleporting vehicle 'cut").empty());
+}
+
 TEST_F(RandomMapFolderTest, TheTJunctionWithRandomTrafficPassesItsChecksWithTheEgosEntryClear) {
     std::size_t cleared = 0;
     for (const std::uint64_t seed : {1U, 2U, 3U}) {
@@ -136,6 +159,7 @@ TEST_F(RandomMapFolderTest, TheTJunctionWithRandomTrafficPassesItsChecksWithTheE
         EXPECT_TRUE(in_the_ego_way(kEgo, at_presimulation_end(f, out / "fcd.xml")).empty())
             << "seed " << seed;
         cleared += f.random.cleared.size();
+        EXPECT_TRUE(f.random.crashed.empty()) << "a T junction's traffic crashes nowhere";
         // No obstacle of the recording stays: SUMO's vehicles would drive through it.
         const auto in = load_interactive(f.folder);
         EXPECT_TRUE(in.scenario.obstacles().empty());

@@ -97,6 +97,7 @@ std::string traffic_json(const sim::RealMapFolder& f) {
                ", \"entries\": " + entries +
                "], \"departures\": " + std::to_string(r.departures.size()) +
                ", \"cleared\": " + std::to_string(r.cleared.size()) +
+               ", \"crashed\": " + std::to_string(r.crashed.size()) +
                ", \"presimulation_steps\": " + std::to_string(r.presimulation_steps);
     }
     std::string replayed = "[";

@@ -12,6 +12,7 @@
 
 #include "generator_draw.hpp"
 #include "insertion_poses.hpp"
+#include "replay_faults.hpp"
 #include "tool_run.hpp"
 
 namespace frenetix::sim {
@@ -196,6 +197,34 @@ void clear_ego_entry(RealMapFolder& f, const EgoEntry& ego, const std::string& s
     fs::remove(log);
 }
 
+/// Random traffic: SUMO replays it as the check will, and the vehicles that drive into another
+/// (SUMO's junction model lets a car wait inside a junction where another's path passes it,
+/// e.g. on a roundabout that is one CommonRoad intersection) or are teleported out of a jam are
+/// removed. Returns how many were.
+std::size_t remove_crashing(RealMapFolder& f, const std::string& sumo) {
+    const fs::path collisions = f.folder / ".crash_collisions.xml",
+                   log = f.folder / ".crash_sumo.log";
+    const int rc =
+        run_tool({sumo, "-c", (f.folder / (f.id + ".sumo.cfg")).string(), "--end",
+                  xml_number(f.replay_steps * f.original.dt()), "--time-to-teleport", "60",
+                  "--collision.action", "warn", "--collision.check-junctions", "true",
+                  "--collision.mingap-factor", "0", "--collision-output", collisions.string(),
+                  "--no-warnings", "false", "--seed", std::to_string(f.sumo_seed)},
+                 log);
+    const std::string messages = read_text(log);
+    const std::set<std::string> out = crashing_vehicles(read_text(collisions), messages);
+    fs::remove(collisions);
+    fs::remove(log);
+    if (rc != 0) {
+        throw std::runtime_error(f.id + ": sumo failed replaying the random traffic (exit " +
+                                 std::to_string(rc) + "): " + messages.substr(0, 2000));
+    }
+    std::erase_if(f.random.departures,
+                  [&](const RandomDeparture& d) { return out.contains(d.id); });
+    f.random.crashed.insert(f.random.crashed.end(), out.begin(), out.end());
+    return out.size();
+}
+
 /// Whether a vehicle SUMO takes over from the replay after its first step would enter within
 /// 1 m of one SUMO drives there then: SUMO's vehicles drive differently from their recordings
 /// and did not see it while it was replayed.
@@ -286,6 +315,9 @@ void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& 
     f.replay_steps = f.presimulation_steps + simulation_steps;
     write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
     clear_ego_entry(f, ego, o.sumo);
+    // Fewer vehicles change how the rest drive: the ego's entry is cleared again each time.
+    for (int round = 0; round < 4 && remove_crashing(f, o.sumo) > 0; ++round)
+        clear_ego_entry(f, ego, o.sumo);
 }
 
 }  // namespace

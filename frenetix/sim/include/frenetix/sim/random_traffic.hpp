@@ -30,6 +30,9 @@ struct RandomTraffic {
     std::string vehicle_types;                ///< the templates' "car" and "truck" vTypes, drawn
     std::vector<RandomDeparture> departures;  ///< by time
     std::vector<std::string> cleared;         ///< removed from the ego's entry (write_real_map)
+    /// Removed because SUMO drove them into another or teleported them out of a jam in a replay
+    /// (write_real_map), by ID in each round.
+    std::vector<std::string> crashed;
 };
 
 /// Where the ego enters: its centre, heading (rad) and speed at the scenario's first step.
