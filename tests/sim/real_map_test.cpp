@@ -129,6 +129,32 @@ TEST(RealMap, AJunctionOutlineNeverCutsALaneEndingThere) {
     EXPECT_TRUE(point_in_polygon({5, 0}, outline, 0.0)) << "the junction's middle";
 }
 
+// A westbound lane A ending at x = 0 beside the opposite lane B starting 10 m behind its end
+// (x = 10), an edge of two lanes (C out, D in) 20 m to the west and a lane E leaving north from
+// x = 5..8.5: by their angles around the centre the outline runs A, B, E, and its chords from
+// A's end to B's start and from B's start north to E both cross A's last 10 m. Reordered (B
+// before A) no chord crosses a lane.
+TEST(RealMap, AJunctionOutlineGoesAroundALaneEndingPastTheOppositeLanesStart) {
+    auto body = [](double x0, double x1, double y0, double y1) {
+        return std::vector<Vec2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    };
+    const std::vector<Segment> ends{
+        {{0, 0}, {0, 3.5}, body(0, 30, 0, 3.5)},           // A, westbound, ends at x = 0
+        {{10, -3.5}, {10, 0}, body(10, 40, -3.5, 0)},      // B, eastbound, starts at x = 10
+        {{-20, 3.5}, {-20, 0}, body(-50, -20, 0, 3.5)},    // C, westbound, starts at x = -20
+        {{-20, 0}, {-20, -3.5}, body(-50, -20, -3.5, 0)},  // D, eastbound, ends at x = -20
+        {{8.5, 20}, {5, 20}, body(5, 8.5, 20, 50)}};       // E, northbound, starts at y = 20
+    const std::vector<Vec2> outline = node_shape(ends, true);
+    for (const auto& e : ends) {
+        EXPECT_TRUE(has_vertex(outline, e.a));
+        EXPECT_TRUE(has_vertex(outline, e.b));
+    }
+    for (const Vec2 p : {Vec2{5, 1.75}, Vec2{9.9, 1.75}, Vec2{9.9, 0.2}, Vec2{25, -1.75}})
+        EXPECT_FALSE(point_in_polygon(p, outline, 0.0)) << p.x << "," << p.y << " is on a lane";
+    for (const Vec2 p : {Vec2{-10, 0}, Vec2{5, -1.75}, Vec2{0, 10}})
+        EXPECT_TRUE(point_in_polygon(p, outline, 0.0)) << p.x << "," << p.y << " is junction";
+}
+
 class RealMapFolderTest : public ::testing::Test {
   protected:
     test::TempDir dir;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
 
 namespace frenetix::sim {
@@ -59,6 +60,96 @@ std::vector<Vec2> along_section(const std::vector<Vec2>& pts) {
     return out;
 }
 
+/// The lane's outline at segment `s`: its body, or the segment moved 10 m away from the node
+/// (to its right).
+std::vector<Vec2> lane_body(const Segment& s) {
+    if (s.body.size() >= 3)
+        return s.body;
+    const Vec2 ab = s.b - s.a;
+    const double len = norm(ab);
+    if (len < 1e-6)
+        return {};
+    const Vec2 out{ab.y / len, -ab.x / len};
+    return {s.a, s.b, s.b + 10.0 * out, s.a + 10.0 * out};
+}
+
+/// An outline with its bounding box.
+struct Body {
+    std::vector<Vec2> ring;
+    Vec2 lo{}, hi{};
+};
+
+/// Inside `b` by more than 5 cm: a chord along a lane's end or bound does not cross it.
+bool deep_inside(Vec2 x, const Body& b) {
+    constexpr double kMargin = 0.05;
+    if (b.ring.size() < 3 || x.x < b.lo.x || x.y < b.lo.y || x.x > b.hi.x || x.y > b.hi.y ||
+        !point_in_polygon(x, b.ring, 0.0))
+        return false;
+    for (std::size_t i = 0, j = b.ring.size() - 1; i < b.ring.size(); j = i++) {
+        if (distance_to_segment(x, b.ring[i], b.ring[j]) <= kMargin)
+            return false;
+    }
+    return true;
+}
+
+/// How many of the chords joining consecutive segments of the outline (segment i's b to
+/// segment i + 1's a) pass over a lane, sampled every 0.5 m.
+int cut_lanes(const std::vector<Segment>& order, const std::vector<Body>& bodies) {
+    int cuts = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const Vec2 p = order[i].b, q = order[(i + 1) % order.size()].a;
+        const int samples = std::max(2, static_cast<int>(distance(p, q) / 0.5));
+        bool cut = false;
+        for (int k = 1; k < samples && !cut; ++k) {
+            const Vec2 x = p + (static_cast<double>(k) / samples) * (q - p);
+            cut = std::any_of(bodies.begin(), bodies.end(),
+                              [x](const Body& b) { return deep_inside(x, b); });
+        }
+        cuts += cut ? 1 : 0;
+    }
+    return cuts;
+}
+
+/// Reorders the outline's segments (swapping neighbours, the swap that cuts fewest lanes first,
+/// while that is fewer) so that
+/// no chord between them passes over a lane: around an elongated junction whose lanes end
+/// staggered the angles around its centre can put a lane end after one that lies behind it
+/// (ITA_Scicli-2: the outline ran from the opposite lane's start, 11 m behind a lane's end,
+/// across that lane, and netconvert cut 12 m of it).
+void untangle(std::vector<Segment>& order) {
+    std::vector<Body> bodies;
+    for (const auto& s : order) {
+        Body b{lane_body(s), {}, {}};
+        if (!b.ring.empty()) {
+            b.lo = b.hi = b.ring.front();
+            for (const Vec2 p : b.ring) {
+                b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y)};
+                b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y)};
+            }
+        }
+        bodies.push_back(std::move(b));
+    }
+    int cuts = cut_lanes(order, bodies);
+    const std::size_t n = order.size();
+    // Steepest descent: the swap that cuts fewest, while that is fewer than now.
+    for (std::size_t pass = 0; pass < n && cuts > 0; ++pass) {
+        std::size_t best = n;
+        int fewest = cuts;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::swap(order[i], order[(i + 1) % n]);
+            if (const int now = cut_lanes(order, bodies); now < fewest) {
+                fewest = now;
+                best = i;
+            }
+            std::swap(order[i], order[(i + 1) % n]);
+        }
+        if (best == n)
+            break;
+        std::swap(order[best], order[(best + 1) % n]);
+        cuts = fewest;
+    }
+}
+
 }  // namespace
 
 std::vector<Vec2> node_shape(const std::vector<Segment>& segments, bool junction) {
@@ -68,23 +159,23 @@ std::vector<Vec2> node_shape(const std::vector<Segment>& segments, bool junction
     if (!junction)
         return along_section(ends);
     const Vec2 c = centre_of(segments);
-    struct Placed {
-        double angle;
-        Vec2 first, second;
-    };
-    std::vector<Placed> placed;
+    std::vector<std::pair<double, Segment>> placed;
     for (const auto& s : segments) {
         const Vec2 m = 0.5 * (s.a + s.b) - c;
         // Each segment as given, the junction on its left: not by the angles of its ends around
         // the centre, which turn the wrong way round for a lane pointing at the centre (then the
         // chord from the neighbouring end cuts across it: ESP_Berga-10 lost 2.3 m of a lane).
-        placed.push_back({std::atan2(m.y, m.x), s.a, s.b});
+        placed.emplace_back(std::atan2(m.y, m.x), s);
     }
     std::stable_sort(placed.begin(), placed.end(),
-                     [](const Placed& x, const Placed& y) { return x.angle < y.angle; });
-    std::vector<Vec2> ring;
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Segment> order;
     for (const auto& p : placed)
-        append_line(ring, {p.first, p.second});
+        order.push_back(p.second);
+    untangle(order);
+    std::vector<Vec2> ring;
+    for (const auto& s : order)
+        append_line(ring, {s.a, s.b});
     while (ring.size() > 1 && distance(ring.front(), ring.back()) < 1e-2)
         ring.pop_back();
     std::vector<Vec2> distinct;

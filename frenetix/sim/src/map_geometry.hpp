@@ -11,6 +11,9 @@ namespace frenetix::sim {
 /// its right bound's start, then its left's), as the node's outline runs counter-clockwise.
 struct Segment {
     Vec2 a{}, b{};
+    /// The lane's outline near the node (its last or first 30 m), which the node's outline must
+    /// not cross; empty: the segment moved 10 m away from the node.
+    std::vector<Vec2> body{};
 };
 
 /// Appends `line` to `out`, leaving out a first point that repeats out's last.

@@ -300,14 +300,35 @@ class Planner {
         }
     }
 
+    /// Lanelet `l`'s outline over its last (`end`) or first 30 m of bound vertices (each bound's
+    /// vertices up to the first 30 m from its end point, and that one).
+    [[nodiscard]] static std::vector<Vec2> near_end(const Lanelet& l, bool end) {
+        auto part = [end](std::vector<Vec2> bound) {
+            if (end)
+                std::reverse(bound.begin(), bound.end());
+            std::vector<Vec2> out;
+            for (const Vec2 p : bound) {
+                out.push_back(p);
+                if (distance(p, bound.front()) > 30.0)
+                    break;
+            }
+            return out;
+        };
+        std::vector<Vec2> left = part(l.left.points), right = part(l.right.points);
+        std::vector<Vec2> ring = std::move(left);
+        ring.insert(ring.end(), right.rbegin(), right.rend());
+        return ring;
+    }
+
     /// The cross-section of edge `e` at its start or end: per lane its right and left bound's
-    /// end points.
+    /// end points, and the lane's outline near them.
     [[nodiscard]] std::vector<Segment> section(std::size_t e, bool end) const {
         std::vector<Segment> out;
         for (const int id : net_.edges[e].lanelets) {
             const Lanelet& l = *s_.find_lanelet(id);
-            out.push_back(end ? Segment{l.left.points.back(), l.right.points.back()}
-                              : Segment{l.right.points.front(), l.left.points.front()});
+            out.push_back(
+                end ? Segment{l.left.points.back(), l.right.points.back(), near_end(l, true)}
+                    : Segment{l.right.points.front(), l.left.points.front(), near_end(l, false)});
         }
         return out;
     }
