@@ -72,6 +72,7 @@ prediction:
   inflation_per_s_m: 0.3            # obstacles known only by their state: box growth per second
   lateral_margin_m: 0.0             # and their width grown by this from the first step
   use_turn_rate: true
+  along_lanes: true                 # co-simulated vehicles along their lanes and every fork
 road:
   excluded_types: [sidewalk, bicycleLane]   # the competition's rule; stricter than the checker
 retry:

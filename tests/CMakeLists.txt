@@ -86,7 +86,8 @@ target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PRO
 frenetix_add_test(collision_reference_tests common/oriented_box_test.cpp)
 target_link_libraries(collision_reference_tests PRIVATE frenetix::common fcl)
 
-frenetix_add_test(prediction_tests prediction/occupancy_test.cpp)
+frenetix_add_test(prediction_tests prediction/occupancy_test.cpp
+                  prediction/lane_following_test.cpp)
 target_link_libraries(prediction_tests PRIVATE frenetix::prediction)
 
 if(FRENETIX_WITH_SUMO)

@@ -16,6 +16,7 @@ PredictionConfig PredictionConfig::from_config(ConfigNode n) {
     c.inflation_per_s = n.real_in("inflation_per_s_m", 0.0, 100.0);
     c.lateral_margin = n.real_in("lateral_margin_m", 0.0, 10.0);
     c.use_turn_rate = n.boolean("use_turn_rate");
+    c.along_lanes = n.boolean("along_lanes");
     n.finish();
     return c;
 }

@@ -5,6 +5,7 @@
 #include <frenetix/checks/road.hpp>
 #include <frenetix/common/angle.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/prediction/lane_following.hpp>
 #include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/sim/cosimulation.hpp>
 #include <frenetix/sim/traffic_record.hpp>
@@ -41,7 +42,7 @@ class Cosimulation {
   public:
     Cosimulation(const scenario::Scenario& s, TrafficSimulator& sim,
                  const planner::PlannerSetup& setup, const SimulationConfig& config)
-        : s_(s), sim_(sim), setup_(setup), config_(config), recorder_(s.max_id() + 1) {
+        : s_(s), sim_(sim), setup_(setup), config_(config), recorder_(s.max_id() + 1), lanes_(s) {
         for (const int id : config.handed_over)
             if (const auto* o = s.find_obstacle(id))
                 extended_.emplace(id, extended(*o, config.dt));
@@ -70,6 +71,10 @@ class Cosimulation {
                 const double w = std::remainder(v.theta - it->second, kTwoPi) / config_.dt;
                 o.initial_state->yaw_rate = scenario::RealRange::of(w);
             }
+            // Along its lanes, at every fork each way: a turn foreseen before it begins.
+            if (setup_.planner.prediction.along_lanes)
+                o.occupancy_set =
+                    lanes_.predict(o, s_.dt(), step, steps, setup_.planner.prediction);
             obstacles_.push_back(std::move(o));
         }
         if (config_.replay_obstacles) {
@@ -122,6 +127,7 @@ class Cosimulation {
     const planner::PlannerSetup& setup_;
     const SimulationConfig& config_;
     TrafficRecorder recorder_;
+    prediction::LaneGraph lanes_;
     std::vector<VehicleState> current_;
     std::map<std::string, double> previous_heading_;  ///< of current_'s vehicles a step earlier
     std::vector<scenario::Obstacle> obstacles_;       ///< world()'s, reused every step

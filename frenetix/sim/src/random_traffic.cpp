@@ -214,6 +214,19 @@ bool meet(Vec2 a, Vec2 va, Vec2 b, Vec2 vb, double horizon, double gap) {
     return false;
 }
 
+/// Whether the ego driving `path` from its place nearest `start` at `speed` and a vehicle at
+/// `b` driving straight on at `vb` come within `gap` in the next `horizon` seconds.
+bool meet_along(const std::vector<Vec2>& path, Vec2 start, double speed, Vec2 b, Vec2 vb,
+                double horizon, double gap) {
+    const double s0 = place_on(path, start).s;
+    for (int k = 0; k * 0.1 <= horizon + 1e-9; ++k) {
+        const double t = k * 0.1;
+        if (distance(point_along(path, s0 + speed * t).first, b + t * vb) < gap)
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 std::vector<std::string> in_the_ego_way(const EgoEntry& ego, const std::vector<FcdPose>& vehicles) {
@@ -235,7 +248,10 @@ std::vector<std::string> in_the_ego_way(const EgoEntry& ego, const std::vector<F
         // Crossing, oncoming or standing in its path: the two driving straight on meet within
         // 3 s (a vehicle in the neighbouring lane, 3.5 m across, passes).
         const bool crossing =
-            meet(ego.position, ego.speed * along, centre, v.speed * heading, kHorizonS, kMeetGapM);
+            meet(ego.position, ego.speed * along, centre, v.speed * heading, kHorizonS,
+                 kMeetGapM) ||
+            (ego.path.size() >= 2 && meet_along(ego.path, ego.position, ego.speed, centre,
+                                                v.speed * heading, kHorizonS, kMeetGapM));
         if (close || in_lane || crossing)
             ids.push_back(v.id);
     }

@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <frenetix/curvilinear/reference_path.hpp>
+#include <frenetix/curvilinear/route.hpp>
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 #include <frenetix/sim/real_map.hpp>
@@ -308,8 +310,13 @@ void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& 
         write_recorded_traffic(f, net, o.sumo);
         return;
     }
+    // Its path as the planner's route has it (default settings): the lanes it will drive.
+    const curvilinear::Route route = curvilinear::plan_route(s, p, curvilinear::RouteConfig{});
     const EgoEntry ego{p.initial_state.position, p.initial_state.orientation.value(),
-                       p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0};
+                       p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
+                       route.found ? curvilinear::join_centre_lines(
+                                         s, route, curvilinear::ReferencePathConfig{})
+                                   : std::vector<Vec2>{}};
     f.random = draw_random_traffic(f.network, o.seed, simulation_steps, s.dt());
     f.presimulation_steps = f.random.presimulation_steps;
     f.replay_steps = f.presimulation_steps + simulation_steps;

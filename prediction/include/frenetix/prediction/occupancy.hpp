@@ -37,6 +37,9 @@ struct PredictionConfig {
     /// and no other, as CommonRoad's checker has it (an obstacle without a prediction has no
     /// occupancy after its initial step). Not a planner setting: the solution checker's.
     bool predict_from_state = true;
+    /// Co-simulated vehicles (known by their state) predicted along the lanelets they drive,
+    /// every successor at a fork (LaneGraph), instead of at constant velocity and turn rate.
+    bool along_lanes = true;
     friend bool operator==(const PredictionConfig&, const PredictionConfig&) = default;
     /// The obstacles exactly as the scenario has them, as CommonRoad's checker and cost
     /// functions take them: no inflation or margin, one known only by its initial state there at
@@ -45,7 +48,8 @@ struct PredictionConfig {
         return {.inflation_per_s = 0.0,
                 .lateral_margin = 0.0,
                 .use_turn_rate = true,
-                .predict_from_state = false};
+                .predict_from_state = false,
+                .along_lanes = false};
     }
     [[nodiscard]] static PredictionConfig from_config(ConfigNode node);
 };

@@ -39,6 +39,8 @@ struct RandomTraffic {
 struct EgoEntry {
     Vec2 position{};
     double heading = 0.0, speed = 0.0;
+    /// Where it drives: its route's lane centre lines joined (empty: straight on).
+    std::vector<Vec2> path{};
 };
 
 /// Draws the traffic of network `n` from `seed` over `presimulation + simulation_steps` steps of
@@ -71,7 +73,8 @@ struct FcdPose {
 /// across its heading and from 2.5 m + 2 s at their speed + 8 m behind it (they could not brake
 /// for it) to 22.5 m ahead of it; or, whatever their heading, within 3 m of it at some time of
 /// the next 3 s when both drive straight on at their speeds (crossing its path, or standing in
-/// it where it turns).
+/// it where it turns), and the same with the ego along its path (turning across a lane where
+/// cars stand queued: DEU_Flensburg-12).
 [[nodiscard]] std::vector<std::string> in_the_ego_way(const EgoEntry& ego,
                                                       const std::vector<FcdPose>& vehicles);
 
