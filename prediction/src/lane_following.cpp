@@ -69,6 +69,26 @@ std::vector<Vec2> from_arc(const std::vector<Vec2>& line, double s) {
     return out;
 }
 
+/// Whether a vehicle at speed `v` can drive `line` (from its start): where a bend is sharper
+/// than 3 m/s^2 of lateral acceleration allows at v (the heading's change over 5 m), it can
+/// brake to that bend's speed by 4 m/s^2 before it. A car at 13 m/s on the main road does not
+/// take the 10 m turn 15 m ahead (it would need 4.3 m/s^2 to slow to 5.5 m/s).
+bool drivable_at(const std::vector<Vec2>& line, double v) {
+    constexpr double kLateral = 3.0, kBrake = 4.0, kWindow = 5.0;
+    const double length = polyline_length(line);
+    for (double s = 0.0; s + kWindow <= length; s += 1.0) {
+        const double turn =
+            std::abs(wrap_to_pi(at_arc(line, s + kWindow).second - at_arc(line, s).second));
+        const double kappa = turn / kWindow;
+        if (kappa <= 1e-6 || v * v * kappa <= kLateral)
+            continue;
+        const double v_bend = std::sqrt(kLateral / kappa);
+        if (v * v - v_bend * v_bend > 2.0 * kBrake * s)
+            return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 LaneGraph::LaneGraph(const scenario::Scenario& s) {
@@ -155,7 +175,16 @@ std::vector<scenario::Occupancy> LaneGraph::predict(const scenario::Obstacle& o,
     const double length = b.max_x - b.min_x, width = b.max_y - b.min_y;
     const int from = std::max(first_step, st.time.start);
     const double horizon = (first_step + steps - st.time.start) * dt;
-    const auto lines = paths(best, at.s, v * horizon + length);
+    auto lines = paths(best, at.s, v * horizon + length);
+    // Only the paths it can drive at its speed (at least one: the first).
+    std::vector<std::vector<Vec2>> drivable;
+    for (auto& line : lines)
+        if (drivable_at(line, v))
+            drivable.push_back(std::move(line));
+    if (!drivable.empty())
+        lines = std::move(drivable);
+    else
+        lines.resize(1);
     std::vector<scenario::Occupancy> out;
     for (int k = from; k < first_step + steps; ++k) {
         const double t = (k - st.time.start) * dt, grow = config.inflation_per_s * t;

@@ -94,6 +94,19 @@ TEST(LaneFollowing, AVehicleBeforeAForkIsPredictedOnBothBranchesAtItsSpeedAndOff
     EXPECT_NEAR(turn.length, 4.5 + 0.6, 1e-9);
 }
 
+// At 20 m/s 5 m before the fork the 20 m turn (3 m/s^2 at 7.7 m/s) would need 42 m of braking
+// at 4 m/s^2: it goes straight on. At 10 m/s 10 m before it, it can take either.
+TEST(LaneFollowing, ABranchTooSharpToBrakeForIsNotTaken) {
+    const LaneGraph g(fork());
+    const auto fast = g.predict(car({45, 0}, 0.0, 20.0), 0.1, 0, 21, PredictionConfig{});
+    ASSERT_EQ(fast.size(), 21U);
+    ASSERT_EQ(fast[20].shape.size(), 1U);
+    EXPECT_NEAR(rect(fast[20].shape[0]).center.x, 85.0, 1e-9);
+    EXPECT_NEAR(rect(fast[20].shape[0]).center.y, 0.0, 1e-9);
+    EXPECT_EQ(g.predict(car({40, 0}, 0.0, 10.0), 0.1, 0, 21, PredictionConfig{})[20].shape.size(),
+              2U);
+}
+
 TEST(LaneFollowing, AStandingVehicleStaysAndOneAgainstTheLaneOrOffItIsNotPredicted) {
     const LaneGraph g(fork());
     const auto standing = g.predict(car({20, -0.3}, 0.0, 0.0), 0.1, 0, 11, PredictionConfig{});

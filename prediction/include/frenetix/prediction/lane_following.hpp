@@ -22,8 +22,10 @@ class LaneGraph {
     /// offset there, grown as config's constant-velocity prediction grows (inflation per second
     /// in length and width, the lateral margin in width). A path follows the lanelet under its
     /// centre (heading within 60 degrees of the lanelet's, the smallest offset first) and every
-    /// successor at a fork (at most 8 paths, by lanelet ID), as far as it drives in the window;
-    /// over its first second also a box straight on along its heading (a lane change under way).
+    /// successor at a fork (at most 8 paths, by lanelet ID), as far as it drives in the window,
+    /// but not a path with a bend it cannot brake for (3 m/s^2 lateral, 4 m/s^2 braking; the
+    /// first path when it can drive none); over its first second also a box straight on along
+    /// its heading (a lane change under way).
     /// Empty when it is on no lanelet in its direction (the caller predicts it otherwise).
     [[nodiscard]] std::vector<scenario::Occupancy> predict(const scenario::Obstacle& o, double dt,
                                                            int first_step, int steps,
