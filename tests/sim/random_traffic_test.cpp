@@ -102,6 +102,23 @@ TEST(RandomTraffic, VehiclesInTheEgosWayAreThoseItCouldNotAvoidOrTheyCouldNotBra
                                                                  "crossing", "standing", "meets"}));
 }
 
+// With its path the ego turns: a car standing in the lane it turns into, 4 m left of where it
+// would drive straight on, is in its way only when the clearing follows the path.
+TEST(RandomTraffic, AVehicleWhereTheEgoTurnsIsInItsWayAlongItsPath) {
+    EgoEntry ego{{0.0, 0.0}, 0.0, 8.0};
+    // 10 m east, then a left turn of radius 10 m about (10, 10).
+    ego.path = {{-5.0, 0.0}, {10.0, 0.0}};
+    for (int i = 1; i <= 18; ++i) {
+        const double phi = i * 5.0 * kPi / 180.0;
+        ego.path.push_back({10.0 + 10.0 * std::sin(phi), 10.0 - 10.0 * std::cos(phi)});
+    }
+    // Standing headed north at (20, 8), its front 2.3 m ahead: on the arc after 24 m (3 s).
+    const std::vector<FcdPose> vs = {{"in_the_turn", {20.0, 10.3}, 0.0, 0.0}};
+    EXPECT_EQ(in_the_ego_way(ego, vs), (std::vector<std::string>{"in_the_turn"}));
+    ego.path.clear();
+    EXPECT_TRUE(in_the_ego_way(ego, vs).empty()) << "straight on it passes 8 m to its right";
+}
+
 class RandomMapFolderTest : public ::testing::Test {
   protected:
     test::TempDir dir;

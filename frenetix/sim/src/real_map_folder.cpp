@@ -312,11 +312,11 @@ void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& 
     }
     // Its path as the planner's route has it (default settings): the lanes it will drive.
     const curvilinear::Route route = curvilinear::plan_route(s, p, curvilinear::RouteConfig{});
-    const EgoEntry ego{p.initial_state.position, p.initial_state.orientation.value(),
-                       p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
-                       route.found ? curvilinear::join_centre_lines(
-                                         s, route, curvilinear::ReferencePathConfig{})
-                                   : std::vector<Vec2>{}};
+    const EgoEntry ego{
+        p.initial_state.position, p.initial_state.orientation.value(),
+        p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
+        route.found ? curvilinear::join_centre_lines(s, route, curvilinear::ReferencePathConfig{})
+                    : std::vector<Vec2>{}};
     f.random = draw_random_traffic(f.network, o.seed, simulation_steps, s.dt());
     f.presimulation_steps = f.random.presimulation_steps;
     f.replay_steps = f.presimulation_steps + simulation_steps;
