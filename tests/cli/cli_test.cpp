@@ -255,6 +255,40 @@ TEST(CliRender, DrawsLaneletsGoalObstaclesAndTheSolution) {
     EXPECT_EQ(count("class=\"ego-trajectory\""), 1u);
     EXPECT_EQ(count("class=\"ego\""), 1u);  // the ego box at step 20
     EXPECT_NE(text.find("time step 20"), std::string::npos);
+    EXPECT_EQ(count("class=\"sumo-lane"), 0u);
+    // A SUMO network over the lanelets, in a window 70 m by 30 m: one normal and one internal
+    // lane, outline and centre line each; the window and its 5 m margins set the scale (1600 px
+    // over 80 m: 20 px/m) and the height (40 m: 800 px).
+    const auto net = dir.path() / "road.net.xml";
+    {
+        std::ofstream f(net);
+        f << "<net><edge id=\"e\"><lane id=\"e_0\" index=\"0\" width=\"3.5\" "
+             "length=\"100\" shape=\"0,0 100,0\"/></edge><edge id=\":j_0\" "
+             "function=\"internal\"><lane id=\":j_0_0\" index=\"0\" length=\"5\" "
+             "shape=\"100,0 105,0\"/></edge></net>";
+    }
+    const auto zoomed = dir.path() / "zoomed.svg";
+    ASSERT_EQ(test::run_command(kExe + " render " + quote(scen) + " --net " + quote(net) +
+                                " --view 5 -15 75 15 --out " + quote(zoomed))
+                  .exit_code,
+              0);
+    const std::string over = test::read_text(zoomed);
+    EXPECT_EQ(occurrences(over, "class=\"sumo-lane\""), 1u);
+    EXPECT_EQ(occurrences(over, "class=\"sumo-lane internal\""), 1u);
+    EXPECT_EQ(occurrences(over, "class=\"sumo-centre\""), 2u);
+    // The lane's centre line from x = 0 to 100 at y = 0: the window's left edge at x = 0, 20 m
+    // below its top.
+    EXPECT_NE(over.find("points=\"0.00,400.00 2000.00,400.00 \""), std::string::npos);
+    EXPECT_NE(over.find("height=\"800\""), std::string::npos);
+    for (const std::string& bad :
+         std::vector<std::string>{" --view 10 0 5 10", " --view 0 0 nan 5",
+                                  " --net " + quote(dir.path() / "none.net.xml")}) {
+        EXPECT_EQ(
+            test::run_command(kExe + " render " + quote(scen) + bad + " --out " + quote(zoomed))
+                .exit_code,
+            2)
+            << bad;
+    }
     // Bad input: exit 2.
     EXPECT_EQ(test::run_command(kExe + " render " + quote(dir.path() / "none.xml") + " --out " +
                                 quote(svg))

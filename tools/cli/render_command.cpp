@@ -10,6 +10,7 @@
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/net_lanelets.hpp>
 
 #include "commands.hpp"
 #include "config_lookup.hpp"
@@ -94,6 +95,26 @@ std::vector<BundleLine> candidate_bundle(const scenario::Scenario& s,
     return bundle;
 }
 
+/// The SUMO lanes of `net` (when given) and the window `view` (when given; four finite numbers,
+/// each minimum below its maximum).
+RenderExtras render_extras(const std::string& net, const std::vector<double>& view) {
+    RenderExtras extras;
+    if (!view.empty()) {
+        if (view.size() != 4 ||
+            !std::all_of(view.begin(), view.end(), [](double v) { return std::isfinite(v); }) ||
+            view[0] >= view[2] || view[1] >= view[3]) {
+            throw std::invalid_argument(
+                "--view needs MIN_X MIN_Y MAX_X MAX_Y, finite, each minimum below its maximum");
+        }
+        extras.view = Aabb{view[0], view[1], view[2], view[3]};
+    }
+    if (!net.empty()) {
+        for (const auto& lane : sim::read_net(net).lanes)
+            extras.net.push_back({lane.shape, lane.width, lane.internal});
+    }
+    return extras;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, Action& action) {
@@ -103,6 +124,8 @@ void add_render_command(CLI::App& app, Action& action) {
     auto step = std::make_shared<int>(0);
     auto candidates = std::make_shared<bool>(false);
     auto config = std::make_shared<std::string>();
+    auto net = std::make_shared<std::string>();
+    auto view = std::make_shared<std::vector<double>>();
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Draw a scenario as SVG at time step K: lanelets (drivable grey, sidewalks and bicycle "
@@ -111,7 +134,8 @@ void add_render_command(CLI::App& app, Action& action) {
         "--candidates, the planner is run (deterministically, with --config) up to its cycle at "
         "K and that cycle's sampled trajectories are drawn by what the planner made of them: "
         "kinematically infeasible grey, feasible but not checked green, colliding purple, "
-        "off the road orange, chosen black.");
+        "off the road orange, chosen black. With --net, a SUMO network's lanes are drawn over the "
+        "lanelets (outline and centre line; normal lanes blue, internal lanes magenta).");
     cmd->add_option("SCENARIO", *scenario_file, "CommonRoad scenario XML")->required();
     cmd->add_option("SOLUTION", *solution_file, "CommonRoad solution XML (optional)");
     cmd->add_option("--out", *out, "output SVG file")->required();
@@ -120,26 +144,32 @@ void add_render_command(CLI::App& app, Action& action) {
     cmd->add_option(
         "--config", *config,
         config_help("planner YAML (--candidates; vehicles/ beside it)", "planner.yaml"));
-    cmd->callback([&action, scenario_file, solution_file, out, step, candidates, config] {
-        action = [scenario_file, solution_file, out, step, candidates, config] {
-            if (*step < 0)
-                throw std::invalid_argument("--step must not be negative");
-            const auto s = scenario::read_scenario(*scenario_file);
-            for (const auto& w : s.warnings())
-                std::cerr << "warning: " << w << "\n";
-            std::optional<scenario::Solution> sol;
-            if (!solution_file->empty())
-                sol = scenario::read_solution(*solution_file);
-            const std::filesystem::path config_path = config_file(*config, "planner.yaml");
-            std::vector<BundleLine> bundle;
-            if (*candidates)
-                bundle = candidate_bundle(s, planner::load_plan_config(config_path, 0), *step);
-            write_file_atomically(*out, render_svg(s, sol ? &*sol : nullptr, *step,
-                                                   config_path.parent_path() / "vehicles", bundle));
-            std::cout << *out << "\n";
-            return kExitOk;
-        };
-    });
+    cmd->add_option("--net", *net, "SUMO .net.xml whose lanes are drawn over the lanelets");
+    cmd->add_option("--view", *view, "the world window drawn: MIN_X MIN_Y MAX_X MAX_Y")
+        ->expected(4);
+    cmd->callback(
+        [&action, scenario_file, solution_file, out, step, candidates, config, net, view] {
+            action = [scenario_file, solution_file, out, step, candidates, config, net, view] {
+                if (*step < 0)
+                    throw std::invalid_argument("--step must not be negative");
+                const RenderExtras extras = render_extras(*net, *view);
+                const auto s = scenario::read_scenario(*scenario_file);
+                for (const auto& w : s.warnings())
+                    std::cerr << "warning: " << w << "\n";
+                std::optional<scenario::Solution> sol;
+                if (!solution_file->empty())
+                    sol = scenario::read_solution(*solution_file);
+                const std::filesystem::path config_path = config_file(*config, "planner.yaml");
+                std::vector<BundleLine> bundle;
+                if (*candidates)
+                    bundle = candidate_bundle(s, planner::load_plan_config(config_path, 0), *step);
+                write_file_atomically(
+                    *out, render_svg(s, sol ? &*sol : nullptr, *step,
+                                     config_path.parent_path() / "vehicles", bundle, extras));
+                std::cout << *out << "\n";
+                return kExitOk;
+            };
+        });
 }
 
 }  // namespace frenetix::cli

@@ -18,6 +18,7 @@
 #include <frenetix/scenario/atomic_file.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
+#include <frenetix/sim/net_lanelets.hpp>
 
 namespace frenetix::cli {
 namespace {
@@ -138,7 +139,7 @@ void draw_obstacles(std::ostream& svg, const Canvas& c, const scenario::Scenario
         }
     }
     const auto world =
-        prediction::Occupancy::build(s, step, 1, prediction::PredictionConfig{0.0, true});
+        prediction::Occupancy::build(s, step, 1, prediction::PredictionConfig::as_recorded());
     for (const auto& sh : world.at(step)) {
         std::vector<Vec2> ring;
         if (sh.kind == prediction::OccupancyShape::Kind::box) {
@@ -154,6 +155,26 @@ void draw_obstacles(std::ostream& svg, const Canvas& c, const scenario::Scenario
         }
         svg << "<polygon class=\"obstacle\" data-id=\"" << sh.obstacle_id << "\" points=\""
             << c.points(ring) << "\" fill=\"#2f80ed\" stroke=\"#1b4f91\"/>\n";
+    }
+}
+
+/// SUMO lanes over the lanelets: each lane's outline (its centre line moved half its width to
+/// each side) and its centre line, normal lanes blue, internal ones magenta, so that where
+/// netconvert moved a lane shows against the grey lanelets and their white bounds.
+void draw_net(std::ostream& svg, const Canvas& c, std::span<const NetOverlayLane> lanes) {
+    for (const auto& lane : lanes) {
+        if (lane.centre.size() < 2)
+            continue;
+        const char* colour = lane.internal ? "#bb3fbf" : "#2d6cdf";
+        auto ring = sim::offset_polyline(lane.centre, lane.width / 2);
+        const auto right = sim::offset_polyline(lane.centre, -lane.width / 2);
+        ring.insert(ring.end(), right.rbegin(), right.rend());
+        svg << "<polygon class=\"sumo-lane" << (lane.internal ? " internal" : "") << "\" points=\""
+            << c.points(ring) << "\" fill=\"" << colour << "\" fill-opacity=\"0.12\" stroke=\""
+            << colour << "\" stroke-width=\"0.8\" stroke-opacity=\"0.8\"/>\n"
+            << "<polyline class=\"sumo-centre\" points=\"" << c.points(lane.centre)
+            << "\" fill=\"none\" stroke=\"" << colour
+            << "\" stroke-width=\"1\" stroke-dasharray=\"6 3\"/>\n";
     }
 }
 
@@ -214,8 +235,9 @@ void draw_ego(std::ostream& svg, const Canvas& c, const scenario::Scenario& s,
 }  // namespace
 
 std::string render_svg(const scenario::Scenario& s, const scenario::Solution* sol, int step,
-                       const std::filesystem::path& vehicles, std::span<const BundleLine> bundle) {
-    const Canvas c(lanelet_bounds(s), 1600.0);
+                       const std::filesystem::path& vehicles, std::span<const BundleLine> bundle,
+                       const RenderExtras& extras) {
+    const Canvas c(extras.view.value_or(lanelet_bounds(s)), 1600.0);
     std::ostringstream svg;
     svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1600\" height=\""
         << static_cast<int>(c.height()) << "\" viewBox=\"0 0 1600 " << static_cast<int>(c.height())
@@ -224,6 +246,10 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
         << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f0\"/>\n";
     svg << "<g id=\"lanelets\">\n";
     draw_lanelets(svg, c, s);
+    if (!extras.net.empty()) {
+        svg << "</g>\n<g id=\"sumo-lanes\">\n";
+        draw_net(svg, c, extras.net);
+    }
     svg << "</g>\n<g id=\"goals\">\n";
     draw_goals(svg, c, s);
     svg << "</g>\n<g id=\"obstacles\">\n";
