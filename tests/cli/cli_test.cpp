@@ -276,6 +276,8 @@ TEST(CliRender, DrawsLaneletsGoalObstaclesAndTheSolution) {
     EXPECT_EQ(occurrences(over, "class=\"sumo-lane\""), 1u);
     EXPECT_EQ(occurrences(over, "class=\"sumo-lane internal\""), 1u);
     EXPECT_EQ(occurrences(over, "class=\"sumo-centre\""), 2u);
+    EXPECT_EQ(occurrences(over, "class=\"lanelet-centre\""), 2u);  // under the SUMO lanes
+    EXPECT_EQ(count("class=\"lanelet-centre\""), 0u);
     // The lane's centre line from x = 0 to 100 at y = 0: the window's left edge at x = 0, 20 m
     // below its top.
     EXPECT_NE(over.find("points=\"0.00,400.00 2000.00,400.00 \""), std::string::npos);

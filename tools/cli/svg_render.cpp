@@ -158,10 +158,16 @@ void draw_obstacles(std::ostream& svg, const Canvas& c, const scenario::Scenario
     }
 }
 
-/// SUMO lanes over the lanelets: each lane's outline (its centre line moved half its width to
-/// each side) and its centre line, normal lanes blue, internal ones magenta, so that where
-/// netconvert moved a lane shows against the grey lanelets and their white bounds.
-void draw_net(std::ostream& svg, const Canvas& c, std::span<const NetOverlayLane> lanes) {
+/// SUMO lanes over the lanelets: the lanelets' centre lines (thin, dark grey), then each lane's
+/// outline (its centre line moved half its width to each side) and dashed centre line, normal
+/// lanes blue, internal ones magenta, so that where netconvert moved a lane shows against the
+/// grey lanelets, their white bounds and their centre lines.
+void draw_net(std::ostream& svg, const Canvas& c, const scenario::Scenario& s,
+              std::span<const NetOverlayLane> lanes) {
+    for (const auto& l : s.lanelets()) {
+        svg << "<polyline class=\"lanelet-centre\" points=\"" << c.points(l.center)
+            << "\" fill=\"none\" stroke=\"#4f4f4f\" stroke-width=\"0.8\"/>\n";
+    }
     for (const auto& lane : lanes) {
         if (lane.centre.size() < 2)
             continue;
@@ -248,7 +254,7 @@ std::string render_svg(const scenario::Scenario& s, const scenario::Solution* so
     draw_lanelets(svg, c, s);
     if (!extras.net.empty()) {
         svg << "</g>\n<g id=\"sumo-lanes\">\n";
-        draw_net(svg, c, extras.net);
+        draw_net(svg, c, s, extras.net);
     }
     svg << "</g>\n<g id=\"goals\">\n";
     draw_goals(svg, c, s);
