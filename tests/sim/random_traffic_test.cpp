@@ -119,6 +119,42 @@ TEST(RandomTraffic, AVehicleWhereTheEgoTurnsIsInItsWayAlongItsPath) {
     EXPECT_TRUE(in_the_ego_way(ego, vs).empty()) << "straight on it passes 8 m to its right";
 }
 
+// After the ego enters (SUMO time 10 s), east at 10 m/s from the origin: the vehicles whose
+// bodies SUMO drives into its body (0.5 m around it) from beside or behind in the next 3 s.
+TEST(RandomTraffic, VehiclesDrivingIntoTheEgoFromBesideOrBehindAfterItEnters) {
+    const EgoEntry ego{{0.0, 0.0}, 0.0, 10.0};
+    // A pose from a car's centre and heading (degrees, counter-clockwise from east).
+    auto pose = [](const std::string& id, Vec2 centre, double heading_deg, double length) {
+        const double h = heading_deg * kPi / 180.0;
+        return FcdPose{id, centre + 0.5 * length * Vec2{std::cos(h), std::sin(h)},
+                       90.0 - heading_deg, 10.0};
+    };
+    const std::vector<FcdStep> steps = {
+        // At the entry itself: in_the_ego_way's to judge.
+        {10.0, {pose("at_entry", {0.0, 0.0}, 0.0, 5.0)}},
+        // At 1 s (ego at x = 10): merging at -20 degrees, its right front corner 0.4 m left of
+        // the ego's centre line; a neighbour 3.5 m left (its side 2.5 m off, the ego's margin
+        // 1.35 m); a leader overlapping the ego's front, its centre 3 m ahead (past the front).
+        {11.0,
+         {pose("merging", {9.0, 2.2}, -20.0, 5.0), pose("neighbour", {10.0, 3.5}, 0.0, 5.0),
+          pose("leader", {13.0, 0.0}, 0.0, 5.0)}},
+        // At 2 s (ego at x = 20): from behind, its front 1.9 m into the ego's rear margin; a
+        // truck 2.6 m to the right reaches into the margin (1.3 m wide half), a car there not.
+        {12.0,
+         {pose("rear", {15.6, 0.0}, 0.0, 5.0), pose("truck", {20.0, -2.6}, 0.0, 7.5),
+          pose("car", {20.0, 2.6}, 0.0, 5.0)}},
+        // Past the 3 s horizon.
+        {13.5, {pose("late", {35.0, 0.0}, 0.0, 5.0)}}};
+    EXPECT_EQ(driving_into_the_ego(ego, steps, 10.0, {"truck"}),
+              (std::vector<std::string>{"merging", "rear", "truck"}));
+    EXPECT_EQ(driving_into_the_ego(ego, steps, 10.0, {}),
+              (std::vector<std::string>{"merging", "rear"}));
+    // Along a path the ego's body follows it: north from the origin, nothing is in its way.
+    EgoEntry north = ego;
+    north.path = {{0.0, -5.0}, {0.0, 100.0}};
+    EXPECT_TRUE(driving_into_the_ego(north, steps, 10.0, {"truck"}).empty());
+}
+
 class RandomMapFolderTest : public ::testing::Test {
   protected:
     test::TempDir dir;

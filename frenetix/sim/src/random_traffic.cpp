@@ -10,6 +10,7 @@
 #include <tinyxml2.h>
 
 #include <frenetix/common/angle.hpp>
+#include <frenetix/common/oriented_box.hpp>
 #include <frenetix/sim/net_lanelets.hpp>
 #include <frenetix/sim/random_traffic.hpp>
 
@@ -181,24 +182,30 @@ std::string random_routes_xml(const RandomTraffic& t) {
     return out + "</routes>\n";
 }
 
-std::vector<FcdPose> last_fcd_poses(const std::filesystem::path& fcd) {
+std::vector<FcdStep> fcd_steps(const std::filesystem::path& fcd) {
     tinyxml2::XMLDocument doc;
     if (doc.LoadFile(fcd.c_str()) != tinyxml2::XML_SUCCESS)
         throw std::runtime_error(fcd.string() + ": SUMO wrote no readable floating-car output");
     const auto* root = doc.FirstChildElement("fcd-export");
-    const tinyxml2::XMLElement* last = nullptr;
+    std::vector<FcdStep> steps;
     for (const auto* t = root ? root->FirstChildElement("timestep") : nullptr; t;
-         t = t->NextSiblingElement("timestep"))
-        last = t;
-    std::vector<FcdPose> out;
-    for (const auto* v = last ? last->FirstChildElement("vehicle") : nullptr; v;
-         v = v->NextSiblingElement("vehicle")) {
-        out.push_back({v->Attribute("id") ? v->Attribute("id") : "",
-                       {v->DoubleAttribute("x"), v->DoubleAttribute("y")},
-                       v->DoubleAttribute("angle"),
-                       v->DoubleAttribute("speed")});
+         t = t->NextSiblingElement("timestep")) {
+        FcdStep step{t->DoubleAttribute("time"), {}};
+        for (const auto* v = t->FirstChildElement("vehicle"); v;
+             v = v->NextSiblingElement("vehicle")) {
+            step.vehicles.push_back({v->Attribute("id") ? v->Attribute("id") : "",
+                                     {v->DoubleAttribute("x"), v->DoubleAttribute("y")},
+                                     v->DoubleAttribute("angle"),
+                                     v->DoubleAttribute("speed")});
+        }
+        steps.push_back(std::move(step));
     }
-    return out;
+    return steps;
+}
+
+std::vector<FcdPose> last_fcd_poses(const std::filesystem::path& fcd) {
+    auto steps = fcd_steps(fcd);
+    return steps.empty() ? std::vector<FcdPose>{} : std::move(steps.back().vehicles);
 }
 
 namespace {
@@ -254,6 +261,45 @@ std::vector<std::string> in_the_ego_way(const EgoEntry& ego, const std::vector<F
                                                 v.speed * heading, kHorizonS, kMeetGapM));
         if (close || in_lane || crossing)
             ids.push_back(v.id);
+    }
+    return ids;
+}
+
+std::vector<std::string> driving_into_the_ego(const EgoEntry& ego,
+                                              const std::vector<FcdStep>& later, double enter_s,
+                                              const std::set<std::string>& trucks,
+                                              double horizon_s) {
+    constexpr double kMarginM = 0.5;
+    const bool along_path = ego.path.size() >= 2;
+    const double s0 = along_path ? place_on(ego.path, ego.position).s : 0.0;
+    const Vec2 ahead{std::cos(ego.heading), std::sin(ego.heading)};
+    std::set<std::string> found;
+    std::vector<std::string> ids;  // in the order they are first found
+    for (const auto& step : later) {
+        const double t = step.time - enter_s;
+        if (t <= 1e-9 || t > horizon_s + 1e-9)
+            continue;
+        const auto [centre, heading] =
+            along_path ? point_along(ego.path, s0 + ego.speed * t)
+                       : std::pair<Vec2, double>{ego.position + ego.speed * t * ahead, ego.heading};
+        const OrientedBox body(centre, heading, ego.length + 2 * kMarginM,
+                               ego.width + 2 * kMarginM);
+        const Vec2 forward{std::cos(heading), std::sin(heading)};
+        for (const auto& v : step.vehicles) {
+            if (found.contains(v.id))
+                continue;
+            const bool truck = trucks.contains(v.id);
+            const double length = truck ? 7.5 : 5.0, width = truck ? 2.6 : 2.0;
+            const double theta = (90.0 - v.angle_deg) * kPi / 180.0;
+            const Vec2 its_heading{std::cos(theta), std::sin(theta)};
+            const Vec2 its_centre = v.front - 0.5 * length * its_heading;
+            if (dot(its_centre - centre, forward) > 0.5 * ego.length)
+                continue;  // ahead of the ego: the planner's to avoid
+            if (body.overlaps(OrientedBox(its_centre, theta, length, width))) {
+                found.insert(v.id);
+                ids.push_back(v.id);
+            }
+        }
     }
     return ids;
 }

@@ -171,23 +171,45 @@ scenario::Scenario interactive_scenario(const RealMapFolder& f) {
     return scenario::Scenario::create(std::move(d), s.origin() + " (interactive)");
 }
 
-/// Random traffic: SUMO to the end of the presimulation, the vehicles then in the ego's way
+/// The vehicles in the ego's way: at the presimulation's end (`steps` up to `enter_s`) close to
+/// where it enters, and over the 3 s after it driving into its body.
+std::vector<std::string> in_the_way(const RealMapFolder& f, const EgoEntry& ego,
+                                    const std::vector<FcdStep>& steps, double enter_s) {
+    std::vector<FcdPose> at_entry;
+    for (const auto& step : steps) {
+        if (step.time <= enter_s + 1e-6)
+            at_entry = step.vehicles;
+    }
+    std::set<std::string> trucks;
+    for (const auto& d : f.random.departures) {
+        if (d.truck)
+            trucks.insert(d.id);
+    }
+    auto ids = in_the_ego_way(ego, at_entry);
+    for (auto& id : driving_into_the_ego(ego, steps, enter_s, trucks)) {
+        if (std::find(ids.begin(), ids.end(), id) == ids.end())
+            ids.push_back(std::move(id));
+    }
+    return ids;
+}
+
+/// Random traffic: SUMO to 3 s past the end of the presimulation, the vehicles in the ego's way
 /// removed, again until none is (at most six rounds, as the templates do).
 void clear_ego_entry(RealMapFolder& f, const EgoEntry& ego, const std::string& sumo) {
     const fs::path rou = f.folder / (f.id + ".vehicle.rou.xml"), fcd = f.folder / ".clear_fcd.xml",
                    log = f.folder / ".clear_sumo.log";
+    const double enter_s = f.presimulation_steps * f.original.dt();
     for (int round = 0;; ++round) {
         write_file_atomically(rou, random_routes_xml(f.random));
-        const int rc =
-            run_tool({sumo, "-c", (f.folder / (f.id + ".sumo.cfg")).string(), "--end",
-                      xml_number(f.presimulation_steps * f.original.dt()), "--fcd-output",
-                      fcd.string(), "--seed", std::to_string(f.sumo_seed)},
-                     log);
+        const int rc = run_tool({sumo, "-c", (f.folder / (f.id + ".sumo.cfg")).string(), "--end",
+                                 xml_number(enter_s + 3.0), "--fcd-output", fcd.string(), "--seed",
+                                 std::to_string(f.sumo_seed)},
+                                log);
         if (rc != 0) {
             throw std::runtime_error(f.id + ": sumo failed over the presimulation (exit " +
                                      std::to_string(rc) + "): " + read_text(log).substr(0, 2000));
         }
-        const auto ids = in_the_ego_way(ego, last_fcd_poses(fcd));
+        const auto ids = in_the_way(f, ego, fcd_steps(fcd), enter_s);
         if (ids.empty() || round == 6)
             break;
         const std::set<std::string> out(ids.begin(), ids.end());

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct EgoEntry {
     double heading = 0.0, speed = 0.0;
     /// Where it drives: its route's lane centre lines joined (empty: straight on).
     std::vector<Vec2> path{};
+    double length = 4.3, width = 1.7;  ///< its body (vehicle type 1, the Ford Escort, rounded up)
 };
 
 /// Draws the traffic of network `n` from `seed` over `presimulation + simulation_steps` steps of
@@ -64,8 +66,16 @@ struct FcdPose {
     double angle_deg = 0.0, speed = 0.0;
 };
 
-/// The vehicles at the last time step of SUMO's --fcd-output file `fcd`. Throws
-/// std::runtime_error naming the file when it is not readable XML.
+/// One time step of SUMO's floating-car output.
+struct FcdStep {
+    double time = 0.0;  ///< SUMO time, s
+    std::vector<FcdPose> vehicles;
+};
+
+/// Every time step of SUMO's --fcd-output file `fcd`. Throws std::runtime_error naming the file
+/// when it is not readable XML.
+[[nodiscard]] std::vector<FcdStep> fcd_steps(const std::filesystem::path& fcd);
+/// The vehicles at the last time step of `fcd` (as fcd_steps).
 [[nodiscard]] std::vector<FcdPose> last_fcd_poses(const std::filesystem::path& fcd);
 
 /// The vehicles too close to where the ego enters, as the templates keep it clear: within 6 m of
@@ -77,5 +87,19 @@ struct FcdPose {
 /// cars stand queued: DEU_Flensburg-12).
 [[nodiscard]] std::vector<std::string> in_the_ego_way(const EgoEntry& ego,
                                                       const std::vector<FcdPose>& vehicles);
+
+/// The vehicles SUMO drives into the ego's body after it enters at SUMO time `enter_s` (the
+/// presimulation's end), in the steps of `later` up to `horizon_s` after it: the ego driving its
+/// path (straight on without one) at its speed, a vehicle (a car 5 m x 2 m, one of `trucks`
+/// 7.5 m x 2.6 m, its centre half its length behind its front) whose body comes within 0.5 m of
+/// the ego's at the same time, its centre not ahead of the ego's front. Those come from beside
+/// or behind: SUMO inserts them at an entry just behind the ego or merges them from a side road
+/// into its flank (RUS_Bicycle-5), where no planner could avoid them; a leader the ego would
+/// drive into is left for the planner.
+[[nodiscard]] std::vector<std::string> driving_into_the_ego(const EgoEntry& ego,
+                                                            const std::vector<FcdStep>& later,
+                                                            double enter_s,
+                                                            const std::set<std::string>& trucks,
+                                                            double horizon_s = 3.0);
 
 }  // namespace frenetix::sim
