@@ -113,6 +113,50 @@ TEST(RealMap, NeighboursThatDoNotShareTheirEndsStayApartAndAreNamed) {
 // given, the junction on its left, so no chord cuts back across the lane (ordered by the ends'
 // angles around the centre it ran (10,-12) -> (13.5,0) -> (10,0), through the lane's last
 // 12 m, where netconvert then cut it: ESP_Berga-10 lost 2.3 m so).
+// A divided road's crossing (USA_Lanker-1_3): the left turn leaves the junction onto a lane
+// that leads back into it (5 -> 9 -> 10 -> 11 -> 8). Within 60 m those lanes are inside the
+// junction (its outline covers them; netconvert cut them to 0.1 m) and become interior; further
+// out they stay edges.
+scenario::Scenario divided_crossing(double way_back_m) {
+    auto d = test_maps::t_junction().data();
+    using test_maps::line, test_maps::strip;
+    const double y = 20.0 + way_back_m;
+    d.lanelets[7] = strip(8, line({100, y + 10}, {100, y + 60}));
+    d.lanelets.push_back(strip(9, line({100, 13.5}, {100, 20})));
+    d.lanelets.push_back(strip(10, line({100, 20}, {100, y})));
+    d.lanelets.push_back(strip(11, line({100, y}, {100, y + 10})));
+    auto link = [&](int a, int b) {
+        auto at = [&](int id) -> scenario::Lanelet& {
+            return *std::find_if(d.lanelets.begin(), d.lanelets.end(),
+                                 [id](const auto& l) { return l.id == id; });
+        };
+        at(a).successors.push_back(b);
+        at(b).predecessors.push_back(a);
+    };
+    d.lanelets[4].successors.clear();
+    d.lanelets[7].predecessors.clear();
+    link(5, 9), link(9, 10), link(10, 11), link(11, 8);
+    d.intersections[0].incomings.push_back({22, {10}, {}, {11}, {}, std::nullopt});
+    return scenario::Scenario::create(std::move(d), "divided_crossing");
+}
+
+TEST(RealMap, LanesLeadingOutOfAJunctionBackIntoItAreInsideIt) {
+    const MapNetwork near = plan_network(divided_crossing(10.0));  // 6.5 m + 10 m out and back
+    EXPECT_EQ(near.interior, (std::vector<int>{3, 4, 5, 9, 10, 11}));
+    ASSERT_EQ(near.edges.size(), 3U);
+    const auto left =
+        std::find_if(near.connections.begin(), near.connections.end(),
+                     [](const MapConnection& c) { return !c.via.empty() && c.via[0] == 5; });
+    ASSERT_NE(left, near.connections.end());
+    EXPECT_EQ(left->via, (std::vector<int>{5, 9, 10, 11}));
+    EXPECT_EQ(near.edges[static_cast<std::size_t>(left->to_edge)].lanelets, (std::vector<int>{8}));
+    const MapNetwork far = plan_network(divided_crossing(60.0));  // 6.5 m + 60 m
+    EXPECT_EQ(far.interior, (std::vector<int>{3, 4, 5, 11}));
+    EXPECT_EQ(far.edges.size(), 5U);
+    EXPECT_NE(far.lane_id(9), "");
+    EXPECT_NE(far.lane_id(10), "");
+}
+
 TEST(RealMap, AJunctionOutlineNeverCutsALaneEndingThere) {
     const std::vector<Segment> ends{
         {{10, 0}, {13.5, 0}},         // A, northbound, ends at y = 0: its left end, then its right

@@ -3,6 +3,7 @@
 // one junction node, successors become explicit lane-to-lane connections. Nothing is guessed.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -84,8 +85,9 @@ class Planner {
 
     MapNetwork run() {
         // A lanelet that starts and ends at one junction (between two of an intersection's
-        // interior lanelets, or between two intersections the successors join into one) is
-        // inside it: it becomes interior too and the network is planned again.
+        // interior lanelets, or between two intersections the successors join into one), or
+        // that leads out of one back into it, is inside it: it becomes interior too and the
+        // network is planned again.
         for (int round = 0;; ++round) {
             net_ = {};
             for (const auto& [id, k] : interior_)
@@ -98,26 +100,81 @@ class Planner {
             Slots slots(2 * net_.edges.size() + s_.data().intersections.size());
             connect(slots);
             make_nodes(slots);
-            const auto loop = std::find_if(net_.edges.begin(), net_.edges.end(),
-                                           [](const MapEdge& e) { return e.from == e.to; });
-            if (loop == net_.edges.end())
+            const auto inside = edges_inside_junctions();
+            if (inside.empty())
                 return std::move(net_);
-            const int x = net_.nodes[static_cast<std::size_t>(loop->from)].intersection;
-            if (x < 0 || round == 20)
-                throw std::runtime_error(s_.origin() + ": lanelet " +
-                                         std::to_string(loop->lanelets[0]) +
-                                         " starts and ends at one node (a SUMO edge cannot)");
+            if (round == 20) {
+                throw std::runtime_error(
+                    s_.origin() + ": lanelet " +
+                    std::to_string(net_.edges[inside.front().first].lanelets[0]) +
+                    " still starts and ends at one junction after 20 rounds");
+            }
             const auto& xs = s_.data().intersections;
-            const int k = static_cast<int>(
-                std::find_if(xs.begin(), xs.end(),
-                             [x](const scenario::Intersection& i) { return i.id == x; }) -
-                xs.begin());
-            for (const int id : loop->lanelets)
-                interior_.emplace(id, k);
+            for (const auto& entry : inside) {
+                const int x = entry.second;  // not a structured binding: lambdas capture it
+                const int k = static_cast<int>(
+                    std::find_if(xs.begin(), xs.end(),
+                                 [x](const scenario::Intersection& i) { return i.id == x; }) -
+                    xs.begin());
+                for (const int id : net_.edges[entry.first].lanelets)
+                    interior_.emplace(id, k);
+            }
         }
     }
 
   private:
+    /// The edges inside an intersection's node, with its CommonRoad ID: an edge from the node to
+    /// itself, and the edges of a way out of it back into it through other nodes that are no
+    /// junctions, 60 m long at most (the lanes between the two halves of a divided road's crossing,
+    /// USA_Lanker-1_3, which the junction's outline covers and netconvert cuts to 0.1 m).
+    /// Throws std::runtime_error naming the lanelet when an edge starts and ends at a node that
+    /// is no junction.
+    [[nodiscard]] std::vector<std::pair<std::size_t, int>> edges_inside_junctions() const {
+        constexpr double kReturnM = 60.0;
+        std::vector<std::vector<std::size_t>> leaving(net_.nodes.size());
+        for (std::size_t e = 0; e < net_.edges.size(); ++e)
+            leaving[static_cast<std::size_t>(net_.edges[e].from)].push_back(e);
+        auto junction = [&](int node) {
+            return net_.nodes[static_cast<std::size_t>(node)].intersection;
+        };
+        std::set<std::size_t> inside;
+        std::vector<std::pair<std::size_t, int>> out;
+        auto absorb = [&](std::size_t e, int x) {
+            if (inside.insert(e).second)
+                out.emplace_back(e, x);
+        };
+        for (std::size_t e = 0; e < net_.edges.size(); ++e) {
+            const MapEdge& edge = net_.edges[e];
+            if (edge.from == edge.to && junction(edge.from) < 0) {
+                throw std::runtime_error(s_.origin() + ": lanelet " +
+                                         std::to_string(edge.lanelets[0]) +
+                                         " starts and ends at one node (a SUMO edge cannot)");
+            }
+            const int x = junction(edge.from);
+            if (x < 0)
+                continue;
+            // Depth-first along the ways out of the junction, each edge's length its first
+            // lane's, until another junction or 60 m.
+            std::vector<std::size_t> way;
+            std::function<void(std::size_t, double)> walk = [&](std::size_t f, double length) {
+                way.push_back(f);
+                const double l = length + polyline_length(net_.edges[f].centres[0]);
+                const int to = net_.edges[f].to;
+                if (to == edge.from && (l <= kReturnM || way.size() == 1)) {
+                    for (const std::size_t w : way)
+                        absorb(w, x);
+                } else if (to != edge.from && junction(to) < 0 && l < kReturnM) {
+                    for (const std::size_t g : leaving[static_cast<std::size_t>(to)])
+                        if (std::find(way.begin(), way.end(), g) == way.end())
+                            walk(g, l);
+                }
+                way.pop_back();
+            };
+            walk(e, 0.0);
+        }
+        return out;
+    }
+
     /// Lanelets shorter than a metre next to an intersection's interior belong to it: netconvert
     /// cannot keep an edge that short (it cuts it to 0.1 m), a connection's shape can.
     void absorb_stubs() {
