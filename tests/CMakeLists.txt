@@ -93,7 +93,8 @@ target_link_libraries(prediction_tests PRIVATE frenetix::prediction)
 if(FRENETIX_WITH_SUMO)
   frenetix_add_test(sim_tests sim/sim_test.cpp sim/sumo_fixture.cpp sim/cosimulation_test.cpp
                     sim/generator_test.cpp sim/net_lanelets_test.cpp sim/real_map_test.cpp
-                    sim/map_fixtures.cpp sim/random_traffic_test.cpp)
+                    sim/map_fixtures.cpp sim/random_traffic_test.cpp
+                    sim/map_lights_test.cpp)
   target_link_libraries(sim_tests PRIVATE frenetix::sim)
   # The map geometry's helpers (node outlines) are internal to the library; tested directly.
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/frenetix/sim/src)

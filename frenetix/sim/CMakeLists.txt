@@ -12,6 +12,7 @@ frenetix_add_library(sim
   src/map_geometry.cpp
   src/map_network.cpp
   src/map_network_xml.cpp
+  src/map_lights.cpp
   src/recorded_traffic.cpp
   src/random_traffic.cpp
   src/real_map_folder.cpp

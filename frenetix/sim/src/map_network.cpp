@@ -12,6 +12,7 @@
 #include <frenetix/sim/map_network.hpp>
 
 #include "map_geometry.hpp"
+#include "map_lights.hpp"
 
 namespace frenetix::sim {
 
@@ -334,7 +335,9 @@ class Planner {
                     if (normal(b)) {
                         const auto [h, j] = net_.lane_of.at(b);
                         slots.join(2 * e + 1, 2 * static_cast<std::size_t>(h));
-                        add_connection({static_cast<int>(e), static_cast<int>(k), h, j, {}, {}});
+                        MapConnection c{static_cast<int>(e), static_cast<int>(k), h, j, {}, {}};
+                        c.light = light_for(s_, a, c.turn);
+                        add_connection(std::move(c));
                         continue;
                     }
                     std::vector<int> path;
@@ -350,6 +353,8 @@ class Planner {
                         c.via.assign(p.begin(), p.end() - 1);
                         for (const int v : c.via)
                             append_line(c.shape, s_.find_lanelet(v)->center);
+                        c.turn = turn_of(s_, c.via);
+                        c.light = light_for(s_, a, c.turn);
                         add_connection(std::move(c));
                     }
                 }

@@ -29,13 +29,19 @@ std::string line_points(const std::vector<Vec2>& line) {
 
 std::string nodes_xml(const MapNetwork& n) {
     std::string out = "<nodes>\n";
-    for (const auto& node : n.nodes) {
+    for (std::size_t i = 0; i < n.nodes.size(); ++i) {
+        const auto& node = n.nodes[i];
         // Priority junctions: netconvert ranks the roads by their edges' priorities (all equal
-        // here: CommonRoad's right-of-way is not converted) and their directions.
+        // here: CommonRoad's right-of-way is not converted) and their directions. Where a
+        // connection obeys a traffic light, a traffic_light junction runs tll_xml's program
+        // (conflicting greens still give way by those priorities).
+        const bool lights = signalled(n, static_cast<int>(i));
         out += "  <node id=\"" + node.id + "\" x=\"" + xml_number(node.position.x) + "\" y=\"" +
                xml_number(node.position.y) + "\"" +
-               (node.intersection >= 0 ? " type=\"priority\"" : "") + " shape=\"" +
-               points(node.shape) + "\"/>\n";
+               (lights                   ? " type=\"traffic_light\""
+                : node.intersection >= 0 ? " type=\"priority\""
+                                         : "") +
+               " shape=\"" + points(node.shape) + "\"/>\n";
     }
     return out + "</nodes>\n";
 }

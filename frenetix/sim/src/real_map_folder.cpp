@@ -55,8 +55,10 @@ const std::vector<std::string>& netconvert_options() {
     return o;
 }
 
-void build_net(const MapNetwork& plan, const fs::path& folder, const std::string& id,
-               const std::string& netconvert) {
+/// netconvert over the plain XML of `plan`, with the traffic lights' programs `tll` (none when
+/// empty), into `folder/<id>.net.xml`.
+void build_net(const MapNetwork& plan, const std::string& tll, const fs::path& folder,
+               const std::string& id, const std::string& netconvert) {
     const fs::path plain = folder / ".plain";
     fs::create_directories(plain);
     write_file_atomically(plain / "map.nod.xml", nodes_xml(plan));
@@ -72,6 +74,10 @@ void build_net(const MapNetwork& plan, const fs::path& folder, const std::string
                                      (plain / "map.con.xml").string(),
                                      "--output-file",
                                      net.string()};
+    if (!tll.empty()) {
+        write_file_atomically(plain / "map.tll.xml", tll);
+        argv.insert(argv.end(), {"--tllogic-files", (plain / "map.tll.xml").string()});
+    }
     std::string options;
     for (const auto& o : netconvert_options()) {
         argv.push_back(o);
@@ -327,7 +333,6 @@ void write_recorded_traffic(RealMapFolder& f, const NetGraph& net, const std::st
 void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& o) {
     const auto& s = f.original;
     const auto& p = s.planning_problems().front();
-    const int simulation_steps = last_goal_step(p) - p.initial_state.time.start + 10;
     if (o.traffic == MapTraffic::recorded) {
         write_recorded_traffic(f, net, o.sumo);
         return;
@@ -339,9 +344,6 @@ void write_traffic(RealMapFolder& f, const NetGraph& net, const RealMapOptions& 
         p.initial_state.velocity ? p.initial_state.velocity->value() : 0.0,
         route.found ? curvilinear::join_centre_lines(s, route, curvilinear::ReferencePathConfig{})
                     : std::vector<Vec2>{}};
-    f.random = draw_random_traffic(f.network, o.seed, simulation_steps, s.dt());
-    f.presimulation_steps = f.random.presimulation_steps;
-    f.replay_steps = f.presimulation_steps + simulation_steps;
     write_file_atomically(f.folder / (f.id + ".sumo.cfg"), sumo_config(f.id, s.dt()));
     clear_ego_entry(f, ego, o.sumo);
     // Fewer vehicles change how the rest drive: the ego's entry is cleared again each time.
@@ -374,7 +376,19 @@ RealMapFolder write_real_map(const scenario::Scenario& s, const fs::path& out,
     fs::create_directories(r.folder);
     r.network = plan_network(
         s, options.traffic == MapTraffic::recorded ? recorded_speeds(s) : std::map<int, double>{});
-    build_net(r.network, r.folder, r.id, options.netconvert);
+    // SUMO's time 0 is the recording's step 0 for recorded traffic (its vehicles depart at their
+    // steps); random traffic is drawn first, since the ego enters (the planning problem's first
+    // step) after its presimulation.
+    const auto& p = s.planning_problems().front();
+    int step_at_start = 0;
+    if (options.traffic == MapTraffic::random) {
+        const int simulation_steps = last_goal_step(p) - p.initial_state.time.start + 10;
+        r.random = draw_random_traffic(r.network, options.seed, simulation_steps, s.dt());
+        r.presimulation_steps = r.random.presimulation_steps;
+        r.replay_steps = r.presimulation_steps + simulation_steps;
+        step_at_start = p.initial_state.time.start - r.presimulation_steps;
+    }
+    build_net(r.network, tll_xml(r.network, s, step_at_start), r.folder, r.id, options.netconvert);
     const NetGraph net = read_net(r.folder / (r.id + ".net.xml"));
     write_traffic(r, net, options);
     scenario::write_scenario(interactive_scenario(r), r.folder / (r.id + ".cr.xml"));

@@ -36,6 +36,12 @@ struct MapConnection {
     int from_edge = -1, from_lane = -1, to_edge = -1, to_lane = -1;
     std::vector<int> via;
     std::vector<Vec2> shape;
+    /// Through an intersection: 'l', 'r' or 's' as its incoming lists its first interior
+    /// lanelet (successorsLeft, -Right, -Straight); 's' for any other connection.
+    char turn = 's';
+    /// The CommonRoad traffic light it obeys (its from-lanelet's or stop line's, the one whose
+    /// direction covers the turn, else the first; active ones only), -1: none.
+    int light = -1;
     friend bool operator==(const MapConnection&, const MapConnection&) = default;
 };
 
@@ -79,6 +85,20 @@ struct SpeedDefaults {
 [[nodiscard]] std::string nodes_xml(const MapNetwork& n);
 [[nodiscard]] std::string edges_xml(const MapNetwork& n);
 [[nodiscard]] std::string connections_xml(const MapNetwork& n);
+
+/// Whether a connection ending at node `node` (an index into `n.nodes`) obeys a traffic light:
+/// netconvert makes it a traffic_light junction.
+[[nodiscard]] bool signalled(const MapNetwork& n, int node);
+
+/// SUMO's plain XML of the traffic lights (netconvert's --tllogic-files; "" without any): per
+/// signalled node a static program named by the node, its links the connections ending there in
+/// the network's order, SUMO's step k showing what CommonRoad's lights show at step
+/// `step_at_start` + k. Green is 'G' straight on and 'g' turning (giving way to the straight
+/// links, as CommonRoad's converter writes it), yellow 'y', red 'r', red-yellow 'u', inactive
+/// 'O', a link no light controls 'o' (giving way); equal steps are merged into phases over the
+/// least common multiple of the lights' cycles (at most 36,000 steps).
+[[nodiscard]] std::string tll_xml(const MapNetwork& n, const scenario::Scenario& s,
+                                  int step_at_start);
 
 /// A lanelet's width: the median over its vertices of the distance between its bounds.
 [[nodiscard]] double lanelet_width(const scenario::Lanelet& l);
