@@ -4,6 +4,7 @@ frenetix_add_library(checks
   src/collision.cpp
   src/collision_kind.cpp
   src/goal.cpp
+  src/goal_miss.cpp
   src/kinematic.cpp
   src/ks_feasibility.cpp
   src/road.cpp

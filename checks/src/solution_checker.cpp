@@ -106,6 +106,12 @@ void check_trajectory(const CheckContext& ctx, const scenario::PlanningProblemSo
         fail(v, v.goal_reached,
              who + "no state (time steps " + std::to_string(first.time) + ".." +
                  std::to_string(pp.states.back().time) + ") reaches the goal");
+        if (!v.goal_miss) {
+            std::vector<GoalQuery> qs;
+            for (const auto& st : pp.states)
+                qs.push_back({{st.x, st.y}, st.orientation, st.velocity, st.time});
+            v.goal_miss = nearest_goal_miss(qs, prob, ctx.scenario);
+        }
     }
     // 4. Collisions with obstacles.
     std::vector<double> x, y, th;

@@ -312,6 +312,36 @@ std::size_t count_lines(const std::string& text) {
     return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
+// The straight road's goal (x from 100 m) due by step 30: from x = 10 at 10 m/s out of reach.
+// plan says why: the state nearest to the goal, in time and short of it, or in it and late.
+TEST(CliPlan, AMissedGoalIsReportedWithTheNearestStateAndByHowMuch) {
+    test::TempDir dir;
+    auto d = test::straight_road_scenario(false).data();
+    d.planning_problems[0].goal_states[0].time = scenario::StepRange::between(0, 30);
+    const auto file = dir.path() / "early.xml";
+    scenario::write_scenario(scenario::Scenario::create(std::move(d)), file);
+    const auto r = test::run_command(kExe + " plan " + quote(file) + " --out " +
+                                     quote(dir.path() / "out") + " --threads 1");
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json.at("status"), "goal_not_reached") << r.out;
+    const auto& miss = json.at("goal_miss");
+    ASSERT_TRUE(miss.is_object()) << r.out;
+    EXPECT_EQ(miss.at("goal_state"), 0);
+    EXPECT_EQ(miss.at("orientation_rad"), 0.0);
+    EXPECT_EQ(miss.at("velocity_mps"), 0.0);
+    const std::string unmet = miss.at("unmet");
+    if (unmet == "position") {
+        EXPECT_LE(miss.at("time_step").get<int>(), 30);
+        EXPECT_GT(miss.at("position_m").get<double>(), 30.0) << "3 s cover at most ~45 m of 90";
+    } else {
+        ASSERT_EQ(unmet, "time") << r.out;
+        EXPECT_GT(miss.at("time_steps").get<int>(), 0);
+        EXPECT_EQ(miss.at("time_step").get<int>() - 30, miss.at("time_steps").get<int>());
+        EXPECT_EQ(miss.at("position_m"), 0.0);
+    }
+}
+
 TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     test::TempDir dir;
     const auto scen = test::run_command(kExe + " default-scenario " + quote(dir.path()));
@@ -333,6 +363,7 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     EXPECT_TRUE(factor == 1.0 || factor == 0.5) << r.out;
     // Every cycle is decided by one rung of the ladder, each rung reported by name.
     const auto json = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(json.at("goal_miss").is_null()) << "the goal is reached";
     std::size_t decided = 0;
     for (const char* rung : {"sampling", "densified", "reduced_margin", "relaxed", "emergency",
                              "manoeuvre", "previous_plan", "brake"}) {

@@ -55,7 +55,10 @@ void add_plan_command(CLI::App& app, Action& action) {
         "\"over_budget\", \"rungs\": {\"sampling\", \"densified\", \"reduced_margin\", "
         "\"relaxed\", \"emergency\", \"manoeuvre\", \"previous_plan\", \"brake\"}, "
         "\"approach_speed_factor\", \"retry\", \"runs\": [{\"approach_speed_factor\", \"retry\", "
-        "\"status\", \"TR1\", \"steps\", \"seconds\"}]}\n"
+        "\"status\", \"TR1\", \"steps\", \"seconds\"}], \"collision\", \"goal_miss\"}\n"
+        "goal_miss: null when the goal is reached, else the state nearest to a goal state and by "
+        "how much it misses it: {\"goal_state\", \"time_step\", \"unmet\", \"time_steps\", "
+        "\"position_m\", \"orientation_rad\", \"velocity_mps\"}.\n"
         "rungs: cycles decided by each rung of the fallback ladder.\n"
         "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
         "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
@@ -107,7 +110,7 @@ void add_plan_command(CLI::App& app, Action& action) {
             line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
                          ", \"retry\": " + json_string(best.retry) +
                          ", \"runs\": " + runs_json(best.runs) + ", " +
-                         collision_json(s, j, run.solution);
+                         collision_json(s, j, run.solution) + ", " + goal_miss_json(j);
             std::cout << run_json(line, j) << std::endl;
             return j.verdict.valid() ? kExitOk : kExitFailure;
         };

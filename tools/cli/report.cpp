@@ -70,6 +70,20 @@ std::string collision_json(const scenario::Scenario& s, const Judgement& j,
     return os.str();
 }
 
+std::string goal_miss_json(const Judgement& j) {
+    const auto& miss = j.verdict.goal_miss;
+    if (!miss)
+        return "\"goal_miss\": null";
+    const auto& g = miss->gap;
+    std::ostringstream os;
+    os << "\"goal_miss\": {\"goal_state\": " << miss->goal_state
+       << ", \"time_step\": " << miss->time_step << ", \"unmet\": " << json_string(g.names())
+       << ", \"time_steps\": " << g.time_steps << ", \"position_m\": " << json_number(g.position_m)
+       << ", \"orientation_rad\": " << json_number(g.orientation_rad)
+       << ", \"velocity_mps\": " << json_number(g.velocity_mps) << "}";
+    return os.str();
+}
+
 std::string cost_json(const Judgement& j) {
     auto num = [&](double x) { return j.cost_computed ? json_number(x) : std::string("null"); };
     std::ostringstream os;

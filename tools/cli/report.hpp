@@ -40,4 +40,11 @@ struct RunLine {
 [[nodiscard]] std::string collision_json(const scenario::Scenario& s, const Judgement& j,
                                          const scenario::Solution& solution);
 
+/// `"goal_miss": null` when every problem reaches its goal (or one has no goal state), else why the
+/// first that misses it does: `{"goal_state", "time_step", "unmet", "time_steps", "position_m",
+/// "orientation_rad", "velocity_mps"}`, its state nearest to a goal state and the gaps (0: met;
+/// time steps and velocity negative below the interval; "unmet" names the criteria, e.g.
+/// "time,position").
+[[nodiscard]] std::string goal_miss_json(const Judgement& j);
+
 }  // namespace frenetix::cli

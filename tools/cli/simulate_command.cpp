@@ -135,7 +135,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
             write_file_atomically(dir / (id + ".svg"),
                                   render_svg(*r.simulated, &r.solution, 0, cfg.vehicles));
             RunLine line = run_line(r, j, error, simulated_file);
-            line.extra += ", " + collision_json(*r.simulated, j, r.solution);
+            line.extra +=
+                ", " + collision_json(*r.simulated, j, r.solution) + ", " + goal_miss_json(j);
             std::cout << run_json(line, j) << std::endl;
             if (!error.empty()) {
                 std::cerr << "error: " << error << "\n";

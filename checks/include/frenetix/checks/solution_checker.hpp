@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <frenetix/checks/collision.hpp>
+#include <frenetix/checks/goal_miss.hpp>
 #include <frenetix/checks/road.hpp>
 #include <frenetix/scenario/scenario.hpp>
 #include <frenetix/scenario/solution.hpp>
@@ -24,6 +25,9 @@ struct SolutionVerdict {
     /// The first collision found (of the first problem that has one), for reports that classify
     /// it (a follower running into the ego); nullopt when collision-free.
     std::optional<CollisionHit> first_collision;
+    /// Why the first problem that misses its goal misses it (its state nearest to a goal state
+    /// and by how much); nullopt when every problem reaches its goal.
+    std::optional<GoalMiss> goal_miss;
     /// The smallest gap between an ego box and an obstacle over all problems (0 on contact;
     /// nullopt when no obstacle exists at any solution step). Reported, not judged.
     std::optional<double> min_clearance_m;
