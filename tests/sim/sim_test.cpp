@@ -257,6 +257,41 @@ TEST(SumoFaults, PortInUseFails) {
     EXPECT_TRUE(sumo_gone(port));
 }
 
+// The port chosen was free, but another process (a second co-simulation of a batch) listens
+// on it by the time SUMO binds it: SUMO starts again on a fresh one.
+TEST(SumoFaults, APortTakenAfterItWasChosenIsChosenAgain) {
+    test::TempDir dir;
+    const auto folder = test::write_sumo_fixture(dir.path());
+    const auto is = load_interactive(folder);
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_ANY);
+    socklen_t len = sizeof a;
+    ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    ASSERT_EQ(::listen(fd, 1), 0);
+    ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
+    const int taken = ntohs(a.sin_port);
+    int chosen = 0;
+    SumoOptions o = options_for(is, dir.path() / "sumo.log");
+    o.choose_port = [&] { return ++chosen == 1 ? taken : SumoSimulator::free_port(); };
+    {
+        SumoSimulator sumo(o);
+        EXPECT_EQ(chosen, 2);
+        EXPECT_NE(sumo.port(), taken);
+        EXPECT_FALSE(sumo.vehicles().empty()) << "it runs";
+    }
+    // A port the caller named is not changed: the clash is an error naming it.
+    o.port = taken;
+    try {
+        SumoSimulator sumo(o);
+        ADD_FAILURE() << "SUMO started on a port in use";
+    } catch (const SimulationError& e) {
+        EXPECT_NE(std::string(e.what()).find(std::to_string(taken)), std::string::npos) << e.what();
+    }
+    ::close(fd);
+}
+
 TEST(SumoFaults, EgoThatCannotBeInsertedFails) {
     test::TempDir dir;
     test::SumoFixtureOptions fo;

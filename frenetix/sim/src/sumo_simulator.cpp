@@ -209,9 +209,25 @@ SumoSimulator::SumoSimulator(const SumoOptions& o) : options_(o) {
         throw SimulationError(o.config.string() + ": SUMO configuration not found");
     // A connection SUMO has closed must fail the next TraCI call, not kill us with SIGPIPE.
     const SigpipeBlock block;
-    port_ = o.port > 0 ? o.port : free_port();
-    start();
-    connect();
+    const bool user_log = !o.log.empty();
+    for (int attempt = 1;; ++attempt) {
+        port_ = o.port > 0 ? o.port : o.choose_port ? o.choose_port() : free_port();
+        start();
+        try {
+            connect();
+            break;
+        } catch (const SimulationError&) {
+            // The port was free when chosen, but another process (a second co-simulation of a
+            // batch) bound it before SUMO could: a fresh one.
+            if (o.port > 0 || attempt == 5 || !log_contains(options_.log, "Address already in use"))
+                throw;
+            if (!user_log) {
+                std::filesystem::remove(options_.log);
+                options_.log.clear();
+                temp_log_ = false;
+            }
+        }
+    }
     presimulate();
 }
 

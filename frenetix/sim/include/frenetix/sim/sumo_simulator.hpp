@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,11 +21,16 @@ struct SumoOptions {
     bool gui = false;           ///< sumo-gui instead of sumo
     std::string binary;         ///< empty: "sumo" / "sumo-gui" from PATH
     std::filesystem::path log;  ///< SUMO's stdout and stderr go here (empty: /dev/null)
+    /// How a port is chosen when `port` is 0 (empty: SumoSimulator::free_port); a test injects
+    /// one that is taken.
+    std::function<int()> choose_port;
 };
 
 /// SUMO in its own process, driven through libtracicpp (TraCI over TCP on the loopback). The
-/// constructor starts SUMO, connects, and runs the presimulation; the destructor closes the
-/// connection and makes sure the process is gone (terminated, then killed, and reaped).
+/// constructor starts SUMO, connects (with a port it chose, again on a fresh one when another
+/// process took it before SUMO could bind it, at most five times), and runs the presimulation; the
+/// destructor closes the connection and makes sure the process is gone (terminated, then killed,
+/// and reaped).
 class SumoSimulator final : public TrafficSimulator {
   public:
     explicit SumoSimulator(const SumoOptions& options);
