@@ -7,6 +7,11 @@ route:
   excluded_types: [sidewalk, bicycleLane, crosswalk]
   # Without a goal position: how far the longest continuation ahead may reach.
   max_continuation_m: 2000.0
+  # ... and which one at a fork, tried in turn by `plan` (the valid solution with the lowest TR1
+  # is kept; a route equal to an earlier one is not planned again): straightest (the successor
+  # turning least that is still long enough) and longest (the longest chain). Corpus: straightest
+  # alone TR1 median 4.12 -> 3.94 but 12 of the 49 changed routes worse; both: see README.
+  continuations: [straightest, longest]
   # ... but no farther than v0 T + a T^2 / 2 by the goal's last step T, with this acceleration
   # (vehicle 1's a_max): a longer continuation may loop back past the start.
   reach_accel_mps2: 11.5

@@ -148,7 +148,7 @@ void CurvilinearFrame::probe_extents() {
     // smaller extent of the two samples around them.
     const std::size_t n = size();
     const std::size_t stride =
-        std::max<std::size_t>(1, static_cast<std::size_t>(2.0 / mean_spacing_));
+        std::max<std::size_t>(1, static_cast<std::size_t>(1.0 / mean_spacing_));
     std::vector<std::size_t> samples;
     for (std::size_t i = 0; i < n; i += stride) {
         samples.push_back(i);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -23,6 +24,19 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
     c.max_continuation_m = node.real_in("max_continuation_m", 1.0, 1e6);
     c.reach_accel_mps2 = node.real_in("reach_accel_mps2", 0.0, 100.0);
     c.lead_in_out_m = node.real_in("lead_in_out_m", 0.0, 1e4);
+    c.continuations.clear();
+    for (const auto& name : node.texts("continuations")) {
+        if (name == "straightest")
+            c.continuations.push_back(Continuation::straightest);
+        else if (name == "longest")
+            c.continuations.push_back(Continuation::longest);
+        else
+            node.fail("continuations",
+                      "unknown continuation '" + name + "' (straightest or longest)");
+    }
+    if (c.continuations.empty())
+        node.fail("continuations", "at least one continuation");
+    c.continuation = c.continuations.front();
     c.excluded_types.clear();
     for (const auto& name : node.texts("excluded_types")) {
         auto t = scenario::from_xml<LaneletType>(name);
@@ -32,6 +46,10 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
     }
     node.finish();
     return c;
+}
+
+std::string_view to_string(Continuation c) {
+    return c == Continuation::straightest ? "straightest" : "longest";
 }
 
 int Route::lane_changes() const {
@@ -233,6 +251,50 @@ class Planner {
         return chain;
     }
 
+    /// Total absolute turning of a lanelet's centre line (rad): 0 straight, about pi a U-turn.
+    double turning(int id) const {
+        const std::vector<Vec2>& c = s_.find_lanelet(id)->center;
+        double sum = 0.0;
+        for (std::size_t i = 0; i + 2 < c.size(); ++i) {
+            const Vec2 a = c[i + 1] - c[i];
+            const Vec2 b = c[i + 2] - c[i + 1];
+            if (norm(a) > 1e-9 && norm(b) > 1e-9)
+                sum += std::abs(wrap_to_pi(std::atan2(b.y, b.x) - std::atan2(a.y, a.x)));
+        }
+        return sum;
+    }
+
+    /// A chain along successors from `id`, cut once it covers limit_m: at each fork the
+    /// successor that turns least among those whose longest continuation still covers what is
+    /// left (a driver with no destination keeps going straight, not into a U-turn: FRA_Miramas-9),
+    /// else the one behind longest(). Ties go to the lowest ID.
+    std::vector<int> straightest_chain(int id, const std::map<int, std::pair<double, int>>& memo,
+                                       double limit_m) const {
+        std::vector<int> chain;
+        double covered = 0.0;
+        std::set<int> seen;
+        while (id != 0 && seen.insert(id).second && covered < limit_m) {
+            chain.push_back(id);
+            covered += length(id);
+            const double left = limit_m - covered;
+            int next = memo.count(id) ? memo.at(id).second : 0;
+            double best_turn = std::numeric_limits<double>::infinity();
+            std::vector<int> succ = s_.find_lanelet(id)->successors;
+            std::sort(succ.begin(), succ.end());
+            for (int n : succ) {
+                const auto it = memo.find(n);
+                if (!drivable(n) || seen.count(n) || it == memo.end() || it->second.first < left)
+                    continue;
+                if (const double turn = turning(n); turn < best_turn) {
+                    best_turn = turn;
+                    next = n;
+                }
+            }
+            id = next;
+        }
+        return chain;
+    }
+
     /// Lanes along successors (forward) or predecessors from `id` up to `length` metres.
     std::vector<int> follow(int id, double length, bool forward,
                             const std::vector<int>& used) const {
@@ -331,8 +393,8 @@ std::optional<std::set<int>> goal_lanelets(const scenario::Scenario& s,
     return goal_ids;
 }
 
-/// No goal position: the longest continuation ahead from the first start lanelet that gives the
-/// longest one, no longer than the ego can drive by the goal's last time step.
+/// No goal position: a continuation ahead (config.continuation) from the first start lanelet
+/// with the longest one, no longer than the ego can drive by the goal's last time step.
 void longest_continuation(const scenario::Scenario& s, const scenario::PlanningProblem& p,
                           const RouteConfig& config, const Planner& planner, Route& r) {
     double limit = config.max_continuation_m;
@@ -352,7 +414,9 @@ void longest_continuation(const scenario::Scenario& s, const scenario::PlanningP
         const double len = planner.longest(id, memo, on_stack);
         if (len > best_len) {
             best_len = len;
-            r.lanelets = planner.longest_chain(id, memo, limit);
+            r.lanelets = config.continuation == Continuation::straightest
+                             ? planner.straightest_chain(id, memo, limit)
+                             : planner.longest_chain(id, memo, limit);
         }
     }
     r.steps.assign(r.lanelets.size(), Step::successor);

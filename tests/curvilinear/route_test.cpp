@@ -197,6 +197,82 @@ TEST(Route, TimeOnlyGoalContinuationEndsWhereTheEgoCanReachByTheGoalTime) {
     EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2}));
 }
 
+/// Lane 1 (x 0..100, y 0) forks into a straight lane 2 (x 100..200) and a U-turn 5 (a half
+/// circle of radius 8 m around (100, -8)) into a long lane 6 back (x 100..-400 at y -16).
+ScenarioData fork_with_u_turn() {
+    ScenarioData d;
+    d.meta.benchmark_id = "ZAM_RouteTest-2_1_T-1";
+    Lanelet l1 = lane(1, 0.0, 100.0, 0.0);
+    Lanelet l2 = lane(2, 100.0, 200.0, 0.0);
+    Lanelet l5;
+    l5.id = 5;
+    l5.types = {scenario::LaneletType::urban};
+    for (int i = 0; i <= 18; ++i) {
+        const double a = kPi / 2 - kPi * i / 18.0;  // from the top of the circle round its right
+        const Vec2 dir{std::cos(a), std::sin(a)};
+        l5.left.points.push_back(Vec2{100.0, -8.0} + dir * (8.0 + 1.75));
+        l5.right.points.push_back(Vec2{100.0, -8.0} + dir * (8.0 - 1.75));
+    }
+    Lanelet l6 = lane(6, 100.0, -400.0, -16.0);
+    std::swap(l6.left.points, l6.right.points);  // driven towards -x: its left is at -y
+    l1.successors = {2, 5};
+    l2.predecessors = {1};
+    l5.predecessors = {1};
+    l5.successors = {6};
+    l6.predecessors = {5};
+    d.lanelets = {l1, l2, l5, l6};
+    scenario::PlanningProblem p;
+    p.id = 100;
+    p.initial_state.position = {10.0, 0.0};
+    p.initial_state.velocity = scenario::RealRange::of(10.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 50);  // 5 s
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return d;
+}
+
+TEST(Route, TimeOnlyGoalGoesStraightAtAForkNotIntoAUTurn) {
+    ScenarioData d = fork_with_u_turn();
+    auto s = scenario::Scenario::create(d);
+    RouteConfig c;
+    c.reach_accel_mps2 = 2.0;  // 75 m from the start: lanelet 1 and a little of the next
+    c.max_continuation_m = 2000.0;
+    // From x = 0: 75 m is inside lanelet 1; the chain stops there either way.
+    Route r = plan_route(s, s.planning_problems()[0], c);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1}));
+    // 175 m: into the next lanelet. The U-turn's side is 25 + 500 m longer, but the straight
+    // lane (100 m) covers the 75 m left: straight on.
+    c.reach_accel_mps2 = 10.0;
+    r = plan_route(s, s.planning_problems()[0], c);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1, 2}));
+    // 1,000 m: the straight lane cannot cover the 900 m left; only the U-turn's side goes on.
+    c.reach_accel_mps2 = 76.0;  // 50 + 38 * 25 = 1000 m
+    r = plan_route(s, s.planning_problems()[0], c);
+    EXPECT_EQ(r.lanelets, (std::vector<int>{1, 5, 6}));
+}
+
+TEST(Route, ContinuationsLoadInOrderAndRefuseUnknownOrNone) {
+    const std::string head =
+        "lane_change_cost_m: 30.0\nexcluded_types: [sidewalk]\nmax_continuation_m: 2000.0\n"
+        "reach_accel_mps2: 11.5\nlead_in_out_m: 60.0\n";
+    const RouteConfig c = RouteConfig::from_config(
+        ConfigNode::load_text(head + "continuations: [longest, straightest]\n", "route.yaml"));
+    EXPECT_EQ(c.continuations,
+              (std::vector<Continuation>{Continuation::longest, Continuation::straightest}));
+    EXPECT_EQ(c.continuation, Continuation::longest);  // the first is the regular route
+    EXPECT_EQ(to_string(Continuation::straightest), "straightest");
+    for (const char* bad : {"continuations: [shortest]\n", "continuations: []\n", ""}) {
+        try {
+            (void)RouteConfig::from_config(ConfigNode::load_text(head + bad, "route.yaml"));
+            ADD_FAILURE() << "accepted: " << bad;
+        } catch (const ConfigError& e) {
+            EXPECT_NE(std::string(e.what()).find("continuations"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(ReferencePath, LaneChangeIsSmoothAndStaysBetweenTheLanes) {
     const auto s = scenario::Scenario::create(two_lane_road());
     const Route r = plan_route(s, s.planning_problems()[0], RouteConfig{});

@@ -33,7 +33,7 @@ TEST(RunCache, AnalysesEachProblemsRouteOnceAsAFreshAnalysisWould) {
     EXPECT_EQ(&road, &cache.road(s, setup.planner.road));
 }
 
-TEST(RunCache, RefusesAnotherScenarioOrOtherSettingsRatherThanServeAStaleRoute) {
+TEST(RunCache, RefusesAnotherScenarioOrRoadAndKeepsRoutesPerSettings) {
     const auto s = frenetix::test::straight_road_scenario(false);
     const auto& p = s.planning_problems().front();
     const PlannerSetup setup = test::shipped_setup();
@@ -46,9 +46,18 @@ TEST(RunCache, RefusesAnotherScenarioOrOtherSettingsRatherThanServeAStaleRoute) 
     EXPECT_THROW((void)cache.route(t, t.planning_problems().front(), setup.route),
                  std::logic_error);
     EXPECT_THROW((void)cache.road(t, setup.planner.road), std::logic_error);
+    // Other route settings get their own route (runs may follow another continuation), never
+    // the one analysed under the first settings.
     curvilinear::RouteSettings finer = setup.route;
     finer.reference_path.spacing_m = 0.25;
-    EXPECT_THROW((void)cache.route(s, p, finer), std::logic_error);
+    const auto coarse_route = cache.route(s, p, setup.route);
+    const auto finer_route = cache.route(s, p, finer);
+    EXPECT_NE(coarse_route.get(), finer_route.get());
+    EXPECT_EQ(finer_route.get(), cache.route(s, p, finer).get());
+    EXPECT_EQ(coarse_route.get(), cache.route(s, p, setup.route).get());
+    const auto fresh = curvilinear::analyze_route(s, p, finer);
+    ASSERT_TRUE(finer_route->frame && fresh.frame);
+    EXPECT_EQ(finer_route->frame->length(), fresh.frame->length());
     checks::RoadConfig every_lanelet = setup.planner.road;
     every_lanelet.excluded_types.clear();
     EXPECT_THROW((void)cache.road(s, every_lanelet), std::logic_error);

@@ -28,12 +28,54 @@ std::string runs_json(const std::vector<planner::RunRecord>& runs) {
     for (const auto& r : runs) {
         out += (out.size() > 1 ? ", " : "") + std::string("{\"approach_speed_factor\": ") +
                json_number(r.approach_speed_factor) + ", \"retry\": " + json_string(r.retry) +
+               ", \"continuation\": " + json_string(r.continuation) +
                ", \"status\": " + json_string(r.status) +
                ", \"TR1\": " + (r.tr1 ? json_number(*r.tr1) : std::string("null")) +
                ", \"steps\": " + std::to_string(r.steps) +
                ", \"seconds\": " + json_number(r.seconds) + "}";
     }
     return out + "]";
+}
+
+/// `frenetix plan`: solve, write the solution and picture, print the JSON line; the exit code.
+int plan_and_report(const std::string& file, const std::string& out, const std::string& config,
+                    int threads, double time_limit) {
+    const planner::PlanConfig cfg =
+        planner::load_plan_config(config_file(config, "planner.yaml"), threads);
+    const auto s = scenario::read_scenario(file);
+    for (const auto& w : s.warnings())
+        std::cerr << "warning: " << w << "\n";
+    const planner::Solved best = planner::solve(
+        s, cfg, time_limit >= 0.0 ? std::optional<double>(time_limit) : std::nullopt);
+    const planner::ScenarioRun& run = best.run;
+    const Judgement& j = best.judgement;
+    const std::filesystem::path dir(out);
+    std::filesystem::create_directories(dir);
+    scenario::write_solution(run.solution, dir / run.solution.file_name());
+    write_file_atomically(dir / (s.meta().benchmark_id + ".svg"),
+                          render_svg(s, &run.solution, 0, cfg.vehicles));
+    RunLine line;
+    line.benchmark_id = run.solution.benchmark_id();
+    line.time_limit_hit = best.time_limit_hit;
+    line.status = planner::run_status(run, j);
+    for (const auto& p : run.problems) {
+        line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
+        line.steps = std::max(line.steps, p.states.size() - 1);
+        line.add_counts(p);
+        if (!p.message.empty()) {
+            line.message += (line.message.empty() ? "" : "; ") + std::string("problem ") +
+                            std::to_string(p.planning_problem_id) + ": " + p.message;
+        }
+    }
+    for (const auto& r : j.reasons)
+        line.message += (line.message.empty() ? "" : "; ") + r;
+    line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
+                 ", \"retry\": " + json_string(best.retry) +
+                 ", \"continuation\": " + json_string(best.continuation) +
+                 ", \"runs\": " + runs_json(best.runs) + ", " + collision_json(s, j, run.solution) +
+                 ", " + goal_miss_json(j);
+    std::cout << run_json(line, j) << std::endl;
+    return j.verdict.valid() ? kExitOk : kExitFailure;
 }
 
 }  // namespace
@@ -54,14 +96,17 @@ void add_plan_command(CLI::App& app, Action& action) {
         "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
         "\"over_budget\", \"rungs\": {\"sampling\", \"densified\", \"reduced_margin\", "
         "\"relaxed\", \"emergency\", \"manoeuvre\", \"previous_plan\", \"brake\"}, "
-        "\"approach_speed_factor\", \"retry\", \"runs\": [{\"approach_speed_factor\", \"retry\", "
-        "\"status\", \"TR1\", \"steps\", \"seconds\"}], \"collision\", \"goal_miss\"}\n"
+        "\"approach_speed_factor\", \"retry\", \"continuation\", \"runs\": "
+        "[{\"approach_speed_factor\", \"retry\", \"continuation\", \"status\", \"TR1\", "
+        "\"steps\", \"seconds\"}], \"collision\", \"goal_miss\"}\n"
         "goal_miss: null when the goal is reached, else the state nearest to a goal state and by "
         "how much it misses it: {\"goal_state\", \"time_step\", \"unmet\", \"time_steps\", "
         "\"position_m\", \"orientation_rad\", \"velocity_mps\"}.\n"
         "rungs: cycles decided by each rung of the fallback ladder.\n"
-        "The loop runs once per loop.approach_speed_factors entry; the valid solution with the "
-        "lowest TR1 is kept (cycle figures are its run's). When none is valid, the retry "
+        "The loop runs once per loop.approach_speed_factors entry (and, for a goal without a "
+        "position, per route.continuations entry whose route differs: straightest, longest); "
+        "the valid solution with the lowest TR1 is kept (cycle figures are its run's). When none "
+        "is valid, the retry "
         "section's sampling variants run in turn until one is (retry names it; \"none\").\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
         "time_limit. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
@@ -78,41 +123,7 @@ void add_plan_command(CLI::App& app, Action& action) {
                     "written");
     cmd->callback([&action, file, out, config, threads, time_limit] {
         action = [file, out, config, threads, time_limit] {
-            const planner::PlanConfig cfg =
-                planner::load_plan_config(config_file(*config, "planner.yaml"), *threads);
-            const auto s = scenario::read_scenario(*file);
-            for (const auto& w : s.warnings())
-                std::cerr << "warning: " << w << "\n";
-            const planner::Solved best = planner::solve(
-                s, cfg, *time_limit >= 0.0 ? std::optional<double>(*time_limit) : std::nullopt);
-            const planner::ScenarioRun& run = best.run;
-            const Judgement& j = best.judgement;
-            const std::filesystem::path dir(*out);
-            std::filesystem::create_directories(dir);
-            scenario::write_solution(run.solution, dir / run.solution.file_name());
-            write_file_atomically(dir / (s.meta().benchmark_id + ".svg"),
-                                  render_svg(s, &run.solution, 0, cfg.vehicles));
-            RunLine line;
-            line.benchmark_id = run.solution.benchmark_id();
-            line.time_limit_hit = best.time_limit_hit;
-            line.status = planner::run_status(run, j);
-            for (const auto& p : run.problems) {
-                line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
-                line.steps = std::max(line.steps, p.states.size() - 1);
-                line.add_counts(p);
-                if (!p.message.empty()) {
-                    line.message += (line.message.empty() ? "" : "; ") + std::string("problem ") +
-                                    std::to_string(p.planning_problem_id) + ": " + p.message;
-                }
-            }
-            for (const auto& r : j.reasons)
-                line.message += (line.message.empty() ? "" : "; ") + r;
-            line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
-                         ", \"retry\": " + json_string(best.retry) +
-                         ", \"runs\": " + runs_json(best.runs) + ", " +
-                         collision_json(s, j, run.solution) + ", " + goal_miss_json(j);
-            std::cout << run_json(line, j) << std::endl;
-            return j.verdict.valid() ? kExitOk : kExitFailure;
+            return plan_and_report(*file, *out, *config, *threads, *time_limit);
         };
     });
 }

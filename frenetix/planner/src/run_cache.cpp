@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <stdexcept>
 
 #include <frenetix/planner/run_cache.hpp>
@@ -16,13 +17,14 @@ std::shared_ptr<const curvilinear::RouteReport> RunCache::route(
     const scenario::Scenario& s, const scenario::PlanningProblem& p,
     const curvilinear::RouteSettings& settings) {
     check_scenario(s);
-    if (!route_settings_)
-        route_settings_ = settings;
-    else if (!(*route_settings_ == settings))
-        throw std::logic_error("RunCache of " + *scenario_ + " asked with other route settings");
-    auto it = routes_.find(p.id);
-    if (it == routes_.end())
-        it = routes_
+    auto by_settings = std::find_if(routes_.begin(), routes_.end(),
+                                    [&](const auto& e) { return e.first == settings; });
+    if (by_settings == routes_.end())
+        by_settings = routes_.insert(routes_.end(), {settings, Routes{}});
+    Routes& routes = by_settings->second;
+    auto it = routes.find(p.id);
+    if (it == routes.end())
+        it = routes
                  .emplace(p.id, std::make_shared<const curvilinear::RouteReport>(
                                     curvilinear::analyze_route(s, p, settings)))
                  .first;

@@ -2,7 +2,9 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/common/internal_error.hpp>
@@ -37,14 +39,42 @@ bool doomed_from_start(const scenario::Scenario& s, const scenario::Solution& so
 }
 
 /// The record of one run made by solve().
-RunRecord record_of(const ScenarioRun& r, const Judgement& j, double factor, std::string retry,
-                    double seconds) {
-    RunRecord rec{factor, std::move(retry), run_status(r, j), std::nullopt, 0, seconds};
+RunRecord record_of(const ScenarioRun& r, const Judgement& j, const PlannerSetup& setup,
+                    std::string retry, double seconds) {
+    RunRecord rec{setup.planner.loop.approach_speed_factor,
+                  std::move(retry),
+                  std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  run_status(r, j),
+                  std::nullopt,
+                  0,
+                  seconds};
     if (j.verdict.valid() && j.cost_computed)
         rec.tr1 = j.cost.total;
     for (const auto& p : r.problems)
         rec.steps = std::max(rec.steps, p.states.empty() ? 0 : p.states.size() - 1);
     return rec;
+}
+
+/// The route settings of each continuation whose routes differ from every earlier one's for
+/// some planning problem (the first always): a goal with a position has one route whatever the
+/// continuation, and an equal route would only plan the same run again.
+std::vector<curvilinear::RouteSettings> distinct_continuations(const scenario::Scenario& s,
+                                                               const PlannerSetup& shared) {
+    std::vector<curvilinear::RouteSettings> out;
+    for (const curvilinear::Continuation c : shared.route.route.continuations) {
+        curvilinear::RouteSettings settings = shared.route;
+        settings.route.continuation = c;
+        const bool repeats = std::any_of(out.begin(), out.end(), [&](const auto& earlier) {
+            return std::all_of(s.planning_problems().begin(), s.planning_problems().end(),
+                               [&](const auto& p) {
+                                   return shared.cache->route(s, p, earlier)->route.lanelets ==
+                                          shared.cache->route(s, p, settings)->route.lanelets;
+                               });
+        });
+        if (!repeats)
+            out.push_back(std::move(settings));
+    }
+    return out;
 }
 
 }  // namespace
@@ -57,81 +87,126 @@ std::string run_status(const ScenarioRun& run, const Judgement& j) {
     return verdict_status(j);
 }
 
+namespace {
+
+Solved kept(ScenarioRun&& r, Judgement&& j, const PlannerSetup& setup, std::string retry) {
+    return Solved{std::move(r),
+                  std::move(j),
+                  setup.planner.loop.approach_speed_factor,
+                  std::move(retry),
+                  std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  {},
+                  {}};
+}
+
+/// solve()'s runs of one scenario: the time they may take, the record of each, the best so far.
+class Runs {
+  public:
+    Runs(const scenario::Scenario& s, const PlanConfig& cfg, std::optional<double> time_limit_s)
+        : s_(s),
+          cfg_(cfg),
+          limit_(time_limit_s),
+          clock_(or_steady(cfg.setup.clock)),
+          started_(clock_()) {
+        // Every run plans the same routes on the same road: built once.
+        shared_ = cfg.setup;
+        shared_.cache = std::make_shared<RunCache>();
+    }
+
+    [[nodiscard]] const PlannerSetup& shared() const { return shared_; }
+    [[nodiscard]] bool valid() const { return best_ && best_->judgement.verdict.valid(); }
+    /// No further run is worth making: the first could never be valid, or the time is up.
+    [[nodiscard]] bool over() { return best_ && (doomed_ || out_of_time()); }
+
+    /// Plans with `setup` (given the time left) and keeps the result when `keep` says so of its
+    /// judgement against the best so far (always the first).
+    template <class Keep>
+    void run(PlannerSetup setup, const std::string& retry, Keep keep) {
+        setup.planner.loop.wall_time_limit_s = left();
+        const double run_started = clock_();
+        ScenarioRun r = plan_scenario(s_, setup);
+        Judgement j = judge(s_, r.solution, cfg_.vehicles, cfg_.checker_road, cfg_.tr1);
+        runs_.push_back(record_of(r, j, setup, retry, clock_() - run_started));
+        if (!best_) {
+            doomed_ = !j.verdict.valid() && doomed_from_start(s_, r.solution, cfg_);
+            best_ = kept(std::move(r), std::move(j), setup, retry);
+        } else if (keep(j, best_->judgement)) {
+            best_ = kept(std::move(r), std::move(j), setup, retry);
+        }
+    }
+
+    Solved finish() {
+        if (!best_)
+            throw InternalError("loop.approach_speed_factors is empty (the loader refuses that)");
+        best_->warnings = s_.warnings();
+        best_->time_limit_hit = skipped_;
+        for (const RunRecord& r : runs_)
+            best_->time_limit_hit = best_->time_limit_hit || r.status == "time_limit";
+        best_->runs = std::move(runs_);
+        return std::move(*best_);
+    }
+
+  private:
+    /// Seconds left of the time limit (the configured per-run limit without one).
+    double left() const {
+        const double configured = cfg_.setup.planner.loop.wall_time_limit_s;
+        if (!limit_)
+            return configured;
+        return std::min(configured, std::max(0.0, *limit_ - (clock_() - started_)));
+    }
+    bool out_of_time() { return skipped_ = skipped_ || (limit_ && left() <= 0.0); }
+
+    const scenario::Scenario& s_;
+    const PlanConfig& cfg_;
+    std::optional<double> limit_;
+    SecondsClock clock_;
+    double started_;
+    PlannerSetup shared_;
+    std::optional<Solved> best_;
+    std::vector<RunRecord> runs_;
+    bool doomed_ = false;
+    /// A run the time limit left out: the result is not what the machine-independent search
+    /// gives.
+    bool skipped_ = false;
+};
+
+}  // namespace
+
 Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
              std::optional<double> time_limit_s) {
     if (s.planning_problems().empty())
         throw std::invalid_argument(s.origin() + ": the scenario has no planning problem");
     if (time_limit_s && !(*time_limit_s >= 0.0))
         throw std::invalid_argument("the time limit must be a non-negative number of seconds");
-    const SecondsClock clock = or_steady(cfg.setup.clock);
-    const double started = clock();
-    // Seconds left of the time limit (the configured per-run limit without one).
-    auto left = [&] {
-        const double configured = cfg.setup.planner.loop.wall_time_limit_s;
-        if (!time_limit_s)
-            return configured;
-        return std::min(configured, std::max(0.0, *time_limit_s - (clock() - started)));
-    };
-    // A run the time limit left out: the result is not what the machine-independent search gives.
-    bool skipped = false;
-    auto out_of_time = [&] { return skipped = skipped || (time_limit_s && left() <= 0.0); };
-    std::optional<Solved> best;
-    std::vector<RunRecord> runs;
-    auto since = [&clock](double t) { return clock() - t; };
-    bool doomed = false;
-    // Every run plans the same routes on the same road: built once.
-    PlannerSetup shared = cfg.setup;
-    shared.cache = std::make_shared<RunCache>();
-    for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
-        if (best && (doomed || out_of_time()))
-            break;
-        PlannerSetup setup = shared;
-        setup.planner.loop.approach_speed_factor = f;
-        setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
-        setup.planner.loop.wall_time_limit_s = left();
-        const double run_started = clock();
-        ScenarioRun r = plan_scenario(s, setup);
-        Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
-        runs.push_back(record_of(r, j, f, "none", since(run_started)));
-        if (!best) {
-            doomed = !j.verdict.valid() && doomed_from_start(s, r.solution, cfg);
-            best = Solved{std::move(r), std::move(j), f, "none", {}, {}};
-        } else if (better(j, best->judgement)) {
-            best = Solved{std::move(r), std::move(j), f, "none", {}, {}};
+    Runs runs(s, cfg, time_limit_s);
+    for (const curvilinear::RouteSettings& route : distinct_continuations(s, runs.shared())) {
+        for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
+            if (runs.over())
+                break;
+            PlannerSetup setup = runs.shared();
+            setup.route = route;
+            setup.planner.loop.approach_speed_factor = f;
+            setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
+            runs.run(std::move(setup), "none", better);
         }
     }
-    if (!best)
-        throw InternalError("loop.approach_speed_factors is empty (the loader refuses that)");
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
     const LoopConfig& loop = cfg.setup.planner.loop;
     for (const auto& variant :
          cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
                                           loop.steered(loop.approach_speed_factors.front()))) {
-        if (best->judgement.verdict.valid() || doomed || out_of_time())
+        if (runs.valid() || runs.over())
             break;
-        PlannerSetup setup = shared;
-        setup.planner.loop.wall_time_limit_s = left();
+        PlannerSetup setup = runs.shared();
         setup.planner.sampling = variant.sampling;
         setup.planner.loop.initial_steering_from_reference =
             variant.initial_steering_from_reference;
         setup.planner.loop.goal_search_level_max =
             variant.goal_search_level_max.value_or(loop.goal_search_level_max);
-        const double run_started = clock();
-        ScenarioRun r = plan_scenario(s, setup);
-        Judgement j = judge(s, r.solution, cfg.vehicles, cfg.checker_road, cfg.tr1);
-        runs.push_back(record_of(r, j, setup.planner.loop.approach_speed_factor, variant.name,
-                                 since(run_started)));
-        if (j.verdict.valid()) {
-            best = Solved{std::move(r), std::move(j), setup.planner.loop.approach_speed_factor,
-                          variant.name, {},           {}};
-        }
+        runs.run(std::move(setup), variant.name,
+                 [](const Judgement& j, const Judgement&) { return j.verdict.valid(); });
     }
-    best->warnings = s.warnings();
-    best->time_limit_hit = skipped;
-    for (const RunRecord& r : runs)
-        best->time_limit_hit = best->time_limit_hit || r.status == "time_limit";
-    best->runs = std::move(runs);
-    return std::move(*best);
+    return runs.finish();
 }
 
 Solved solve_file(const std::filesystem::path& scenario_file, const PlanConfig& cfg,

@@ -1,12 +1,24 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 namespace frenetix::curvilinear {
+
+/// Which continuation a route without a goal position follows at a fork.
+enum class Continuation {
+    /// The successor that turns least among those still long enough (a driver with no
+    /// destination goes straight on).
+    straightest,
+    /// The successor with the longest chain behind it.
+    longest,
+};
+
+[[nodiscard]] std::string_view to_string(Continuation c);
 
 struct RouteConfig {
     /// Cost of one lane change, in metres of driving (a change is taken when it saves more).
@@ -17,6 +29,11 @@ struct RouteConfig {
                                                          scenario::LaneletType::crosswalk};
     /// When the goal has no position: how far ahead the longest continuation may reach.
     double max_continuation_m = 2000.0;
+    /// The continuations `plan` tries in turn for such a goal (keeping the valid solution with the
+    /// lowest TR1); a route that equals an earlier one is not planned again. Never empty.
+    std::vector<Continuation> continuations = {Continuation::straightest, Continuation::longest};
+    /// The one this route follows (the first of continuations unless a run chose another).
+    Continuation continuation = Continuation::straightest;
     /// ... and no farther than the ego can drive by the goal's last time step, v0 T + a T²/2
     /// with this acceleration: a continuation that loops back past the start would make the
     /// start ambiguous in the frame (ESP_Monzon-6).
@@ -27,7 +44,7 @@ struct RouteConfig {
 
     friend bool operator==(const RouteConfig&, const RouteConfig&) = default;
     /// Reads the `route` mapping (keys lane_change_cost_m, excluded_types,
-    /// max_continuation_m, reach_accel_mps2, lead_in_out_m).
+    /// max_continuation_m, continuations, reach_accel_mps2, lead_in_out_m).
     [[nodiscard]] static RouteConfig from_config(ConfigNode node);
 };
 
@@ -49,8 +66,8 @@ struct Route {
 /// Searches the lanelet graph (successors; lane changes to same-direction neighbours at a cost;
 /// never excluded lanelet types) from the drivable lanelets under the initial position to the
 /// goal: any goal state's lanelets, else the lanelets its shapes touch; without any goal
-/// position, the longest continuation ahead. Dijkstra with ties broken by lanelet ID, so the
-/// answer is deterministic.
+/// position, a continuation ahead as config.continuation says. Dijkstra with ties broken by lanelet
+/// ID, so the answer is deterministic.
 [[nodiscard]] Route plan_route(const scenario::Scenario& s, const scenario::PlanningProblem& p,
                                const RouteConfig& config);
 

@@ -4,6 +4,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <frenetix/checks/road.hpp>
 #include <frenetix/curvilinear/route_report.hpp>
@@ -16,8 +18,9 @@ namespace frenetix::planner {
 /// path and frame, and the drivable area. They depend on the lanelets, the problem and the route
 /// and road settings only, not on what the runs vary (sampling, loop, costs), and building the
 /// frame's domain alone was a tenth of a short scenario's time when every run built its own.
-/// Serves one scenario under one configuration: asked for another, it throws std::logic_error
-/// (a stale route would be a silent wrong answer). Not thread-safe (solve's runs are sequential).
+/// Serves one scenario: asked for another, it throws std::logic_error (a stale route would be a
+/// silent wrong answer); routes are kept per route settings (runs may follow other continuations),
+/// the road under one road configuration. Not thread-safe (solve's runs are sequential).
 class RunCache {
   public:
     /// Problem p's route report, analysed on first use.
@@ -31,8 +34,8 @@ class RunCache {
   private:
     void check_scenario(const scenario::Scenario& s);
     std::optional<std::string> scenario_;  ///< benchmark ID and origin of the scenario served
-    std::optional<curvilinear::RouteSettings> route_settings_;
-    std::map<int, std::shared_ptr<const curvilinear::RouteReport>> routes_;  ///< by problem ID
+    using Routes = std::map<int, std::shared_ptr<const curvilinear::RouteReport>>;  ///< by problem
+    std::vector<std::pair<curvilinear::RouteSettings, Routes>> routes_;  ///< per route settings
     std::optional<checks::RoadConfig> road_config_;
     std::optional<checks::DrivableArea> road_;
 };

@@ -18,10 +18,12 @@ namespace frenetix::planner {
 struct RunRecord {
     double approach_speed_factor = 0.0;
     std::string retry = "none";  ///< the retry variant ("none": a regular run)
-    std::string status;          ///< run_status of this run
-    std::optional<double> tr1;   ///< when valid and computed
-    std::size_t steps = 0;       ///< the longest problem's executed steps
-    double seconds = 0.0;        ///< planning and judging
+    /// The route's continuation where a goal has no position (route.continuations).
+    std::string continuation = "straightest";
+    std::string status;         ///< run_status of this run
+    std::optional<double> tr1;  ///< when valid and computed
+    std::size_t steps = 0;      ///< the longest problem's executed steps
+    double seconds = 0.0;       ///< planning and judging
 };
 
 /// What solve() keeps: the run, the public checker's judgement of its solution, and which
@@ -31,8 +33,9 @@ struct Solved {
     Judgement judgement;
     double approach_speed_factor = 0.0;
     std::string retry = "none";  ///< the retry variant that produced it ("none": a regular run)
-    std::vector<std::string> warnings;  ///< what the scenario reader ignored
-    std::vector<RunRecord> runs;        ///< every run made, the kept one among them
+    std::string continuation = "straightest";  ///< its route's continuation
+    std::vector<std::string> warnings;         ///< what the scenario reader ignored
+    std::vector<RunRecord> runs;               ///< every run made, the kept one among them
     /// The wall-clock safety net decided something: a run ended at its time limit, or the time
     /// limit left runs out. Only then can the result depend on the machine and its load.
     bool time_limit_hit = false;
