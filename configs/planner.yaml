@@ -55,8 +55,15 @@ loop:
   # Desired speed = factor x current speed, raised to what the goal's deadline needs. `plan` runs
   # once per factor and keeps the valid solution with the lowest TR1: a slower approach keeps larger
   # gaps (TR1's D), a quicker one a shorter run (less lane-centre offset integrated). Corpus: TR1
-  # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note).
-  approach_speed_factors: [1.0, 0.5]
+  # mean 9.62 -> 8.51, median 4.49 -> 4.07, same 168 valid (session 5 note); [1, 0.5] -> these
+  # four: median 3.90 -> 3.68, 17 -> 18 of 21 below FRENETIX (session 21).
+  approach_speed_factors: [1.0, 0.5, 0.75, 0.25]
+  # And once per entry here with costs.longitudinal_jerk times it (each with every approach
+  # factor; the first is the regular run): a lighter jerk weight brakes earlier behind a slower
+  # leader and keeps TR1's distance term lower. With the four factors: median 3.68 -> 3.36,
+  # 18 -> 20 of 21 below FRENETIX (DEU_Gar-1, USA_US101-3), same 175 valid; plan's own time over
+  # the corpus 163 -> 362 s (README, "TR1 against FRENETIX").
+  longitudinal_jerk_factors: [1.0, 0.25, 0.1]
   # The factors whose run starts steered as the reference curves where the problem gives no
   # steering angle (the checker compares none); the others start with straight wheels.
   initial_steering_factors: [1.0]

@@ -356,11 +356,16 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     const auto at = r.out.find("\"min_clearance_m\": ");
     ASSERT_NE(at, std::string::npos) << r.out;
     EXPECT_GT(std::stod(r.out.substr(at + 19)), 0.0) << r.out;
-    // The run kept is one of the configured approach-speed factors' (1.0 or 0.5).
+    // The run kept is one of the configured approach-speed factors' (1.0, 0.5, 0.75, 0.25) and
+    // longitudinal jerk factors' (1.0, 0.25, 0.1).
     const auto fa = r.out.find("\"approach_speed_factor\": ");
     ASSERT_NE(fa, std::string::npos) << r.out;
     const double factor = std::stod(r.out.substr(fa + 25));
-    EXPECT_TRUE(factor == 1.0 || factor == 0.5) << r.out;
+    EXPECT_TRUE(factor == 1.0 || factor == 0.5 || factor == 0.75 || factor == 0.25) << r.out;
+    const auto fj = r.out.find("\"longitudinal_jerk_factor\": ");
+    ASSERT_NE(fj, std::string::npos) << r.out;
+    const double jerk = std::stod(r.out.substr(fj + 28));
+    EXPECT_TRUE(jerk == 1.0 || jerk == 0.25 || jerk == 0.1) << r.out;
     // Every cycle is decided by one rung of the ladder, each rung reported by name.
     const auto json = nlohmann::json::parse(r.out);
     EXPECT_TRUE(json.at("goal_miss").is_null()) << "the goal is reached";
@@ -372,10 +377,10 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
     }
     EXPECT_EQ(decided, json["cycles"].get<std::size_t>());
     EXPECT_GT(json["rungs"]["sampling"].get<std::size_t>(), 0u);
-    // Every run made is listed: one per approach factor here (solved without a retry), each with
-    // its status and time; the kept run's TR1 is the reported one and no other valid run's is
-    // lower.
-    ASSERT_EQ(json["runs"].size(), 2u) << r.out;
+    // Every run made is listed: one per approach and jerk factor here (4 x 3, solved without a
+    // retry; the goal has a position, so one continuation), each with its status and time; the
+    // kept run's TR1 is the reported one and no other valid run's is lower.
+    ASSERT_EQ(json["runs"].size(), 12u) << r.out;
     bool kept_listed = false;
     for (const auto& run : json["runs"]) {
         EXPECT_EQ(run["retry"], "none");
@@ -384,7 +389,9 @@ TEST(CliPlan, PlansTheDefaultScenarioToAValidSolutionAndPicture) {
         if (run["status"] != "solved")
             continue;
         EXPECT_GE(run["TR1"].get<double>(), json["cost"]["TR1"].get<double>());
+        EXPECT_EQ(run["continuation"], "straightest");
         kept_listed |= run["approach_speed_factor"].get<double>() == factor &&
+                       run["longitudinal_jerk_factor"].get<double>() == jerk &&
                        run["TR1"].get<double>() == json["cost"]["TR1"].get<double>();
     }
     EXPECT_TRUE(kept_listed) << r.out;

@@ -94,12 +94,26 @@ TEST(PlannerSettings, TheCycleBudgetIsWorkAndTheOldMillisecondKeyIsRefusedByName
 
 TEST(PlannerSettings, ApproachSpeedFactorsAreFractionsAndTheFirstIsTheLoops) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
-    EXPECT_EQ(s.loop.approach_speed_factors, (std::vector<double>{1.0, 0.5}));
+    EXPECT_EQ(s.loop.approach_speed_factors, (std::vector<double>{1.0, 0.5, 0.75, 0.25}));
     EXPECT_DOUBLE_EQ(s.loop.approach_speed_factor, 1.0);
     for (const char* bad : {"[]", "[1.0, 1.5]", "[-0.5]"}) {
-        expect_config_error("approach_speed_factors: [1.0, 0.5]",
+        expect_config_error("approach_speed_factors: [1.0, 0.5, 0.75, 0.25]",
                             std::string("approach_speed_factors: ") + bad,
                             "approach_speed_factors");
+    }
+}
+
+TEST(PlannerSettings, LongitudinalJerkFactorsArePositiveAndAtLeastOne) {
+    const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    ASSERT_FALSE(s.loop.longitudinal_jerk_factors.empty());
+    EXPECT_EQ(s.loop.longitudinal_jerk_factors.front(), 1.0);  // the regular run's weight
+    const std::string text = test::read_text(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
+    const std::size_t at = text.find("longitudinal_jerk_factors: [");
+    ASSERT_NE(at, std::string::npos);
+    const std::string shipped = text.substr(at, text.find(']', at) + 1 - at);
+    for (const char* bad : {"[]", "[1.0, 0.0]", "[-0.5]", "[1000]"}) {
+        expect_config_error(shipped, std::string("longitudinal_jerk_factors: ") + bad,
+                            "longitudinal_jerk_factors");
     }
 }
 

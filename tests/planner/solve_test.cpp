@@ -1,4 +1,6 @@
 // solve(): the runs `frenetix plan` makes per scenario (approach factors, then retry variants).
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <frenetix/planner/plan_config.hpp>
@@ -25,16 +27,20 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
     const auto variants =
         cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
                                          loop.steered(loop.approach_speed_factors.front()));
-    const auto& factors = cfg.setup.planner.loop.approach_speed_factors;
+    const auto& factors = loop.approach_speed_factors;
+    const auto& jerks = loop.longitudinal_jerk_factors;
+    const std::size_t regular = factors.size() * jerks.size();
     for (std::size_t i = 0; i < out.runs.size(); ++i) {
         const RunRecord& r = out.runs[i];
         EXPECT_GE(r.seconds, 0.0);
         EXPECT_EQ(r.tr1.has_value(), r.status == "solved") << i;
-        if (i < factors.size()) {
+        if (i < regular) {  // each jerk factor with every approach factor, in that order
             EXPECT_EQ(r.retry, "none") << i;
-            EXPECT_EQ(r.approach_speed_factor, factors[i]) << i;
+            EXPECT_EQ(r.approach_speed_factor, factors[i % factors.size()]) << i;
+            EXPECT_EQ(r.longitudinal_jerk_factor, jerks[i / factors.size()]) << i;
         } else {
-            const std::size_t v = i - factors.size();
+            EXPECT_EQ(r.longitudinal_jerk_factor, jerks.front()) << i;
+            const std::size_t v = i - regular;
             EXPECT_LT(v, variants.size());
             EXPECT_EQ(r.retry, v < variants.size() ? variants[v].name : "") << i;
         }
@@ -42,14 +48,20 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
     return runs;
 }
 
+/// The runs of a scenario whose goal has a position (one continuation) when one is valid.
+std::size_t regular_runs() {
+    const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    const auto& loop = cfg.setup.planner.loop;
+    return loop.approach_speed_factors.size() * loop.longitudinal_jerk_factors.size();
+}
+
 std::size_t all_runs() {
     const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
     const auto& loop = cfg.setup.planner.loop;
-    return loop.approach_speed_factors.size() +
-           cfg.setup.planner.retry
-               .variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
-                         loop.steered(loop.approach_speed_factors.front()))
-               .size();
+    return regular_runs() + cfg.setup.planner.retry
+                                .variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
+                                          loop.steered(loop.approach_speed_factors.front()))
+                                .size();
 }
 
 TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
@@ -87,8 +99,36 @@ TEST(Solve, ASolvableScenarioRunsEachApproachFactorOnly) {
     Solved got;
     const std::size_t runs = runs_of(test::straight_road_scenario(true), got);
     EXPECT_TRUE(got.judgement.verdict.valid()) << got.judgement.reasons.size();
-    const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
-    EXPECT_EQ(runs, cfg.setup.planner.loop.approach_speed_factors.size());
+    EXPECT_EQ(runs, regular_runs());
+    // The kept one is the run with the lowest TR1, and says which factors made it.
+    const auto lowest = std::min_element(got.runs.begin(), got.runs.end(), [](auto& a, auto& b) {
+        return a.tr1.value_or(1e300) < b.tr1.value_or(1e300);
+    });
+    ASSERT_TRUE(lowest->tr1.has_value());
+    EXPECT_EQ(got.judgement.cost.total, *lowest->tr1);
+    EXPECT_EQ(got.approach_speed_factor, lowest->approach_speed_factor);
+    EXPECT_EQ(got.longitudinal_jerk_factor, lowest->longitudinal_jerk_factor);
+    EXPECT_EQ(got.continuation, "straightest");
+}
+
+// A jerk factor scales costs.longitudinal_jerk for its runs only: with one factor of 1 and one
+// of 0.1, the runs of 0.1 are exactly the runs of a configuration whose weight is a tenth.
+TEST(Solve, AJerkFactorScalesTheLongitudinalJerkWeightOfItsRuns) {
+    const auto s = test::straight_road_scenario(true);
+    PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+    cfg.setup.planner.loop.approach_speed_factors = {1.0};
+    cfg.setup.planner.loop.longitudinal_jerk_factors = {1.0, 0.1};
+    const Solved both = solve(s, cfg);
+    ASSERT_EQ(both.runs.size(), 2u);
+    PlanConfig tenth = cfg;
+    tenth.setup.planner.loop.longitudinal_jerk_factors = {1.0};
+    tenth.setup.planner.costs.longitudinal_jerk *= 0.1;
+    const Solved alone = solve(s, tenth);
+    ASSERT_EQ(alone.runs.size(), 1u);
+    ASSERT_TRUE(alone.runs[0].tr1 && both.runs[1].tr1);
+    EXPECT_EQ(*both.runs[1].tr1, *alone.runs[0].tr1);
+    EXPECT_EQ(both.runs[1].longitudinal_jerk_factor, 0.1);
+    EXPECT_EQ(both.runs[1].steps, alone.runs[0].steps);
 }
 
 // The wall-clock safety net reads the clock it is given: a fake one that advances 1 s per reading
@@ -106,7 +146,7 @@ TEST(Solve, TheTimeLimitRunsOnTheGivenClockAndTheResultSaysItWasHit) {
     EXPECT_TRUE(a.time_limit_hit);
     ASSERT_FALSE(a.runs.empty());
     EXPECT_EQ(a.runs[0].status, "time_limit");
-    EXPECT_LT(a.runs.size(), cfg.setup.planner.loop.approach_speed_factors.size());
+    EXPECT_LT(a.runs.size(), regular_runs());
     // The loop reads the clock once per step (and once at its start): a limit of 5 s with one
     // second per reading stops it after 5 steps.
     EXPECT_EQ(a.runs[0].steps, 5u);

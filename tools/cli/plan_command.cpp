@@ -29,6 +29,7 @@ std::string runs_json(const std::vector<planner::RunRecord>& runs) {
         out += (out.size() > 1 ? ", " : "") + std::string("{\"approach_speed_factor\": ") +
                json_number(r.approach_speed_factor) + ", \"retry\": " + json_string(r.retry) +
                ", \"continuation\": " + json_string(r.continuation) +
+               ", \"longitudinal_jerk_factor\": " + json_number(r.longitudinal_jerk_factor) +
                ", \"status\": " + json_string(r.status) +
                ", \"TR1\": " + (r.tr1 ? json_number(*r.tr1) : std::string("null")) +
                ", \"steps\": " + std::to_string(r.steps) +
@@ -72,6 +73,7 @@ int plan_and_report(const std::string& file, const std::string& out, const std::
     line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
                  ", \"retry\": " + json_string(best.retry) +
                  ", \"continuation\": " + json_string(best.continuation) +
+                 ", \"longitudinal_jerk_factor\": " + json_number(best.longitudinal_jerk_factor) +
                  ", \"runs\": " + runs_json(best.runs) + ", " + collision_json(s, j, run.solution) +
                  ", " + goal_miss_json(j);
     std::cout << run_json(line, j) << std::endl;
@@ -96,18 +98,20 @@ void add_plan_command(CLI::App& app, Action& action) {
         "\"min_clearance_m\", \"cycle_ms_median\", \"cycle_ms_max\", \"cycles\", \"fallbacks\", "
         "\"over_budget\", \"rungs\": {\"sampling\", \"densified\", \"reduced_margin\", "
         "\"relaxed\", \"emergency\", \"manoeuvre\", \"previous_plan\", \"brake\"}, "
-        "\"approach_speed_factor\", \"retry\", \"continuation\", \"runs\": "
-        "[{\"approach_speed_factor\", \"retry\", \"continuation\", \"status\", \"TR1\", "
-        "\"steps\", \"seconds\"}], \"collision\", \"goal_miss\"}\n"
+        "\"approach_speed_factor\", \"retry\", \"continuation\", \"longitudinal_jerk_factor\", "
+        "\"runs\": [{\"approach_speed_factor\", \"retry\", \"continuation\", "
+        "\"longitudinal_jerk_factor\", \"status\", \"TR1\", \"steps\", \"seconds\"}], "
+        "\"collision\", \"goal_miss\"}\n"
         "goal_miss: null when the goal is reached, else the state nearest to a goal state and by "
         "how much it misses it: {\"goal_state\", \"time_step\", \"unmet\", \"time_steps\", "
         "\"position_m\", \"orientation_rad\", \"velocity_mps\"}.\n"
         "rungs: cycles decided by each rung of the fallback ladder.\n"
-        "The loop runs once per loop.approach_speed_factors entry (and, for a goal without a "
-        "position, per route.continuations entry whose route differs: straightest, longest); "
-        "the valid solution with the lowest TR1 is kept (cycle figures are its run's). When none "
-        "is valid, the retry "
-        "section's sampling variants run in turn until one is (retry names it; \"none\").\n"
+        "The loop runs once per loop.approach_speed_factors entry, for each "
+        "loop.longitudinal_jerk_factors entry (costs.longitudinal_jerk times it), for each "
+        "route.continuations entry whose route differs (goals without a position: straightest, "
+        "longest); the valid solution with the lowest TR1 is kept (cycle figures are its run's). "
+        "When none is valid, the retry section's sampling variants run in turn until one is "
+        "(retry names it; \"none\").\n"
         "status: solved, collision, infeasible, off_road, goal_not_reached, no_route, "
         "time_limit. Exit 0 when the solution is valid, 1 when not, 2 on input error.");
     cmd->add_option("SCENARIO", *file, "CommonRoad scenario XML")->required();

@@ -44,6 +44,13 @@ LoopConfig LoopConfig::from_config(ConfigNode n) {
             n.fail("approach_speed_factors", "each factor must be in [0, 1]");
     }
     c.approach_speed_factor = c.approach_speed_factors.front();
+    c.longitudinal_jerk_factors = n.reals("longitudinal_jerk_factors");
+    if (c.longitudinal_jerk_factors.empty())
+        n.fail("longitudinal_jerk_factors", "at least one factor");
+    for (double f : c.longitudinal_jerk_factors) {
+        if (!(f > 0.0 && f <= 100.0))
+            n.fail("longitudinal_jerk_factors", "each factor must be in (0, 100]");
+    }
     c.initial_steering_factors = n.reals("initial_steering_factors");
     for (double f : c.initial_steering_factors) {
         if (std::find(c.approach_speed_factors.begin(), c.approach_speed_factors.end(), f) ==

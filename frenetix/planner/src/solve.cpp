@@ -38,12 +38,18 @@ bool doomed_from_start(const scenario::Scenario& s, const scenario::Solution& so
     return !v.collision_free || !v.on_road;
 }
 
+/// The run's loop.longitudinal_jerk_factors entry (set as the factor's only entry).
+double jerk_factor(const PlannerSetup& setup) {
+    return setup.planner.loop.longitudinal_jerk_factors.front();
+}
+
 /// The record of one run made by solve().
 RunRecord record_of(const ScenarioRun& r, const Judgement& j, const PlannerSetup& setup,
                     std::string retry, double seconds) {
     RunRecord rec{setup.planner.loop.approach_speed_factor,
                   std::move(retry),
                   std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  jerk_factor(setup),
                   run_status(r, j),
                   std::nullopt,
                   0,
@@ -95,6 +101,7 @@ Solved kept(ScenarioRun&& r, Judgement&& j, const PlannerSetup& setup, std::stri
                   setup.planner.loop.approach_speed_factor,
                   std::move(retry),
                   std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  jerk_factor(setup),
                   {},
                   {}};
 }
@@ -179,25 +186,32 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
     if (time_limit_s && !(*time_limit_s >= 0.0))
         throw std::invalid_argument("the time limit must be a non-negative number of seconds");
     Runs runs(s, cfg, time_limit_s);
+    const LoopConfig& loop = cfg.setup.planner.loop;
     for (const curvilinear::RouteSettings& route : distinct_continuations(s, runs.shared())) {
-        for (const double f : cfg.setup.planner.loop.approach_speed_factors) {
-            if (runs.over())
-                break;
-            PlannerSetup setup = runs.shared();
-            setup.route = route;
-            setup.planner.loop.approach_speed_factor = f;
-            setup.planner.loop.initial_steering_from_reference = setup.planner.loop.steered(f);
-            runs.run(std::move(setup), "none", better);
+        for (const double jerk : loop.longitudinal_jerk_factors) {
+            for (const double f : loop.approach_speed_factors) {
+                if (runs.over())
+                    break;
+                PlannerSetup setup = runs.shared();
+                setup.route = route;
+                setup.planner.costs.longitudinal_jerk *= jerk;
+                setup.planner.loop.longitudinal_jerk_factors = {jerk};
+                setup.planner.loop.approach_speed_factor = f;
+                setup.planner.loop.initial_steering_from_reference = loop.steered(f);
+                runs.run(std::move(setup), "none", better);
+            }
         }
     }
     // Second chances, only when nothing so far is valid: the first valid variant is kept.
-    const LoopConfig& loop = cfg.setup.planner.loop;
     for (const auto& variant :
          cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
                                           loop.steered(loop.approach_speed_factors.front()))) {
         if (runs.valid() || runs.over())
             break;
         PlannerSetup setup = runs.shared();
+        // As the regular run: the first jerk factor, the first continuation.
+        setup.planner.costs.longitudinal_jerk *= loop.longitudinal_jerk_factors.front();
+        setup.planner.loop.longitudinal_jerk_factors = {loop.longitudinal_jerk_factors.front()};
         setup.planner.sampling = variant.sampling;
         setup.planner.loop.initial_steering_from_reference =
             variant.initial_steering_from_reference;

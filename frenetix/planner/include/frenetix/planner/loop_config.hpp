@@ -47,7 +47,12 @@ struct LoopConfig {
     double approach_speed_factor = 1.0;
     /// `frenetix plan` runs the loop once per factor and keeps the valid solution with the lowest
     /// TR1 (the first factor's when none is valid). The first is approach_speed_factor.
-    std::vector<double> approach_speed_factors = {1.0, 0.5};
+    std::vector<double> approach_speed_factors = {1.0, 0.5, 0.75, 0.25};
+    /// `frenetix plan` also runs the loop once per entry here (each with every approach factor),
+    /// with costs.longitudinal_jerk times the entry: a lighter jerk weight brakes earlier behind
+    /// a slower leader, keeping TR1's distance term lower, where the regular one drives smoother.
+    /// The first is the regular run's.
+    std::vector<double> longitudinal_jerk_factors = {1.0, 0.25, 0.1};
     /// The approach_speed_factors whose runs start steered (initial_steering_from_reference):
     /// a start in a curve with straight wheels fails where a steered one drives on, and the
     /// other runs keep the straight start, which a few scenarios need (best of both kept).

@@ -20,10 +20,11 @@ struct RunRecord {
     std::string retry = "none";  ///< the retry variant ("none": a regular run)
     /// The route's continuation where a goal has no position (route.continuations).
     std::string continuation = "straightest";
-    std::string status;         ///< run_status of this run
-    std::optional<double> tr1;  ///< when valid and computed
-    std::size_t steps = 0;      ///< the longest problem's executed steps
-    double seconds = 0.0;       ///< planning and judging
+    double longitudinal_jerk_factor = 1.0;  ///< loop.longitudinal_jerk_factors' entry
+    std::string status;                     ///< run_status of this run
+    std::optional<double> tr1;              ///< when valid and computed
+    std::size_t steps = 0;                  ///< the longest problem's executed steps
+    double seconds = 0.0;                   ///< planning and judging
 };
 
 /// What solve() keeps: the run, the public checker's judgement of its solution, and which
@@ -34,6 +35,7 @@ struct Solved {
     double approach_speed_factor = 0.0;
     std::string retry = "none";  ///< the retry variant that produced it ("none": a regular run)
     std::string continuation = "straightest";  ///< its route's continuation
+    double longitudinal_jerk_factor = 1.0;     ///< its costs.longitudinal_jerk factor
     std::vector<std::string> warnings;         ///< what the scenario reader ignored
     std::vector<RunRecord> runs;               ///< every run made, the kept one among them
     /// The wall-clock safety net decided something: a run ended at its time limit, or the time
