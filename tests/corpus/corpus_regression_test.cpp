@@ -1,9 +1,15 @@
 // Plans the whole non-interactive corpus with `frenetix batch` (as a user would) and fails when
 // fewer scenarios come out valid than the shipped figure in tests/data/corpus_figures.tsv, which
-// the README quotes. Raise the figure when the planner solves more.
+// the README quotes, when the TR1 median rises above its figure, or when fewer than its figure of
+// the scenarios FRENETIX solves have a lower TR1 than FRENETIX's. Raise the figures when the
+// planner does better.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -29,6 +35,26 @@ int shipped_figure(const std::string& key) {
     throw std::runtime_error("tests/data/corpus_figures.tsv has no " + key);
 }
 
+/// "KS1:TR1:DEU_Gar-1_2_T-1:2018b" -> "DEU_Gar-1_2_T-1" (the text itself without colons).
+std::string scenario_id_of(const std::string& benchmark_id) {
+    const auto last = benchmark_id.rfind(':');
+    if (last == std::string::npos)
+        return benchmark_id;
+    const auto first = benchmark_id.rfind(':', last - 1);
+    return benchmark_id.substr(first + 1, last - first - 1);
+}
+
+std::vector<std::string> split_tabs(const std::string& line) {
+    std::vector<std::string> out(1);
+    for (const char c : line) {
+        if (c == '\t')
+            out.emplace_back();
+        else
+            out.back() += c;
+    }
+    return out;
+}
+
 /// Splits one CSV line (fields may be quoted, with "" for a quote).
 std::vector<std::string> csv_fields(const std::string& line) {
     std::vector<std::string> out(1);
@@ -47,6 +73,50 @@ std::vector<std::string> csv_fields(const std::string& line) {
         }
     }
     return out;
+}
+
+/// The median TR1 of the valid ones must not rise above the shipped figure (in thousandths), and
+/// at least the shipped number of the scenarios FRENETIX solves (vehicle type 1,
+/// ../shared/reference/frenetix-results.tsv beside the corpus) must have a lower TR1 than its.
+void expect_tr1_figures(const std::filesystem::path& corpus,
+                        const std::map<std::string, double>& tr1) {
+    ASSERT_FALSE(tr1.empty());
+    std::vector<double> all;
+    for (const auto& [id, cost] : tr1)
+        all.push_back(cost);
+    std::sort(all.begin(), all.end());
+    const std::size_t n = all.size();
+    const double median = n % 2 ? all[n / 2] : 0.5 * (all[n / 2 - 1] + all[n / 2]);
+    const int median_max = shipped_figure("tr1_median_max_milli");
+    EXPECT_LE(median * 1000.0, median_max) << "corpus TR1 median " << median;
+    const auto reference = corpus / ".." / "reference" / "frenetix-results.tsv";
+    if (!std::filesystem::exists(reference)) {
+        std::cout << "[ corpus ] " << reference << " absent: FRENETIX comparison skipped\n";
+        return;
+    }
+    std::ifstream in(reference);
+    std::string line;
+    int both = 0, lower = 0;
+    std::string not_lower;
+    while (std::getline(in, line)) {
+        const auto f = split_tabs(line);
+        // benchmark_id, vehicle_type, planner_status, valid, reasons, tr1_report_weights, ...
+        if (line.empty() || line[0] == '#' || f.size() < 6 || f[1] != "1" || f[3] != "true")
+            continue;
+        // By scenario ID: the format suffix may differ (a 2018b file's solution says 2020a).
+        const auto ours = tr1.find(scenario_id_of(f[0]));
+        if (ours == tr1.end())
+            continue;
+        ++both;
+        if (ours->second < std::stod(f[5]))
+            ++lower;
+        else
+            not_lower += "\n  " + f[0] + ": " + std::to_string(ours->second) + " vs " + f[5];
+    }
+    const int lower_min = shipped_figure("below_frenetix");
+    EXPECT_GE(lower, lower_min) << "not lower:" << not_lower;
+    std::cout << "[ corpus ] TR1 median " << median << "; lower than FRENETIX on " << lower
+              << " of " << both << " (shipped figure " << lower_min << ")" << not_lower << "\n";
 }
 
 TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
@@ -72,15 +142,19 @@ TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
         EXPECT_NE(it, header.end()) << name;
         return static_cast<std::size_t>(it - header.begin());
     };
-    const std::size_t c_valid = col("valid"), c_file = col("file"), c_status = col("status");
+    const std::size_t c_valid = col("valid"), c_file = col("file"), c_status = col("status"),
+                      c_id = col("benchmark_id"), c_tr1 = col("TR1");
     std::size_t rows = 0;
     int valid = 0;
     std::string unsolved;
+    std::map<std::string, double> tr1;  // valid ones, by scenario ID
     while (std::getline(csv, line)) {
         const auto f = csv_fields(line);
         ++rows;
-        if (f.size() > c_valid && f[c_valid] == "true") {
+        if (f.size() > std::max(c_valid, std::max(c_id, c_tr1)) && f[c_valid] == "true") {
             ++valid;
+            if (!f[c_tr1].empty())
+                tr1[scenario_id_of(f[c_id])] = std::stod(f[c_tr1]);
         } else if (f.size() > c_status) {
             unsolved += "\n  " + f[c_file] + ": " + f[c_status];
         }
@@ -90,6 +164,7 @@ TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
     EXPECT_GE(valid, figure) << "unsolved:" << unsolved;
     std::cout << "[ corpus ] " << valid << " of " << rows << " valid (shipped figure " << figure
               << ")" << unsolved << "\n";
+    expect_tr1_figures(*dir, tr1);
 }
 
 }  // namespace
