@@ -1,17 +1,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
-#include <frenetix/common/config.hpp>
 #include <frenetix/scenario/solution.hpp>
 #include <frenetix/scenario/xml_reader.hpp>
 
+#include "check_report.hpp"
 #include "commands.hpp"
 #include "config_lookup.hpp"
-#include "json.hpp"
-#include "report.hpp"
 
 namespace frenetix::cli {
 
@@ -37,31 +34,15 @@ void add_check_command(CLI::App& app, Action& action) {
         config_help("YAML with tr1 and road sections; vehicles/ beside it", "checker.yaml"));
     cmd->callback([&action, scenario_file, solution_file, config] {
         action = [scenario_file, solution_file, config] {
-            const std::filesystem::path config_path = config_file(*config, "checker.yaml");
-            ConfigNode root = ConfigNode::load_file(config_path);
-            const costs::Tr1Weights weights = costs::Tr1Weights::from_config(root.child("tr1"));
-            const checks::RoadConfig road = checks::RoadConfig::from_config(root.child("road"));
-            root.finish();
+            const CheckerConfig cfg = load_checker_config(config_file(*config, "checker.yaml"));
             const auto s = scenario::read_scenario(*scenario_file);
             for (const auto& w : s.warnings())
                 std::cerr << "warning: " << w << "\n";
             const auto sol = scenario::read_solution(*solution_file);
-            const std::filesystem::path vehicles = config_path.parent_path() / "vehicles";
-            const Judgement j = planner::judge(s, sol, vehicles, road, weights);
-            const checks::SolutionVerdict& v = j.verdict;
-            auto b = [](bool x) { return x ? "true" : "false"; };
-            std::ostringstream os;
-            os << "{\"valid\": " << b(v.valid()) << ", \"reasons\": [";
-            for (std::size_t i = 0; i < j.reasons.size(); ++i)
-                os << (i ? ", " : "") << json_string(j.reasons[i]);
-            os << "], \"checks\": {\"all_problems_solved\": " << b(v.all_problems_solved)
-               << ", \"initial_state\": " << b(v.initial_state)
-               << ", \"goal_reached\": " << b(v.goal_reached)
-               << ", \"collision_free\": " << b(v.collision_free)
-               << ", \"on_road\": " << b(v.on_road) << ", \"feasible\": " << b(v.feasible)
-               << "}, \"cost\": " << cost_json(j) << "}";
-            std::cout << os.str() << "\n";
-            return v.valid() ? kExitOk : kExitFailure;
+            const planner::Judgement j =
+                planner::judge(s, sol, cfg.vehicles, cfg.road, cfg.weights);
+            std::cout << check_json(j) << "\n";
+            return j.verdict.valid() ? kExitOk : kExitFailure;
         };
     });
 }

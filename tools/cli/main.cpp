@@ -9,7 +9,6 @@
 #include <system_error>
 
 #include <malloc.h>
-
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>

@@ -14,29 +14,11 @@
 
 #include "commands.hpp"
 #include "config_lookup.hpp"
-#include "json.hpp"
-#include "report.hpp"
-#include "svg_render.hpp"
+#include "plan_report.hpp"
 
 namespace frenetix::cli {
 
 namespace {
-
-/// "runs": every run solve() made, in order, as a JSON array.
-std::string runs_json(const std::vector<planner::RunRecord>& runs) {
-    std::string out = "[";
-    for (const auto& r : runs) {
-        out += (out.size() > 1 ? ", " : "") + std::string("{\"approach_speed_factor\": ") +
-               json_number(r.approach_speed_factor) + ", \"retry\": " + json_string(r.retry) +
-               ", \"continuation\": " + json_string(r.continuation) +
-               ", \"longitudinal_jerk_factor\": " + json_number(r.longitudinal_jerk_factor) +
-               ", \"status\": " + json_string(r.status) +
-               ", \"TR1\": " + (r.tr1 ? json_number(*r.tr1) : std::string("null")) +
-               ", \"steps\": " + std::to_string(r.steps) +
-               ", \"seconds\": " + json_number(r.seconds) + "}";
-    }
-    return out + "]";
-}
 
 /// `frenetix plan`: solve, write the solution and picture, print the JSON line; the exit code.
 int plan_and_report(const std::string& file, const std::string& out, const std::string& config,
@@ -48,36 +30,9 @@ int plan_and_report(const std::string& file, const std::string& out, const std::
         std::cerr << "warning: " << w << "\n";
     const planner::Solved best = planner::solve(
         s, cfg, time_limit >= 0.0 ? std::optional<double>(time_limit) : std::nullopt);
-    const planner::ScenarioRun& run = best.run;
-    const Judgement& j = best.judgement;
-    const std::filesystem::path dir(out);
-    std::filesystem::create_directories(dir);
-    scenario::write_solution(run.solution, dir / run.solution.file_name());
-    write_file_atomically(dir / (s.meta().benchmark_id + ".svg"),
-                          render_svg(s, &run.solution, 0, cfg.vehicles));
-    RunLine line;
-    line.benchmark_id = run.solution.benchmark_id();
-    line.time_limit_hit = best.time_limit_hit;
-    line.status = planner::run_status(run, j);
-    for (const auto& p : run.problems) {
-        line.cycle_ms.insert(line.cycle_ms.end(), p.cycle_ms.begin(), p.cycle_ms.end());
-        line.steps = std::max(line.steps, p.states.size() - 1);
-        line.add_counts(p);
-        if (!p.message.empty()) {
-            line.message += (line.message.empty() ? "" : "; ") + std::string("problem ") +
-                            std::to_string(p.planning_problem_id) + ": " + p.message;
-        }
-    }
-    for (const auto& r : j.reasons)
-        line.message += (line.message.empty() ? "" : "; ") + r;
-    line.extra = "\"approach_speed_factor\": " + json_number(best.approach_speed_factor) +
-                 ", \"retry\": " + json_string(best.retry) +
-                 ", \"continuation\": " + json_string(best.continuation) +
-                 ", \"longitudinal_jerk_factor\": " + json_number(best.longitudinal_jerk_factor) +
-                 ", \"runs\": " + runs_json(best.runs) + ", " + collision_json(s, j, run.solution) +
-                 ", " + goal_miss_json(j);
-    std::cout << run_json(line, j) << std::endl;
-    return j.verdict.valid() ? kExitOk : kExitFailure;
+    write_plan_files(s, best, cfg, out);
+    std::cout << plan_json(s, best) << std::endl;
+    return best.judgement.verdict.valid() ? kExitOk : kExitFailure;
 }
 
 }  // namespace
