@@ -39,6 +39,30 @@ option(FRENETIX_WITH_SUMO "Build the SUMO co-simulation (frenetix::sim, frenetix
 if(FRENETIX_WITH_SUMO)
   find_package(SUMO CONFIG REQUIRED)
 endif()
+# The Python module crfrenet (python/) is on by default where Python's headers (python3-dev) and
+# pybind11 (pybind11-dev) are found; never in the sanitizer and fuzzer builds (an instrumented
+# module inside an uninstrumented interpreter needs the sanitizer runtime preloaded). Debian's
+# pybind11, NumPy and pytest belong to /usr/bin/python3, so that interpreter is the default even
+# where another python3 comes first on PATH (pyenv); set Python_EXECUTABLE to choose another.
+if(EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+endif()
+set(frenetix_python_default OFF)
+if(NOT FRENETIX_SANITIZE AND NOT FRENETIX_TSAN AND NOT FRENETIX_FUZZ)
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(frenetix_python_default ON)
+  endif()
+endif()
+option(FRENETIX_WITH_PYTHON "Build the Python module crfrenet (python/)" ${frenetix_python_default})
+if(FRENETIX_WITH_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  # The static libraries end up inside the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # yaml-cpp 0.7 exports a target without namespace; 0.8 adds yaml-cpp::yaml-cpp.
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
@@ -60,6 +84,9 @@ if(FRENETIX_BUILD_TESTS OR FRENETIX_BUILD_BENCHMARKS)
   add_subdirectory(tools/corpus)
 endif()
 add_subdirectory(tools)
+if(FRENETIX_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/frenetix_package.cmake)
 
 if(FRENETIX_BUILD_TESTS)

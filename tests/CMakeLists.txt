@@ -128,6 +128,11 @@ add_test(NAME Package.DebUnpacksAndRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(Package.DebUnpacksAndRuns PROPERTIES TIMEOUT 600)
 
+# The Python module's pytest tests (python/tests).
+if(FRENETIX_WITH_PYTHON)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/python/tests python_tests)
+endif()
+
 # The Slurm scripts against a real one-node Slurm cluster: opt-in (FRENETIX_SLURM_TEST=1; it
 # installs slurm-wlm and munge as root), skipped otherwise.
 add_test(NAME Slurm.ShardedArrayAndSweepMatchThePlainBatch
