@@ -68,6 +68,8 @@ if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
 
+# Install rules without a COMPONENT belong to the frenetix package (see frenetix_package.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME main)
 include(cmake/frenetix_warnings.cmake)
 include(cmake/frenetix_library.cmake)
 

@@ -11,10 +11,12 @@ WORKDIR /src
 COPY tools/setup_deps.sh tools/setup_deps.sh
 RUN tools/setup_deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
-RUN cmake --preset release \
+RUN cmake --preset release -DFRENETIX_WITH_PYTHON=OFF \
  && cmake --build --preset release -j "$(nproc)" \
  && ctest --preset release -j "$(nproc)" -E "CorpusRegression|Lint" --output-on-failure \
  && cd build && cpack -G DEB
+
+# The competition image plans from the command line: no Python module (python3-crfrenet) in it.
 
 # Runtime stage: the .deb and its runtime packages (SUMO for interactive scenarios), no
 # compilers, no -dev packages.

@@ -39,10 +39,31 @@ set(CPACK_PACKAGE_CONTACT "frenetix developers <frenetix@localhost>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
+set(frenetix_runtime_depends
     "libc6, libgcc-s1, libstdc++6, libtbb12, libyaml-cpp0.7, libtinyxml2-9, libspdlog1.10, libfmt9")
 if(FRENETIX_WITH_SUMO)
-  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", sumo, sumo-tools")
+  string(APPEND frenetix_runtime_depends ", sumo, sumo-tools")
+endif()
+# Two packages from one build: frenetix (component main: the command line, configs, libraries
+# and headers; what the competition image installs, no Python in it) and, with the Python module,
+# python3-crfrenet (component python), which holds everything it needs itself (the libraries
+# are linked into it, its configs are its own), so it does not depend on frenetix.
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL main)
+set(CPACK_DEBIAN_MAIN_PACKAGE_NAME frenetix)
+set(CPACK_DEBIAN_MAIN_PACKAGE_DEPENDS "${frenetix_runtime_depends}")
+set(CPACK_COMPONENT_MAIN_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}")
+if(FRENETIX_WITH_PYTHON)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-crfrenet)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+  # The module is built for one interpreter version (its file name says cpython-3XX).
+  math(EXPR frenetix_python_next "${Python_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "${frenetix_runtime_depends}, \
+python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), \
+python3 (<< ${Python_VERSION_MAJOR}.${frenetix_python_next}), python3-numpy")
+  set(CPACK_COMPONENT_PYTHON_DESCRIPTION
+      "frenetix's planner, checker and evaluator as the Python module crfrenet")
 endif()
 set(CPACK_GENERATOR DEB)
 # Packaging is the top-level project's business: an embedding project keeps its own CPack setup.

@@ -36,8 +36,10 @@ endforeach()
 set(FRENETIX_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "where crfrenet is installed, relative to the prefix")
-install(TARGETS frenetix_python LIBRARY DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet)
+install(TARGETS frenetix_python LIBRARY DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet
+        COMPONENT python)
 list(TRANSFORM frenetix_python_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/crfrenet/)
-install(FILES ${frenetix_python_files} DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet)
+install(FILES ${frenetix_python_files} DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet
+        COMPONENT python)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/
-        DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet/configs)
+        DESTINATION ${FRENETIX_PYTHON_INSTALL_DIR}/crfrenet/configs COMPONENT python)

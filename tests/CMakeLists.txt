@@ -122,10 +122,11 @@ gtest_discover_tests(corpus_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIM
 # the relocated install tree.
 add_test(NAME Consumer.InstallFindPackagePlanAndRelocate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} $<$<BOOL:${FRENETIX_WITH_PYTHON}>:${Python_EXECUTABLE}>)
 set_tests_properties(Consumer.InstallFindPackagePlanAndRelocate PROPERTIES TIMEOUT 900)
 add_test(NAME Package.DebUnpacksAndRuns
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_deb_test.sh ${PROJECT_BINARY_DIR}
+                 $<$<BOOL:${FRENETIX_WITH_PYTHON}>:${Python_EXECUTABLE}>)
 set_tests_properties(Package.DebUnpacksAndRuns PROPERTIES TIMEOUT 600)
 
 # The Python module's pytest tests (python/tests).
