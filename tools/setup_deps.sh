@@ -11,8 +11,8 @@ packages=(
   nlohmann-json3-dev
   # the function-size rule of .clang-tidy (tools/lint.sh, ctest Lint.FunctionSize)
   clang-tidy
-  # the Python module crfrenet (python/): headers, pybind11, and NumPy and pytest for its tests
-  python3-dev pybind11-dev python3-numpy python3-pytest
+  # the Python module crfrenet (python/): headers, pybind11; NumPy, pytest and mypy for its tests
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-mypy
   # SUMO for interactive scenarios: sumo (simulator, libtracicpp), sumo-tools (its CMake config)
   sumo sumo-tools
 )

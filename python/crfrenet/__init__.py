@@ -24,6 +24,7 @@ import tempfile
 from typing import Any, Dict, List, Optional, Protocol, Sequence, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core
 from ._core import (
@@ -36,6 +37,9 @@ from ._core import (
 )
 
 __version__: str = _core.__version__
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
 
 __all__ = [
     "Candidates",
@@ -157,12 +161,12 @@ class Trajectory:
     """One planning problem's executed states, one entry per time step (vehicle centre)."""
 
     planning_problem_id: int
-    time_step: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    steering_angle: np.ndarray
-    velocity: np.ndarray
-    orientation: np.ndarray
+    time_step: IntArray
+    x: FloatArray
+    y: FloatArray
+    steering_angle: FloatArray
+    velocity: FloatArray
+    orientation: FloatArray
 
     def __len__(self) -> int:
         return len(self.time_step)
@@ -182,7 +186,7 @@ class Trajectory:
         ]
 
 
-def _trajectories(solution: Any) -> Dict[int, Trajectory]:
+def _trajectories(solution: _core.Solution) -> Dict[int, Trajectory]:
     return {pid: Trajectory(pid, **arrays) for pid, arrays in solution.trajectories().items()}
 
 
@@ -190,7 +194,9 @@ class Result:
     """What plan (or simulate) gave: the figures of `frenetix plan`'s JSON line as attributes
     (report holds the whole line), the trajectories as NumPy arrays, and the solution."""
 
-    def __init__(self, report: Dict[str, Any], solution: Any, warnings: Sequence[str] = ()):
+    def __init__(
+        self, report: Dict[str, Any], solution: _core.Solution, warnings: Sequence[str] = ()
+    ) -> None:
         self.report: Dict[str, Any] = report
         self._solution = solution
         self.warnings: List[str] = list(warnings)
@@ -350,14 +356,14 @@ class Candidates:
     feasible: int
     low_velocity_mode: bool
     rejections: Dict[str, int]
-    end_time: np.ndarray
-    end_s: np.ndarray
-    end_velocity: np.ndarray
-    end_offset: np.ndarray
-    cost: np.ndarray
-    feasible_mask: np.ndarray
-    reason: np.ndarray
-    ranking: np.ndarray
+    end_time: FloatArray
+    end_s: FloatArray
+    end_velocity: FloatArray
+    end_offset: FloatArray
+    cost: FloatArray
+    feasible_mask: npt.NDArray[np.bool_]
+    reason: npt.NDArray[np.uint8]
+    ranking: npt.NDArray[np.uint32]
 
     reason_names = tuple(_core.infeasibility_names)
 
@@ -421,7 +427,7 @@ class Evaluator:
         )
         return Candidates(**d)
 
-    def trajectory(self, candidate: int) -> Dict[str, np.ndarray]:
+    def trajectory(self, candidate: int) -> Dict[str, FloatArray]:
         """Candidate c of the last evaluation in Cartesian form, one value per step: x, y,
         orientation, velocity, acceleration, curvature (up to its first failing step when it is
         infeasible)."""

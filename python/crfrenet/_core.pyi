@@ -1,8 +1,9 @@
 # Type stub of crfrenet._core, the C++ part of crfrenet (python/src). Use crfrenet's functions;
 # these are their building blocks.
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 __version__: str
 source_config_dir: str
@@ -29,7 +30,7 @@ class Solution:
     def file_name(self) -> str: ...
     def xml(self) -> str: ...
     def write(self, path: str) -> str: ...
-    def trajectories(self) -> Dict[int, Dict[str, np.ndarray]]: ...
+    def trajectories(self) -> Dict[int, Dict[str, npt.NDArray[Any]]]: ...
 
 def plan(
     scenario: str, is_xml: bool, config: str, threads: int, time_limit: Optional[float]
@@ -45,7 +46,7 @@ def simulate(
 class Evaluator:
     def __init__(
         self,
-        reference: np.ndarray,
+        reference: npt.NDArray[np.float64],
         vehicles: str,
         vehicle_type: int,
         threads: int,
@@ -61,5 +62,5 @@ class Evaluator:
         end_speeds: List[float],
         end_offsets: List[float],
         desired_speed: float,
-    ) -> Dict[str, object]: ...
-    def trajectory(self, candidate: int) -> Dict[str, np.ndarray]: ...
+    ) -> Dict[str, Any]: ...
+    def trajectory(self, candidate: int) -> Dict[str, npt.NDArray[np.float64]]: ...

@@ -10,3 +10,14 @@ foreach(f IN LISTS frenetix_pytest_files)
   set_tests_properties(Python.${stem} PROPERTIES TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FRENETIX_BIN=$<TARGET_FILE:frenetix>;FRENETIX_BENCH=$<$<TARGET_EXISTS:frenetix-bench>:$<TARGET_FILE:frenetix-bench>>;FRENETIX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The package's types: mypy --strict over it, and stubtest comparing _core.pyi with the compiled
+# module (what pybind11 makes differently by nature is in stubtest_allowlist.txt).
+add_test(NAME Python.types
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                 ${Python_EXECUTABLE} -m mypy --strict --no-incremental --cache-dir=/dev/null
+                 ${PROJECT_BINARY_DIR}/python/crfrenet)
+add_test(NAME Python.stubtest
+         COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                 ${Python_EXECUTABLE} -m mypy.stubtest crfrenet._core
+                 --allowlist ${CMAKE_CURRENT_SOURCE_DIR}/stubtest_allowlist.txt)
