@@ -9,7 +9,7 @@ FROM debian:bookworm-slim AS build
 ENV DEBIAN_FRONTEND=noninteractive
 WORKDIR /src
 COPY tools/setup_deps.sh tools/setup_deps.sh
-RUN tools/setup_deps.sh && rm -rf /var/lib/apt/lists/*
+RUN FRENETIX_NO_PYTHON=1 tools/setup_deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN cmake --preset release -DFRENETIX_WITH_PYTHON=OFF \
  && cmake --build --preset release -j "$(nproc)" \

@@ -11,11 +11,14 @@ packages=(
   nlohmann-json3-dev
   # the function-size rule of .clang-tidy (tools/lint.sh, ctest Lint.FunctionSize)
   clang-tidy
-  # the Python module crfrenet (python/): headers, pybind11; NumPy, pytest and mypy for its tests
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-mypy
   # SUMO for interactive scenarios: sumo (simulator, libtracicpp), sumo-tools (its CMake config)
   sumo sumo-tools
 )
+# The Python module crfrenet (python/): headers, pybind11; NumPy, pytest and mypy for its tests.
+# FRENETIX_NO_PYTHON=1 leaves them out (the competition image builds without the module).
+if [[ "${FRENETIX_NO_PYTHON:-0}" != 1 ]]; then
+  packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-mypy)
+fi
 if [[ -n "${FRENETIX_EXTRA_PACKAGES:-}" ]]; then
   read -r -a extra <<<"$FRENETIX_EXTRA_PACKAGES"
   packages+=("${extra[@]}")
