@@ -5,6 +5,7 @@
 pybind11_add_module(frenetix_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
+  src/logging_binding.cpp
   src/solution_binding.cpp
   src/plan_binding.cpp
   src/evaluator_binding.cpp)
@@ -15,7 +16,8 @@ set_target_properties(frenetix_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(frenetix_python PRIVATE frenetix_cli_core frenetix::scenario
-                      frenetix::curvilinear frenetix::checks frenetix::costs frenetix::planner)
+                      frenetix::curvilinear frenetix::checks frenetix::costs frenetix::planner
+                      spdlog::spdlog)
 if(FRENETIX_WITH_SUMO)
   target_sources(frenetix_python PRIVATE src/simulate_binding.cpp)
   target_compile_definitions(frenetix_python PRIVATE FRENETIX_PYTHON_WITH_SUMO)

@@ -58,6 +58,7 @@ __all__ = [
     "config_dir",
     "default_scenario",
     "plan",
+    "set_log_level",
     "simulate",
 ]
 
@@ -265,6 +266,13 @@ class Verdict:
     @property
     def tr1(self) -> Optional[float]:
         return self.cost.tr1
+
+
+def set_log_level(level: str) -> None:
+    """The planner's log on stderr: "warn" by default (nothing unless something is wrong);
+    "info" shows every fallback cycle with its rungs, "debug" every rung tried; also "trace",
+    "error", "critical", "off". Raises InputError for another name."""
+    _core.set_log_level(level)
 
 
 def default_scenario() -> str:

@@ -4,6 +4,7 @@
 
 #include "errors.hpp"
 #include "evaluator_binding.hpp"
+#include "logging_binding.hpp"
 #include "plan_binding.hpp"
 #include "solution_binding.hpp"
 #ifdef FRENETIX_PYTHON_WITH_SUMO
@@ -13,6 +14,7 @@
 PYBIND11_MODULE(_core, m) {
     m.doc() = "frenetix's C++ core: plan, check, simulate, evaluate (use the crfrenet package)";
     frenetix::python::register_errors(m);
+    frenetix::python::register_logging(m);
     frenetix::python::register_solution(m);
     frenetix::python::register_plan(m);
     frenetix::python::register_evaluator(m);

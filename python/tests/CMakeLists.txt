@@ -1,7 +1,7 @@
 # The Python module's pytest tests (Debian's python3-pytest), one ctest entry per file so that
 # ctest -j runs them side by side. The package is taken from this build tree (build/python).
 set(frenetix_pytest_files test_plan.py test_check.py test_errors.py test_evaluator.py
-    test_threads.py test_simulate.py test_readme.py)
+    test_threads.py test_simulate.py test_readme.py test_corpus_plan.py)
 foreach(f IN LISTS frenetix_pytest_files)
   get_filename_component(stem ${f} NAME_WE)
   add_test(NAME Python.${stem}
