@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 # SUMO (interactive scenarios) is optional: on by default where its CMake package is found.
 find_package(SUMO CONFIG QUIET)
 option(FRENETIX_WITH_SUMO "Build the SUMO co-simulation (frenetix::sim, frenetix simulate)"

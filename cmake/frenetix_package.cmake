@@ -40,7 +40,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(frenetix_runtime_depends
-    "libc6, libgcc-s1, libstdc++6, libtbb12, libyaml-cpp0.7, libtinyxml2-9, libspdlog1.10, libfmt9")
+    "libc6, libgcc-s1, libstdc++6, libtbb12, libyaml-cpp0.7, libtinyxml2-9, libspdlog1.10, libfmt9, libnlopt0")
 if(FRENETIX_WITH_SUMO)
   string(APPEND frenetix_runtime_depends ", sumo, sumo-tools")
 endif()

@@ -26,6 +26,19 @@ reference_path:
   lane_change_length_m: 40.0
   # Straight extension beyond both ends, so start and goal lie well inside.
   extension_m: 50.0
+  # The driver's line through tight corners: where the smoothed centre line curves more than
+  # trigger_curvature, the reference moves inside the route's lanes (edge_clearance_m from their
+  # edges) to lower its curvature and curvature rate (NLopt L-BFGS, bounded). A 7 m corner's
+  # centre line needs 0.4 rad/s of steering (the KS limit) at 4 m/s; see LineOptimiserConfig.
+  line_optimiser:
+    trigger_curvature: 0.1          # 1/m (0: off)
+    window_m: 30.0                  # optimised this far before and after the tight part
+    edge_clearance_m: 0.9           # half the widest vehicle (0.85 m) plus a margin
+    weight_curvature: 1.0           # per (1/m)^2 m
+    weight_curvature_rate: 4.0      # per (1/m^2)^2 m
+    weight_offset: 0.002            # per m^2 m
+    control_spacing_m: 2.0          # the offsets: a cubic B-spline with controls this far apart
+    max_evaluations: 3000
 frame:
   # Largest |d| in the projection domain (CommonRoad's CLCS default).
   lateral_limit_m: 20.0

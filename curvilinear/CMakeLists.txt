@@ -6,5 +6,7 @@ frenetix_add_library(curvilinear
   src/route_report.cpp
   src/settings.cpp
   src/reference_path.cpp
+  src/line_optimiser.cpp
   src/frenet_state.cpp)
-target_link_libraries(frenetix_curvilinear PUBLIC frenetix::scenario frenetix::common)
+target_link_libraries(frenetix_curvilinear PUBLIC frenetix::scenario frenetix::common
+  PRIVATE NLopt::nlopt)

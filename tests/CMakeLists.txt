@@ -48,7 +48,8 @@ frenetix_add_test(curvilinear_tests
   curvilinear/frame_test.cpp
   curvilinear/frenet_state_test.cpp
   curvilinear/route_test.cpp
-  curvilinear/corpus_route_test.cpp)
+  curvilinear/corpus_route_test.cpp
+  curvilinear/line_optimiser_test.cpp)
 target_link_libraries(curvilinear_tests PRIVATE frenetix::curvilinear)
 target_compile_definitions(curvilinear_tests PRIVATE
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

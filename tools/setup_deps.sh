@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libtbb-dev libyaml-cpp-dev libtinyxml2-dev libfcl-dev libspdlog-dev
   libbenchmark-dev libgtest-dev libcli11-dev
+  # NLopt: the bounded L-BFGS of the reference line optimiser (curvilinear/line_optimiser)
+  libnlopt-dev
   # JSON reader for the tests that compare with the public checker's verdicts.json
   nlohmann-json3-dev
   # the function-size rule of .clang-tidy (tools/lint.sh, ctest Lint.FunctionSize)

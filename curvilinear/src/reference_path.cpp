@@ -2,7 +2,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <frenetix/common/polygon.hpp>
 #include <frenetix/common/polyline.hpp>
+#include <frenetix/curvilinear/lanelet_geometry.hpp>
+#include <frenetix/curvilinear/line_optimiser.hpp>
 #include <frenetix/curvilinear/reference_path.hpp>
 
 namespace frenetix::curvilinear {
@@ -13,6 +16,7 @@ ReferencePathConfig ReferencePathConfig::from_config(ConfigNode node) {
     c.control_spacing_m = node.real_in("control_spacing_m", 0.2, 20.0);
     c.lane_change_length_m = node.real_in("lane_change_length_m", 1.0, 500.0);
     c.extension_m = node.real_in("extension_m", 0.0, 1000.0);
+    c.line = LineOptimiserConfig::from_config(node.child("line_optimiser"));
     node.finish();
     if (c.control_spacing_m < c.spacing_m) {
         node.fail("control_spacing_m", "must not be smaller than spacing_m");
@@ -191,9 +195,52 @@ std::vector<Vec2> join_centre_lines(const scenario::Scenario& s, const Route& ro
     return joined;
 }
 
+std::vector<double> lateral_room(std::span<const Vec2> path, std::span<const Vec2> normals,
+                                 const std::vector<std::vector<Vec2>>& area, double side,
+                                 double reach) {
+    // Marching outwards in 5 cm steps until the point leaves every polygon of the area.
+    constexpr double kStep = 0.05;
+    std::vector<double> room(path.size(), 0.0);
+    auto inside = [&](Vec2 q) {
+        return std::any_of(area.begin(), area.end(), [&](const std::vector<Vec2>& ring) {
+            return point_in_polygon(q, ring);
+        });
+    };
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (!inside(path[i]))
+            continue;
+        double t = 0.0;
+        while (t + kStep <= reach && inside(path[i] + (side * (t + kStep)) * normals[i]))
+            t += kStep;
+        room[i] = t;
+    }
+    return room;
+}
+
 std::vector<Vec2> build_reference_path(const scenario::Scenario& s, const Route& route,
-                                       const ReferencePathConfig& c) {
-    return smooth_path(join_centre_lines(s, route, c), c);
+                                       const ReferencePathConfig& c, LineOptimiserReport* report) {
+    std::vector<Vec2> path = smooth_path(join_centre_lines(s, route, c), c);
+    if (!c.corner_line || c.line.trigger_curvature <= 0.0)
+        return path;
+    bool tight = false;
+    for (std::size_t i = 1; i + 1 < path.size() && !tight; ++i)
+        tight = std::abs(menger_curvature(path[i - 1], path[i], path[i + 1])) >
+                c.line.trigger_curvature;
+    if (!tight)
+        return path;
+    // The room is the route's own lanelets: the line stays in the lane it drives.
+    std::vector<std::vector<Vec2>> area;
+    for (const auto* ids : {&route.lead_in, &route.lanelets, &route.run_out}) {
+        for (int id : *ids) {
+            if (const auto* l = s.find_lanelet(id))
+                area.push_back(lanelet_polygon(*l));
+        }
+    }
+    const std::vector<Vec2> normals = left_normals(path);
+    constexpr double kReach = 6.0;  // m: wider lanes than this do not matter for a corner
+    const auto left = lateral_room(path, normals, area, 1.0, kReach);
+    const auto right = lateral_room(path, normals, area, -1.0, kReach);
+    return optimise_line(path, c.spacing_m, left, right, c.line, report);
 }
 
 }  // namespace frenetix::curvilinear

@@ -35,7 +35,7 @@ RouteReport analyze_route(const scenario::Scenario& s, const scenario::PlanningP
         return r;
     }
     try {
-        r.frame.emplace(build_reference_path(s, r.route, path_config), frame_config);
+        r.frame.emplace(build_reference_path(s, r.route, path_config, &r.line), frame_config);
     } catch (const std::invalid_argument& e) {
         r.reason = std::string("no reference path: ") + e.what();
         return r;

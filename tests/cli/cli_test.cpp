@@ -130,9 +130,39 @@ TEST(CliRoute, DefaultScenarioJsonAndExitCodes) {
                           0),
               0u)
         << r.out;
-    EXPECT_NE(r.out.find("\"initial_in_domain\": true, \"goal_covered\": true}"), std::string::npos)
+    // The default reference is the centre line: the line optimiser did not run.
+    EXPECT_NE(r.out.find("\"initial_in_domain\": true, \"goal_covered\": true, \"line\": "
+                         "{\"optimised\": false, \"free_vertices\": 0, \"evaluations\": 0, "
+                         "\"result\": \"\", \"max_offset_m\": 0}}"),
+              std::string::npos)
         << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+}
+
+TEST(CliRoute, CornerLineReportsTheOptimisation) {
+    // The default scenario's curve is wider than the trigger: --corner-line changes nothing.
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto file = dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml";
+    const auto plain = test::run_command(kExe + " route " + quote(file));
+    const auto line = test::run_command(kExe + " route --corner-line " + quote(file));
+    EXPECT_EQ(line.exit_code, 0) << line.err;
+    EXPECT_EQ(line.out, plain.out);
+    // USA_Peach-2's 3.8 m radius turn: the line is optimised and curves less.
+    const auto corpus = test::corpus_dir();
+    if (!corpus)
+        GTEST_SKIP() << "scenario corpus absent (set FRENETIX_SCENARIOS)";
+    const auto peach = *corpus / "noninteractive" / "USA_Peach-2_1_T-1.xml";
+    const auto centre = test::run_command(kExe + " route " + quote(peach));
+    const auto corner = test::run_command(kExe + " route --corner-line " + quote(peach));
+    ASSERT_EQ(corner.exit_code, 0) << corner.err;
+    EXPECT_NE(corner.out.find("\"line\": {\"optimised\": true"), std::string::npos) << corner.out;
+    auto max_curvature = [](const std::string& json) {
+        const auto at = json.find("\"max_curvature\": ");
+        return at == std::string::npos ? -1.0 : std::stod(json.substr(at + 17));
+    };
+    EXPECT_GT(max_curvature(centre.out), 0.2);
+    EXPECT_LT(max_curvature(corner.out), 0.8 * max_curvature(centre.out));
 }
 
 TEST(CliRoute, NoRouteExitsOneWithReason) {

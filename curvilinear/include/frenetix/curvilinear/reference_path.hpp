@@ -4,6 +4,7 @@
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/common/vec2.hpp>
+#include <frenetix/curvilinear/line_optimiser.hpp>
 #include <frenetix/curvilinear/route.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
@@ -20,8 +21,14 @@ struct ReferencePathConfig {
     double lane_change_length_m = 40.0;
     /// Straight extension beyond both ends of the route.
     double extension_m = 50.0;
+    /// The driver's line through tight corners (trigger_curvature 0: never).
+    LineOptimiserConfig line;
+    /// Take that line (not in the YAML: `plan` sets it for its corner-line runs; every other
+    /// user of a route plans on the smoothed centre lines).
+    bool corner_line = false;
 
-    /// Reads the `reference_path` mapping (the four keys above, each required).
+    /// Reads the `reference_path` mapping (the keys above and the `line_optimiser` mapping, each
+    /// required).
     friend bool operator==(const ReferencePathConfig&, const ReferencePathConfig&) = default;
     [[nodiscard]] static ReferencePathConfig from_config(ConfigNode node);
 };
@@ -33,10 +40,12 @@ struct ReferencePathConfig {
                                             const ReferencePathConfig& config);
 
 /// The route's lane centre lines joined (lane changes as smooth-step blends between the two
-/// centre lines over lane_change_length_m), then smooth_path.
+/// centre lines over lane_change_length_m), then smooth_path, then, with corner_line and where it
+/// curves more than line.trigger_curvature, optimise_line within the route's lanelets.
 [[nodiscard]] std::vector<Vec2> build_reference_path(const scenario::Scenario& s,
                                                      const Route& route,
-                                                     const ReferencePathConfig& config);
+                                                     const ReferencePathConfig& config,
+                                                     LineOptimiserReport* report = nullptr);
 
 /// The joined centre lines before smoothing (exposed for tests).
 [[nodiscard]] std::vector<Vec2> join_centre_lines(const scenario::Scenario& s, const Route& route,

@@ -21,6 +21,7 @@ struct RouteReport {
     double reference_length_m = 0.0;
     double max_curvature = 0.0;
     double max_curvature_rate = 0.0;
+    LineOptimiserReport line;  ///< what the corner line optimisation did
     bool initial_in_domain = false;
     /// Every goal state with a position has its region's representative points (shape centres,
     /// points, the centre line of the goal lanelet the route ends in) inside the frame's domain;
