@@ -43,12 +43,21 @@ double jerk_factor(const PlannerSetup& setup) {
     return setup.planner.loop.longitudinal_jerk_factors.front();
 }
 
+/// The run's route as `plan` reports it: the continuation, and ", corner line" when its
+/// reference takes the optimised line through tight corners.
+std::string route_name(const PlannerSetup& setup) {
+    std::string name(curvilinear::to_string(setup.route.route.continuation));
+    if (setup.route.reference_path.corner_line)
+        name += ", corner line";
+    return name;
+}
+
 /// The record of one run made by solve().
 RunRecord record_of(const ScenarioRun& r, const Judgement& j, const PlannerSetup& setup,
                     std::string retry, double seconds) {
     RunRecord rec{setup.planner.loop.approach_speed_factor,
                   std::move(retry),
-                  std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  route_name(setup),
                   jerk_factor(setup),
                   run_status(r, j),
                   std::nullopt,
@@ -61,14 +70,45 @@ RunRecord record_of(const ScenarioRun& r, const Judgement& j, const PlannerSetup
     return rec;
 }
 
+std::vector<curvilinear::RouteSettings> distinct_centre_routes(const scenario::Scenario& s,
+                                                               const PlannerSetup& shared);
+
+/// The same route settings with the lane centre lines as the reference (no corner line).
+curvilinear::RouteSettings centre_lines(curvilinear::RouteSettings settings) {
+    settings.reference_path.corner_line = false;
+    return settings;
+}
+
 /// The route settings of each continuation whose routes differ from every earlier one's for
 /// some planning problem (the first always): a goal with a position has one route whatever the
-/// continuation, and an equal route would only plan the same run again.
+/// continuation, and an equal route would only plan the same run again. All on the centre lines;
+/// then, where the route config has a corner line (reference_path.line_optimiser), each
+/// continuation again on it when it moves some problem's reference: a run more per tight-corner
+/// route, and as every run's valid solution competes on TR1, no scenario's result gets worse.
 std::vector<curvilinear::RouteSettings> distinct_continuations(const scenario::Scenario& s,
+                                                               const PlannerSetup& shared) {
+    std::vector<curvilinear::RouteSettings> out = distinct_centre_routes(s, shared);
+    if (shared.route.reference_path.line.trigger_curvature <= 0.0)
+        return out;
+    const std::size_t centre = out.size();
+    for (std::size_t i = 0; i < centre; ++i) {
+        curvilinear::RouteSettings line = out[i];
+        line.reference_path.corner_line = true;
+        const bool moved = std::any_of(
+            s.planning_problems().begin(), s.planning_problems().end(), [&](const auto& p) {
+                return shared.cache->route(s, p, line)->line.max_offset_m > 0.0;
+            });
+        if (moved)
+            out.push_back(std::move(line));
+    }
+    return out;
+}
+
+std::vector<curvilinear::RouteSettings> distinct_centre_routes(const scenario::Scenario& s,
                                                                const PlannerSetup& shared) {
     std::vector<curvilinear::RouteSettings> out;
     for (const curvilinear::Continuation c : shared.route.route.continuations) {
-        curvilinear::RouteSettings settings = shared.route;
+        curvilinear::RouteSettings settings = centre_lines(shared.route);
         settings.route.continuation = c;
         const bool repeats = std::any_of(out.begin(), out.end(), [&](const auto& earlier) {
             return std::all_of(s.planning_problems().begin(), s.planning_problems().end(),
@@ -100,7 +140,7 @@ Solved kept(ScenarioRun&& r, Judgement&& j, const PlannerSetup& setup, std::stri
                   std::move(j),
                   setup.planner.loop.approach_speed_factor,
                   std::move(retry),
-                  std::string(curvilinear::to_string(setup.route.route.continuation)),
+                  route_name(setup),
                   jerk_factor(setup),
                   {},
                   {}};
@@ -209,6 +249,7 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
         if (runs.valid() || runs.over())
             break;
         PlannerSetup setup = runs.shared();
+        setup.route = centre_lines(setup.route);
         // As the regular run: the first jerk factor, the first continuation.
         setup.planner.costs.longitudinal_jerk *= loop.longitudinal_jerk_factors.front();
         setup.planner.loop.longitudinal_jerk_factors = {loop.longitudinal_jerk_factors.front()};

@@ -1,0 +1,164 @@
+// Constructed situations of issue 33's failure classes: a 7 m radius corner taken at the
+// traffic's 6 m/s with a recorded car close behind (which will not brake for the ego), and the
+// corner line's runs beside the centre lines' (curvilinear/line_optimiser).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <frenetix/checks/solution_checker.hpp>
+#include <frenetix/planner/plan_config.hpp>
+#include <frenetix/planner/receding_horizon.hpp>
+#include <frenetix/planner/solve.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
+#include <frenetix/scenario/xml_writer.hpp>
+
+#include "../support/test_support.hpp"
+
+namespace frenetix::planner {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadius = 7.0, kHalfWidth = 1.75, kStraight = 60.0;
+
+/// The lane's centre line at arc length s: kStraight m east from the origin, a left quarter
+/// circle of radius 7 m, then north.
+Vec2 centre_at(double s, double& heading) {
+    const double arc = kRadius * 0.5 * kPi;
+    if (s <= kStraight) {
+        heading = 0.0;
+        return {s, 0.0};
+    }
+    if (s <= kStraight + arc) {
+        const double phi = (s - kStraight) / kRadius;
+        heading = phi;
+        return {kStraight + kRadius * std::sin(phi), kRadius * (1.0 - std::cos(phi))};
+    }
+    heading = 0.5 * kPi;
+    return {kStraight + kRadius, kRadius + (s - kStraight - arc)};
+}
+
+scenario::Lanelet lanelet(int id, double s0, double s1, int points) {
+    scenario::Lanelet l;
+    l.id = id;
+    for (int i = 0; i <= points; ++i) {
+        double heading = 0.0;
+        const Vec2 c = centre_at(s0 + (s1 - s0) * i / points, heading);
+        const Vec2 n{-std::sin(heading), std::cos(heading)};
+        l.left.points.push_back(c + kHalfWidth * n);
+        l.right.points.push_back(c - kHalfWidth * n);
+    }
+    l.types = {scenario::LaneletType::urban};
+    return l;
+}
+
+/// The corner road (lanelets 1 -> 2 -> 3), the ego at s = 20 m with 6 m/s, the goal 40..60 m up
+/// the northbound straight within 20 s; a recorded car `gap` m behind at `follower_speed`
+/// along the centre line (none when the gap is 0).
+scenario::Scenario corner_scenario(double gap, double follower_speed) {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_TightCorner-1_1_T-1";
+    const double arc = kRadius * 0.5 * kPi;
+    d.lanelets = {lanelet(1, 0.0, kStraight, 30), lanelet(2, kStraight, kStraight + arc, 44),
+                  lanelet(3, kStraight + arc, kStraight + arc + 80.0, 40)};
+    d.lanelets[0].successors = {2};
+    d.lanelets[1].predecessors = {1};
+    d.lanelets[1].successors = {3};
+    d.lanelets[2].predecessors = {2};
+    if (gap > 0.0) {
+        std::vector<scenario::State> states;
+        for (int k = 0; k <= 200; ++k) {
+            double heading = 0.0;
+            const Vec2 c = centre_at(20.0 - gap + follower_speed * 0.1 * k, heading);
+            states.push_back(scenario::exact_state(c, heading, follower_speed, k));
+        }
+        d.obstacles.push_back(
+            scenario::rectangle_obstacle(60, scenario::ObstacleRole::dynamic_obstacle,
+                                         scenario::ObstacleType::car, 4.5, 1.8, std::move(states)));
+    }
+    scenario::PlanningProblem p;
+    p.id = 1;
+    p.initial_state.position = {20.0, 0.0};
+    p.initial_state.orientation = scenario::RealRange::of(0.0);
+    p.initial_state.velocity = scenario::RealRange::of(6.0);
+    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
+    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 200);
+    g.position = scenario::GoalRegion{
+        {}, {scenario::Rectangle{20.0, 3.5, {kStraight + kRadius, kRadius + 50.0}, 0.5 * kPi}}, {}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d));
+}
+
+PlanConfig shipped() {
+    return load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
+}
+
+/// The slowest executed speed while the ego's centre is in the corner (x > kStraight - 2 and
+/// y < kRadius).
+double slowest_in_corner(const scenario::Solution& solution) {
+    double slowest = 1e9;
+    for (const auto& st : solution.problems.front().states) {
+        if (st.x > kStraight - 2.0 && st.y < kRadius)
+            slowest = std::min(slowest, st.velocity);
+    }
+    return slowest;
+}
+
+const std::filesystem::path kVehicles =
+    std::filesystem::path(FRENETIX_TEST_CONFIG_DIR) / "vehicles";
+
+TEST(TightCorner, TheTrafficsSpeedWithACarCloseBehind) {
+    // CHN_Sha-12's pattern: a 7 m radius corner, and a recorded car 9 m behind (4.5 m bumper to
+    // bumper) that takes it at 6 m/s on the centre line and will not brake for the ego. The
+    // tracked, checked candidates keep close to 6 m/s through the corner (5.25 m/s at the
+    // slowest when this was written), never slow enough to be run into.
+    const scenario::Scenario s = corner_scenario(9.0, 6.0);
+    const Solved r = solve(s, shipped());
+    ASSERT_TRUE(r.judgement.verdict.valid()) << r.continuation;
+    EXPECT_GE(slowest_in_corner(r.run.solution), 5.0);
+    // Alone on the road, the regular run on the centre line keeps 6 m/s.
+    PlannerSetup centre = shipped().setup;
+    centre.route.reference_path.line.trigger_curvature = 0.0;
+    const scenario::Scenario alone = corner_scenario(0.0, 0.0);
+    const ScenarioRun run = plan_scenario(alone, centre);
+    EXPECT_TRUE(checks::check_solution(alone, run.solution, kVehicles, {}).valid());
+    EXPECT_GE(slowest_in_corner(run.solution), 5.9);
+}
+
+TEST(TightCorner, TheCornerLineIsPlannedBesideTheCentreLines) {
+    // A route through a corner tighter than line_optimiser.trigger_curvature gets runs on the
+    // corner line after the centre-line runs (every one competing on TR1); a straight road none.
+    auto names = [](const Solved& r) {
+        std::size_t centre = 0, line = 0;
+        for (const RunRecord& run : r.runs) {
+            const bool on_line = run.continuation.find("corner line") != std::string::npos;
+            (on_line ? line : centre) += run.retry == "none" ? 1 : 0;
+            if (on_line) {
+                EXPECT_EQ(run.retry, "none");  // the retries keep the centre lines
+            }
+        }
+        return std::pair{centre, line};
+    };
+    const PlanConfig cfg = shipped();
+    const std::size_t regular = cfg.setup.planner.loop.approach_speed_factors.size() *
+                                cfg.setup.planner.loop.longitudinal_jerk_factors.size();
+    const auto [centre, line] = names(solve(corner_scenario(0.0, 0.0), cfg));
+    EXPECT_EQ(centre, regular);
+    EXPECT_EQ(line, regular);
+    const auto [straight_centre, straight_line] =
+        names(solve(test::straight_road_scenario(false), cfg));
+    EXPECT_EQ(straight_centre, regular);
+    EXPECT_EQ(straight_line, 0u);
+    PlanConfig off = cfg;
+    off.setup.route.reference_path.line.trigger_curvature = 0.0;
+    EXPECT_EQ(names(solve(corner_scenario(0.0, 0.0), off)).second, 0u);
+}
+
+}  // namespace
+}  // namespace frenetix::planner
