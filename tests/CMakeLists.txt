@@ -7,12 +7,21 @@ target_compile_definitions(frenetix_test_support PRIVATE
   FRENETIX_TEST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/scenarios")
 frenetix_target_defaults(frenetix_test_support)
 
+# A ctest case's time limit catches hangs, not slowness: the sanitizer builds run everything
+# several times slower, and beside the other cases on two cores a batch of 50 plans under ASan
+# (CliBatch.KilledAndResumedLosesNothingAndLeavesNoStrayChild: 121 s alone) passed 300 s.
+if(FRENETIX_SANITIZE OR FRENETIX_TSAN OR FRENETIX_FUZZ)
+  set(frenetix_test_timeout 900)
+else()
+  set(frenetix_test_timeout 300)
+endif()
+
 # One test program per folder under test; gtest_discover_tests makes each TEST a ctest case.
 function(frenetix_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE frenetix_test_support GTest::gtest_main)
   frenetix_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${frenetix_test_timeout})
 endfunction()
 
 frenetix_add_test(common_tests common/geometry_test.cpp common/config_test.cpp common/config_dir_test.cpp
