@@ -9,9 +9,11 @@ route:
   max_continuation_m: 2000.0
   # ... and which one at a fork, tried in turn by `plan` (the valid solution with the lowest TR1
   # is kept; a route equal to an earlier one is not planned again): straightest (the successor
-  # turning least that is still long enough) and longest (the longest chain). Corpus: straightest
-  # alone TR1 median 4.12 -> 3.94 but 12 of the 49 changed routes worse; both: see README.
-  continuations: [straightest, longest]
+  # turning least that is still long enough), longest (the longest chain), rightmost and leftmost
+  # (the successor turning farthest right / left that is still long enough). Corpus: straightest
+  # alone TR1 median 4.12 -> 3.94 but 12 of the 49 changed routes worse; the first two: 176 valid,
+  # median 3.20; all four: 177 valid (ESP_SantBoideLlobregat-4), median 2.83.
+  continuations: [straightest, longest, rightmost, leftmost]
   # ... but no farther than v0 T + a T^2 / 2 by the goal's last step T, with this acceleration
   # (vehicle 1's a_max): a longer continuation may loop back past the start.
   reach_accel_mps2: 11.5

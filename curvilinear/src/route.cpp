@@ -30,9 +30,13 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
             c.continuations.push_back(Continuation::straightest);
         else if (name == "longest")
             c.continuations.push_back(Continuation::longest);
+        else if (name == "rightmost")
+            c.continuations.push_back(Continuation::rightmost);
+        else if (name == "leftmost")
+            c.continuations.push_back(Continuation::leftmost);
         else
-            node.fail("continuations",
-                      "unknown continuation '" + name + "' (straightest or longest)");
+            node.fail("continuations", "unknown continuation '" + name +
+                                           "' (straightest, longest, rightmost or leftmost)");
     }
     if (c.continuations.empty())
         node.fail("continuations", "at least one continuation");
@@ -49,7 +53,17 @@ RouteConfig RouteConfig::from_config(ConfigNode node) {
 }
 
 std::string_view to_string(Continuation c) {
-    return c == Continuation::straightest ? "straightest" : "longest";
+    switch (c) {
+        case Continuation::straightest:
+            return "straightest";
+        case Continuation::longest:
+            return "longest";
+        case Continuation::rightmost:
+            return "rightmost";
+        case Continuation::leftmost:
+            return "leftmost";
+    }
+    return "unknown";
 }
 
 int Route::lane_changes() const {
@@ -251,25 +265,39 @@ class Planner {
         return chain;
     }
 
-    /// Total absolute turning of a lanelet's centre line (rad): 0 straight, about pi a U-turn.
-    double turning(int id) const {
+    /// Total turning of a lanelet's centre line (rad), absolute (0 straight, about pi a U-turn)
+    /// or signed (positive to the left).
+    double turning(int id, bool absolute = true) const {
         const std::vector<Vec2>& c = s_.find_lanelet(id)->center;
         double sum = 0.0;
         for (std::size_t i = 0; i + 2 < c.size(); ++i) {
             const Vec2 a = c[i + 1] - c[i];
             const Vec2 b = c[i + 2] - c[i + 1];
-            if (norm(a) > 1e-9 && norm(b) > 1e-9)
-                sum += std::abs(wrap_to_pi(std::atan2(b.y, b.x) - std::atan2(a.y, a.x)));
+            if (norm(a) > 1e-9 && norm(b) > 1e-9) {
+                const double turn = wrap_to_pi(std::atan2(b.y, b.x) - std::atan2(a.y, a.x));
+                sum += absolute ? std::abs(turn) : turn;
+            }
         }
         return sum;
+    }
+
+    /// What a continuation minimises at a fork: the absolute turning (straightest), the signed
+    /// turning (rightmost: most clockwise) or its negative (leftmost).
+    double fork_score(int id, Continuation c) const {
+        if (c == Continuation::rightmost)
+            return turning(id, false);
+        if (c == Continuation::leftmost)
+            return -turning(id, false);
+        return turning(id);
     }
 
     /// A chain along successors from `id`, cut once it covers limit_m: at each fork the
     /// successor that turns least among those whose longest continuation still covers what is
     /// left (a driver with no destination keeps going straight, not into a U-turn: FRA_Miramas-9),
-    /// else the one behind longest(). Ties go to the lowest ID.
-    std::vector<int> straightest_chain(int id, const std::map<int, std::pair<double, int>>& memo,
-                                       double limit_m) const {
+    /// else the one behind longest(). Ties go to the lowest ID. rightmost and leftmost choose by
+    /// fork_score() instead.
+    std::vector<int> turning_chain(int id, const std::map<int, std::pair<double, int>>& memo,
+                                   double limit_m, Continuation how) const {
         std::vector<int> chain;
         double covered = 0.0;
         std::set<int> seen;
@@ -285,7 +313,7 @@ class Planner {
                 const auto it = memo.find(n);
                 if (!drivable(n) || seen.count(n) || it == memo.end() || it->second.first < left)
                     continue;
-                if (const double turn = turning(n); turn < best_turn) {
+                if (const double turn = fork_score(n, how); turn < best_turn) {
                     best_turn = turn;
                     next = n;
                 }
@@ -414,9 +442,9 @@ void longest_continuation(const scenario::Scenario& s, const scenario::PlanningP
         const double len = planner.longest(id, memo, on_stack);
         if (len > best_len) {
             best_len = len;
-            r.lanelets = config.continuation == Continuation::straightest
-                             ? planner.straightest_chain(id, memo, limit)
-                             : planner.longest_chain(id, memo, limit);
+            r.lanelets = config.continuation == Continuation::longest
+                             ? planner.longest_chain(id, memo, limit)
+                             : planner.turning_chain(id, memo, limit, config.continuation);
         }
     }
     r.steps.assign(r.lanelets.size(), Step::successor);

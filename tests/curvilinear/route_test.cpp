@@ -253,6 +253,47 @@ TEST(Route, TimeOnlyGoalGoesStraightAtAForkNotIntoAUTurn) {
     EXPECT_EQ(r.lanelets, (std::vector<int>{1, 5, 6}));
 }
 
+/// A quarter circle of radius 60 m from (100, 0), heading +x: clockwise (a right turn, centre
+/// (100, -60)) or counter-clockwise (left, centre (100, 60)).
+Lanelet quarter_turn(int id, bool right) {
+    Lanelet l;
+    l.id = id;
+    l.types = {scenario::LaneletType::urban};
+    const double side = right ? -1.0 : 1.0;
+    const Vec2 centre{100.0, 60.0 * side};
+    for (int i = 0; i <= 18; ++i) {
+        const double a = -side * kPi / 2 + side * (kPi / 2) * i / 18.0;
+        const Vec2 dir{std::cos(a), std::sin(a)};
+        // The left bound is outside a right turn and inside a left one.
+        l.left.points.push_back(centre + dir * (60.0 - side * 1.75));
+        l.right.points.push_back(centre + dir * (60.0 + side * 1.75));
+    }
+    return l;
+}
+
+TEST(Route, TimeOnlyGoalTakesEachBranchOfAForkByContinuation) {
+    ScenarioData d = fork_with_u_turn();
+    d.lanelets.resize(2);  // lane 1 and the straight lane 2
+    d.lanelets.push_back(quarter_turn(3, true));
+    d.lanelets.push_back(quarter_turn(4, false));
+    d.lanelets[0].successors = {2, 3, 4};
+    d.lanelets[2].predecessors = {1};
+    d.lanelets[3].predecessors = {1};
+    auto s = scenario::Scenario::create(d);
+    RouteConfig c;
+    c.reach_accel_mps2 = 10.0;  // 175 m from x = 0: 75 m past the fork, each branch covers it
+    const std::pair<Continuation, int> cases[] = {{Continuation::straightest, 2},
+                                                  {Continuation::longest, 2},
+                                                  {Continuation::rightmost, 3},
+                                                  {Continuation::leftmost, 4}};
+    for (const auto& [how, branch] : cases) {
+        c.continuation = how;
+        const Route r = plan_route(s, s.planning_problems()[0], c);
+        ASSERT_TRUE(r.found) << to_string(how);
+        EXPECT_EQ(r.lanelets, (std::vector<int>{1, branch})) << to_string(how);
+    }
+}
+
 TEST(Route, ContinuationsLoadInOrderAndRefuseUnknownOrNone) {
     const std::string head =
         "lane_change_cost_m: 30.0\nexcluded_types: [sidewalk]\nmax_continuation_m: 2000.0\n"
@@ -263,6 +304,11 @@ TEST(Route, ContinuationsLoadInOrderAndRefuseUnknownOrNone) {
               (std::vector<Continuation>{Continuation::longest, Continuation::straightest}));
     EXPECT_EQ(c.continuation, Continuation::longest);  // the first is the regular route
     EXPECT_EQ(to_string(Continuation::straightest), "straightest");
+    EXPECT_EQ(to_string(Continuation::rightmost), "rightmost");
+    EXPECT_EQ(to_string(Continuation::leftmost), "leftmost");
+    const RouteConfig all = RouteConfig::from_config(ConfigNode::load_text(
+        head + "continuations: [straightest, longest, rightmost, leftmost]\n", "route.yaml"));
+    EXPECT_EQ(all.continuations.size(), 4U);
     for (const char* bad : {"continuations: [shortest]\n", "continuations: []\n", ""}) {
         try {
             (void)RouteConfig::from_config(ConfigNode::load_text(head + bad, "route.yaml"));

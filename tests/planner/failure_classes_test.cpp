@@ -1,6 +1,7 @@
 // Constructed situations of issue 33's failure classes: a 7 m radius corner taken at the
 // traffic's 6 m/s with a recorded car close behind (which will not brake for the ego), and the
-// corner line's runs beside the centre lines' (curvilinear/line_optimiser).
+// corner line's runs beside the centre lines' (curvilinear/line_optimiser), and a time-only goal
+// whose straight branch is blocked while the traffic behind goes the other way (rightmost).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -14,6 +15,7 @@
 #include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/planner/solve.hpp>
 #include <frenetix/scenario/obstacle_builder.hpp>
+#include <frenetix/scenario/xml_reader.hpp>
 #include <frenetix/scenario/xml_writer.hpp>
 
 #include "../support/test_support.hpp"
@@ -158,6 +160,27 @@ TEST(TightCorner, TheCornerLineIsPlannedBesideTheCentreLines) {
     PlanConfig off = cfg;
     off.setup.route.reference_path.line.trigger_curvature = 0.0;
     EXPECT_EQ(names(solve(corner_scenario(0.0, 0.0), off)).second, 0u);
+}
+
+TEST(BlockedBranch, ATimeOnlyGoalTakesTheOtherBranchOfTheFork) {
+    // ESP_SantBoideLlobregat-4: a goal of one time step, no position. The straightest
+    // continuation runs into a truck turning across it, car 343 closes from 10 m behind at
+    // 16.9 m/s and rear-ends every braking run; it goes right at the fork, and so can the ego.
+    const auto dir = test::corpus_dir();
+    if (!dir) {
+        GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
+                        "../shared/scenarios";
+    }
+    const scenario::Scenario s =
+        scenario::read_scenario(*dir / "noninteractive" / "ESP_SantBoideLlobregat-4_1_T-1.xml");
+    PlanConfig two = shipped();
+    two.setup.route.route.continuations = {curvilinear::Continuation::straightest,
+                                           curvilinear::Continuation::longest};
+    const Solved before = solve(s, two);
+    EXPECT_FALSE(before.judgement.verdict.valid());  // the retry variants included
+    const Solved after = solve(s, shipped());
+    ASSERT_TRUE(after.judgement.verdict.valid());
+    EXPECT_EQ(after.continuation, "rightmost");
 }
 
 }  // namespace

@@ -16,6 +16,12 @@ enum class Continuation {
     straightest,
     /// The successor with the longest chain behind it.
     longest,
+    /// The successor that turns farthest right (clockwise) among those still long enough: the
+    /// other branch of a fork, which straightest never takes (ESP_SantBoideLlobregat-4, where
+    /// the straight branch is blocked by a turning truck and the traffic behind goes right).
+    rightmost,
+    /// Its mirror: the successor turning farthest left.
+    leftmost,
 };
 
 [[nodiscard]] std::string_view to_string(Continuation c);
@@ -31,7 +37,8 @@ struct RouteConfig {
     double max_continuation_m = 2000.0;
     /// The continuations `plan` tries in turn for such a goal (keeping the valid solution with the
     /// lowest TR1); a route that equals an earlier one is not planned again. Never empty.
-    std::vector<Continuation> continuations = {Continuation::straightest, Continuation::longest};
+    std::vector<Continuation> continuations = {Continuation::straightest, Continuation::longest,
+                                               Continuation::rightmost, Continuation::leftmost};
     /// The one this route follows (the first of continuations unless a run chose another).
     Continuation continuation = Continuation::straightest;
     /// ... and no farther than the ego can drive by the goal's last time step, v0 T + a T²/2
