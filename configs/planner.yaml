@@ -85,10 +85,11 @@ road:
 retry:
   # Only when no run of loop.approach_speed_factors is valid: `plan` plans again with each variant
   # (acceleration, span, both, the delays with the span, the initial steering, then the acceleration
-  # with the dense goal search), keeping the first valid solution. Session 6 on the corpus failures:
+  # with the dense goal search, then with the hurry factor), keeping the first valid solution. Session 6 on the corpus failures:
   # 0.5 solves DEU_Lohmar-58 (a deadline needing a quicker start), a 5 m span USA_US101-15.
   accel_up_fraction: 0.5            # end speeds up to v0 + this x a_max x horizon (0: off)
   lateral_span_m: 5.0               # end offsets over [-span, span] (0: off)
   lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)
   initial_steering: true            # then start steered (unless the first factor's run did)
   goal_search_level_max: 4          # last: the acceleration with the deadline's goal search this dense (0: off)
+  hurry_speed_factor: 1.5           # very last: the acceleration with desired speed = this x current (0: off; ZAM_Zip-1_6)

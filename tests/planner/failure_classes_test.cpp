@@ -1,7 +1,8 @@
 // Constructed situations of issue 33's failure classes: a 7 m radius corner taken at the
 // traffic's 6 m/s with a recorded car close behind (which will not brake for the ego), and the
 // corner line's runs beside the centre lines' (curvilinear/line_optimiser), and a time-only goal
-// whose straight branch is blocked while the traffic behind goes the other way (rightmost).
+// whose straight branch is blocked while the traffic behind goes the other way (rightmost), and a
+// zipper merge to be taken before the car beside the ego (the hurry retry).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -181,6 +182,27 @@ TEST(BlockedBranch, ATimeOnlyGoalTakesTheOtherBranchOfTheFork) {
     const Solved after = solve(s, shipped());
     ASSERT_TRUE(after.judgement.verdict.valid());
     EXPECT_EQ(after.continuation, "rightmost");
+}
+
+TEST(ZipperMerge, TheHurryRetryMergesBeforeTheCarBeside) {
+    // ZAM_Zip-1_6: the goal lanelet after the merge within 8.4-8.5 s. Every run that only meets
+    // the deadline's speed reaches the merge beside car 3 and queues behind it, 15.6 m short;
+    // desired speed 1.5 x the current one (up to the limit) merges first.
+    const auto dir = test::corpus_dir();
+    if (!dir) {
+        GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
+                        "../shared/scenarios";
+    }
+    const scenario::Scenario s =
+        scenario::read_scenario(*dir / "noninteractive" / "ZAM_Zip-1_6_T-1.xml");
+    PlanConfig calm = shipped();
+    calm.setup.planner.retry.hurry_speed_factor = 0.0;
+    const Solved before = solve(s, calm);
+    EXPECT_FALSE(before.judgement.verdict.valid());
+    const Solved after = solve(s, shipped());
+    ASSERT_TRUE(after.judgement.verdict.valid());
+    EXPECT_EQ(after.retry, "approach_speed_factor 1.5, accel_up_fraction 0.5");
+    EXPECT_DOUBLE_EQ(after.approach_speed_factor, 1.5);
 }
 
 }  // namespace

@@ -147,7 +147,7 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     // As when the first factor's run starts with straight wheels.
     const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max, false);
-    ASSERT_EQ(v.size(), 6u);
+    ASSERT_EQ(v.size(), 7u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
     EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
@@ -174,30 +174,39 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_DOUBLE_EQ(v[5].sampling.d_max, s.sampling.d_max);
     EXPECT_EQ(v[5].goal_search_level_max, 4);
     EXPECT_FALSE(v[5].initial_steering_from_reference);
+    // Very last, the acceleration with the hurry factor as the approach speed factor.
+    EXPECT_EQ(v[6].name, "approach_speed_factor 1.5, accel_up_fraction 0.5");
+    EXPECT_EQ(v[6].approach_speed_factor, 1.5);
+    EXPECT_DOUBLE_EQ(v[6].sampling.accel_up_fraction, 0.5);
+    EXPECT_FALSE(v[6].goal_search_level_max.has_value());
+    for (std::size_t i = 0; i < 6; ++i)
+        EXPECT_FALSE(v[i].approach_speed_factor.has_value()) << i;
     for (std::size_t i = 0; i < 5; ++i)
         EXPECT_FALSE(v[i].goal_search_level_max.has_value()) << i;
-    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 5u);
+    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 6u);
     // The first factor's run started steered: the same variants but the steered one, each
     // with straight wheels.
     const auto w = s.retry.variants(s.sampling, s.loop.goal_search_level_max, true);
-    ASSERT_EQ(w.size(), 5u);
+    ASSERT_EQ(w.size(), 6u);
     for (std::size_t i = 0; i < w.size(); ++i) {
         EXPECT_EQ(w[i].name, v[i < 4 ? i : i + 1].name) << i;
         EXPECT_FALSE(w[i].initial_steering_from_reference) << i;
     }
-    RetryConfig goal_only{0.0, 0.0, {}, false, 3};
+    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0};
     const auto g = goal_only.variants(s.sampling, 2, false);
     ASSERT_EQ(g.size(), 1u);
     EXPECT_EQ(g[0].name, "goal_search_level_max 3");
     EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}, false, 2};
+    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0};
     EXPECT_TRUE(narrow.variants(s.sampling, 2, false).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
                         "goal_search_level_max");
     expect_config_error("  accel_up_fraction: 0.5 ", "  accel_up_fraction: 1.5 ",
                         "accel_up_fraction");
+    for (const char* bad : {"  hurry_speed_factor: 0.9 ", "  hurry_speed_factor: 3.5 "})
+        expect_config_error("  hurry_speed_factor: 1.5 ", bad, "hurry_speed_factor");
     expect_config_error("lateral_delays_s: [0.5, 1.0, 1.5]", "lateral_delays_s: [0.0]",
                         "lateral_delays_s");
     expect_config_error("  lateral_delays_s: []  ", "  lateral_delays_s: [4.0]  ",

@@ -18,6 +18,10 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     c.goal_search_level_max = n.integer("goal_search_level_max");
     if (c.goal_search_level_max < 0 || c.goal_search_level_max > 8)  // sampling's densest level
         n.fail("goal_search_level_max", "must be 0 (off) or a sampling level up to 8");
+    c.hurry_speed_factor = n.real_in("hurry_speed_factor", 0.0, 3.0);
+    if (c.hurry_speed_factor > 0.0 && c.hurry_speed_factor <= 1.0)
+        n.fail("hurry_speed_factor",
+               "must be 0 (off) or above 1 (the regular factors are up to 1)");
     n.finish();
     return c;
 }
@@ -48,25 +52,31 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
     const std::string a = "accel_up_fraction " + number(accel_up_fraction);
     const std::string l = "lateral_span_m " + number(lateral_span_m);
     if (accel)
-        out.push_back({a, with_accel(base), false, std::nullopt});
+        out.push_back({a, with_accel(base), false, std::nullopt, std::nullopt});
     if (lateral)
-        out.push_back({l, with_lateral(base), false, std::nullopt});
+        out.push_back({l, with_lateral(base), false, std::nullopt, std::nullopt});
     if (accel && lateral)
-        out.push_back({a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt});
+        out.push_back(
+            {a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt, std::nullopt});
     if (!lateral_delays_s.empty()) {
         sampling::SamplingConfig c = lateral ? with_lateral(base) : base;
         c.lateral_delays = lateral_delays_s;
         std::string name = "lateral_delays_s";
         for (double d : lateral_delays_s)
             name += " " + number(d);
-        out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt});
+        out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt, std::nullopt});
     }
     if (initial_steering && !regular_steered)
-        out.push_back({"initial_steering", base, true, std::nullopt});
+        out.push_back({"initial_steering", base, true, std::nullopt, std::nullopt});
     if (goal_search_level_max > regular_goal_search_level_max) {
         const std::string g = "goal_search_level_max " + std::to_string(goal_search_level_max);
         out.push_back({accel ? a + ", " + g : g, accel ? with_accel(base) : base, false,
-                       goal_search_level_max});
+                       goal_search_level_max, std::nullopt});
+    }
+    if (hurry_speed_factor > 1.0) {
+        const std::string h = "approach_speed_factor " + number(hurry_speed_factor);
+        out.push_back({accel ? h + ", " + a : h, accel ? with_accel(base) : base, false,
+                       std::nullopt, hurry_speed_factor});
     }
     return out;
 }

@@ -16,6 +16,8 @@ struct RetryVariant {
     bool initial_steering_from_reference = false;  ///< LoopConfig's, for this variant
     /// LoopConfig::goal_search_level_max for this variant (none: the regular one).
     std::optional<int> goal_search_level_max;
+    /// LoopConfig::approach_speed_factor for this variant (none: the first regular factor).
+    std::optional<double> approach_speed_factor;
 };
 
 /// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
@@ -43,13 +45,19 @@ struct RetryConfig {
     /// near the deadline climbing the levels in vain, so regular runs search only sparsely
     /// (loop.goal_search_level_max) and this variant searches densely once the others failed.
     int goal_search_level_max = 4;
+    /// A very last variant, for goals missed by their deadline behind traffic: the acceleration
+    /// variant (or the regular sampling) with this approach speed factor above 1 (0: no such
+    /// retry), so that the desired speed runs ahead of the current one up to the speed limit
+    /// (within the goal's deadlines) instead of just meeting the deadline: the ego takes a
+    /// zipper merge before the car beside it (ZAM_Zip-1_6) rather than queueing behind it.
+    double hurry_speed_factor = 1.5;
 
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
     /// the delays (with the span when set), then the initial steering (unless the first
     /// factor's run was `regular_steered`), then the dense goal search when it is denser than
-    /// the regular runs' (`regular_goal_search_level_max`).
+    /// the regular runs' (`regular_goal_search_level_max`), then the hurry factor's.
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base,
                                                      int regular_goal_search_level_max,
                                                      bool regular_steered) const;
