@@ -2,7 +2,8 @@
 // traffic's 6 m/s with a recorded car close behind (which will not brake for the ego), and the
 // corner line's runs beside the centre lines' (curvilinear/line_optimiser), and a time-only goal
 // whose straight branch is blocked while the traffic behind goes the other way (rightmost), and a
-// zipper merge to be taken before the car beside the ego (the hurry retry).
+// zipper merge to be taken before the car beside the ego (the hurry retry), and a recorded car
+// closing on a slow ego in a single lane.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -161,6 +162,66 @@ TEST(TightCorner, TheCornerLineIsPlannedBesideTheCentreLines) {
     PlanConfig off = cfg;
     off.setup.route.reference_path.line.trigger_curvature = 0.0;
     EXPECT_EQ(names(solve(corner_scenario(0.0, 0.0), off)).second, 0u);
+}
+
+/// One straight lane along x (0..500 m), the ego at x = 30 with 6 m/s, a recorded car that does
+/// not brake 20 m behind (15.5 m bumper to bumper) at 12 m/s, the goal at x 400..440 within 40 s.
+scenario::Scenario follower_scenario() {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_Follower-1_1_T-1";
+    scenario::Lanelet l;
+    l.id = 1;
+    for (int i = 0; i <= 100; ++i) {
+        l.left.points.push_back({5.0 * i, kHalfWidth});
+        l.right.points.push_back({5.0 * i, -kHalfWidth});
+    }
+    l.types = {scenario::LaneletType::urban};
+    d.lanelets = {l};
+    std::vector<scenario::State> states;
+    for (int k = 0; k <= 400; ++k)
+        states.push_back(scenario::exact_state({10.0 + 1.2 * k, 0.0}, 0.0, 12.0, k));
+    d.obstacles.push_back(scenario::rectangle_obstacle(60, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, 4.5, 1.8,
+                                                       std::move(states)));
+    scenario::PlanningProblem p;
+    p.id = 1;
+    p.initial_state.position = {30.0, 0.0};
+    p.initial_state.orientation = scenario::RealRange::of(0.0);
+    p.initial_state.velocity = scenario::RealRange::of(6.0);
+    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
+    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(0, 400);
+    g.position = scenario::GoalRegion{{}, {scenario::Rectangle{40.0, 3.5, {420.0, 0.0}, 0.0}}, {}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d));
+}
+
+TEST(FollowerClosing, EveryRunSpeedsUpAheadOfACarThatWillNotBrake) {
+    // No lane to move aside into: the ego must reach the follower's 12 m/s before it closes the
+    // 15.5 m, whatever its approach factor wishes (0.25 x the current speed would stop it). The
+    // collision check against the recorded path over the horizon is what makes it: every regular
+    // run is valid, and the follower's front stays behind the ego's rear.
+    const scenario::Scenario s = follower_scenario();
+    const Solved r = solve(s, shipped());
+    ASSERT_TRUE(r.judgement.verdict.valid());
+    std::size_t regular = 0;
+    for (const RunRecord& run : r.runs) {
+        if (run.retry == "none") {
+            ++regular;
+            EXPECT_EQ(run.status, "solved") << run.approach_speed_factor;
+        }
+    }
+    EXPECT_GT(regular, 1u);
+    double closest = 1e9;  // follower front to ego rear, m (a solution's x is the box centre)
+    const double half_length = shipped().setup.vehicle.length / 2.0;
+    for (const auto& st : r.run.solution.problems.front().states) {
+        const double follower_front = 10.0 + 1.2 * st.time + 2.25;
+        closest = std::min(closest, st.x - half_length - follower_front);
+    }
+    EXPECT_GT(closest, 0.0);
+    RecordProperty("closest_gap_m", std::to_string(closest));
 }
 
 TEST(BlockedBranch, ATimeOnlyGoalTakesTheOtherBranchOfTheFork) {
