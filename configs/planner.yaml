@@ -92,4 +92,10 @@ retry:
   lateral_delays_s: [0.5, 1.0, 1.5] # lateral moves may also begin this late ([]: off)
   initial_steering: true            # then start steered (unless the first factor's run did)
   goal_search_level_max: 4          # last: the acceleration with the deadline's goal search this dense (0: off)
-  hurry_speed_factor: 1.5           # very last: the acceleration with desired speed = this x current (0: off; ZAM_Zip-1_6)
+  hurry_speed_factor: 1.5           # then the acceleration with desired speed = this x current (0: off; ZAM_Zip-1_6)
+  # Very last: goal dashes from the initial state, open-loop KS runs holding an offset in
+  # [-lateral_span_m, lateral_span_m] at these fractions of the allowed acceleration, then turning
+  # at a constant curvature into the goal (DEU_B471-1: a heading 0.25 rad across the lane).
+  goal_dash_accel_fractions: [0.6, 0.8, 1.0]   # ([]: off)
+  goal_dash_offset_step_m: 0.5      # spacing of the held offsets
+  goal_dash_turns: 12               # turn curvatures a side, k / turns of the friction circle's

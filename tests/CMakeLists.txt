@@ -89,7 +89,7 @@ frenetix_add_test(planner_tests planner/evaluator_test.cpp planner/evaluator_fix
   planner/tracking_cache_test.cpp
   planner/loop_test.cpp planner/rollout_test.cpp planner/projection_memo_test.cpp
   planner/solve_test.cpp planner/ladder_test.cpp planner/run_cache_test.cpp
-  planner/failure_classes_test.cpp)
+  planner/failure_classes_test.cpp planner/dash_test.cpp)
 target_link_libraries(planner_tests PRIVATE frenetix::planner frenetix_test_support spdlog::spdlog)
 target_compile_definitions(planner_tests PRIVATE FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 

@@ -2,6 +2,7 @@
 # receding-horizon loop.
 frenetix_add_library(planner
   src/cycle.cpp
+  src/dash.cpp
   src/evaluator.cpp
   src/goal_aim.cpp
   src/judge.cpp

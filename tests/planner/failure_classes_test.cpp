@@ -83,13 +83,7 @@ scenario::Scenario corner_scenario(double gap, double follower_speed) {
             scenario::rectangle_obstacle(60, scenario::ObstacleRole::dynamic_obstacle,
                                          scenario::ObstacleType::car, 4.5, 1.8, std::move(states)));
     }
-    scenario::PlanningProblem p;
-    p.id = 1;
-    p.initial_state.position = {20.0, 0.0};
-    p.initial_state.orientation = scenario::RealRange::of(0.0);
-    p.initial_state.velocity = scenario::RealRange::of(6.0);
-    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
-    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::PlanningProblem p = test::planning_problem(1, {20.0, 0.0}, 0.0, 6.0);
     scenario::GoalState g;
     g.time = scenario::StepRange::between(0, 200);
     g.position = scenario::GoalRegion{
@@ -183,13 +177,7 @@ scenario::Scenario follower_scenario() {
     d.obstacles.push_back(scenario::rectangle_obstacle(60, scenario::ObstacleRole::dynamic_obstacle,
                                                        scenario::ObstacleType::car, 4.5, 1.8,
                                                        std::move(states)));
-    scenario::PlanningProblem p;
-    p.id = 1;
-    p.initial_state.position = {30.0, 0.0};
-    p.initial_state.orientation = scenario::RealRange::of(0.0);
-    p.initial_state.velocity = scenario::RealRange::of(6.0);
-    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
-    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::PlanningProblem p = test::planning_problem(1, {30.0, 0.0}, 0.0, 6.0);
     scenario::GoalState g;
     g.time = scenario::StepRange::between(0, 400);
     g.position = scenario::GoalRegion{{}, {scenario::Rectangle{40.0, 3.5, {420.0, 0.0}, 0.0}}, {}};
@@ -238,6 +226,7 @@ TEST(BlockedBranch, ATimeOnlyGoalTakesTheOtherBranchOfTheFork) {
     PlanConfig two = shipped();
     two.setup.route.route.continuations = {curvilinear::Continuation::straightest,
                                            curvilinear::Continuation::longest};
+    two.setup.planner.retry.goal_dash_accel_fractions.clear();  // this test is about the routes
     const Solved before = solve(s, two);
     EXPECT_FALSE(before.judgement.verdict.valid());  // the retry variants included
     const Solved after = solve(s, shipped());
@@ -258,6 +247,7 @@ TEST(ZipperMerge, TheHurryRetryMergesBeforeTheCarBeside) {
         scenario::read_scenario(*dir / "noninteractive" / "ZAM_Zip-1_6_T-1.xml");
     PlanConfig calm = shipped();
     calm.setup.planner.retry.hurry_speed_factor = 0.0;
+    calm.setup.planner.retry.goal_dash_accel_fractions.clear();  // this test is about the hurry
     const Solved before = solve(s, calm);
     EXPECT_FALSE(before.judgement.verdict.valid());
     const Solved after = solve(s, shipped());

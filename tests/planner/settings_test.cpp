@@ -147,7 +147,7 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     // As when the first factor's run starts with straight wheels.
     const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max, false);
-    ASSERT_EQ(v.size(), 7u);
+    ASSERT_EQ(v.size(), 8u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
     EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
@@ -179,26 +179,36 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_EQ(v[6].approach_speed_factor, 1.5);
     EXPECT_DOUBLE_EQ(v[6].sampling.accel_up_fraction, 0.5);
     EXPECT_FALSE(v[6].goal_search_level_max.has_value());
+    // Then the goal dashes, with the lateral span as their offsets' and the regular sampling.
+    EXPECT_EQ(v[7].name, "goal_dash");
+    ASSERT_TRUE(v[7].goal_dash.has_value());
+    EXPECT_EQ(v[7].goal_dash->accel_fractions, (std::vector<double>{0.6, 0.8, 1.0}));
+    EXPECT_DOUBLE_EQ(v[7].goal_dash->offset_span_m, 5.0);
+    EXPECT_DOUBLE_EQ(v[7].goal_dash->offset_step_m, 0.5);
+    EXPECT_EQ(v[7].goal_dash->turns, 12);
+    EXPECT_DOUBLE_EQ(v[7].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
+    for (std::size_t i = 0; i < 7; ++i)
+        EXPECT_FALSE(v[i].goal_dash.has_value()) << i;
     for (std::size_t i = 0; i < 6; ++i)
         EXPECT_FALSE(v[i].approach_speed_factor.has_value()) << i;
     for (std::size_t i = 0; i < 5; ++i)
         EXPECT_FALSE(v[i].goal_search_level_max.has_value()) << i;
-    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 6u);
+    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 7u);
     // The first factor's run started steered: the same variants but the steered one, each
     // with straight wheels.
     const auto w = s.retry.variants(s.sampling, s.loop.goal_search_level_max, true);
-    ASSERT_EQ(w.size(), 6u);
+    ASSERT_EQ(w.size(), 7u);
     for (std::size_t i = 0; i < w.size(); ++i) {
         EXPECT_EQ(w[i].name, v[i < 4 ? i : i + 1].name) << i;
         EXPECT_FALSE(w[i].initial_steering_from_reference) << i;
     }
-    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0};
+    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0, {}, 0.5, 12};
     const auto g = goal_only.variants(s.sampling, 2, false);
     ASSERT_EQ(g.size(), 1u);
     EXPECT_EQ(g[0].name, "goal_search_level_max 3");
     EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0};
+    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0, {}, 0.5, 12};
     EXPECT_TRUE(narrow.variants(s.sampling, 2, false).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
@@ -207,6 +217,12 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
                         "accel_up_fraction");
     for (const char* bad : {"  hurry_speed_factor: 0.9 ", "  hurry_speed_factor: 3.5 "})
         expect_config_error("  hurry_speed_factor: 1.5 ", bad, "hurry_speed_factor");
+    for (const char* bad : {"goal_dash_accel_fractions: [0.0]", "goal_dash_accel_fractions: [1.5]"})
+        expect_config_error("goal_dash_accel_fractions: [0.6, 0.8, 1.0]", bad,
+                            "goal_dash_accel_fractions");
+    expect_config_error("goal_dash_turns: 12", "goal_dash_turns: 0", "goal_dash_turns");
+    expect_config_error("goal_dash_offset_step_m: 0.5", "goal_dash_offset_step_m: 0.0",
+                        "goal_dash_offset_step_m");
     expect_config_error("lateral_delays_s: [0.5, 1.0, 1.5]", "lateral_delays_s: [0.0]",
                         "lateral_delays_s");
     expect_config_error("  lateral_delays_s: []  ", "  lateral_delays_s: [4.0]  ",

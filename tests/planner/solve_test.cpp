@@ -21,6 +21,10 @@ std::size_t runs_of(const scenario::Scenario& s, Solved& out) {
         runs += q.step == first ? 1 : 0;
     };
     out = solve(s, cfg);
+    // A goal-dash run plans no cycle: it drives open-loop from the initial state.
+    runs += static_cast<std::size_t>(
+        std::count_if(out.runs.begin(), out.runs.end(),
+                      [](const RunRecord& r) { return r.retry == "goal_dash"; }));
     // Every run made is recorded, in order: the approach factors, then the retry variants.
     EXPECT_EQ(out.runs.size(), runs);
     const auto& loop = cfg.setup.planner.loop;

@@ -306,6 +306,17 @@ scenario::Lanelet lane(int id, double y) {
 /// Right lane 1 (y = 0) and left lane 2 (y = 3.5), x from 0 to 200; start (10, 0) at 10 m/s;
 /// goal x in [100, 120] across both lanes, any time up to step 120. Optionally a car standing at
 /// (60, 0) from step 0 to 120 (id 50).
+scenario::PlanningProblem planning_problem(int id, Vec2 position, double heading, double speed) {
+    scenario::PlanningProblem p;
+    p.id = id;
+    p.initial_state.position = position;
+    p.initial_state.orientation = scenario::RealRange::of(heading);
+    p.initial_state.velocity = scenario::RealRange::of(speed);
+    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
+    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    return p;
+}
+
 scenario::Scenario straight_road_scenario(bool with_car) {
     scenario::ScenarioData d;
     d.meta.benchmark_id = "ZAM_CheckTest-1_1_T-1";
@@ -321,13 +332,7 @@ scenario::Scenario straight_road_scenario(bool with_car) {
                                          scenario::ObstacleType::car, 4.5, 1.8, std::move(states));
         d.obstacles.push_back(o);
     }
-    scenario::PlanningProblem p;
-    p.id = 7;
-    p.initial_state.position = {10.0, 0.0};
-    p.initial_state.orientation = scenario::RealRange::of(0.0);
-    p.initial_state.velocity = scenario::RealRange::of(10.0);
-    p.initial_state.yaw_rate = scenario::RealRange::of(0.0);
-    p.initial_state.slip_angle = scenario::RealRange::of(0.0);
+    scenario::PlanningProblem p = planning_problem(7, {10.0, 0.0}, 0.0, 10.0);
     scenario::GoalState g;
     g.time = scenario::StepRange::between(0, 120);
     g.position = scenario::GoalRegion{{}, {scenario::Rectangle{20.0, 7.0, {110.0, 1.75}, 0.0}}, {}};

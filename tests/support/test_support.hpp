@@ -58,6 +58,11 @@ struct CommandResult {
 /// [100, 120] until step 120; with_car adds car 50 standing at (60, 0) for steps 0..120.
 [[nodiscard]] scenario::Scenario straight_road_scenario(bool with_car);
 
+/// A planning problem `id` starting at `position` (the vehicle centre) heading `heading` with
+/// `speed`, no yaw rate or slip angle, time 0; no goal state yet.
+[[nodiscard]] scenario::PlanningProblem planning_problem(int id, Vec2 position, double heading,
+                                                         double speed);
+
 /// Replaces the single occurrence of `from` in `text`; fails the test (throws) when `from` does
 /// not occur exactly once, so a fixture edit can never silently test nothing.
 [[nodiscard]] std::string replace_once(std::string text, std::string_view from,

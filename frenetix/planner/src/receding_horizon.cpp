@@ -11,6 +11,7 @@
 #include <frenetix/checks/goal.hpp>
 #include <frenetix/common/polygon.hpp>
 #include <frenetix/curvilinear/route_report.hpp>
+#include <frenetix/planner/dash.hpp>
 #include <frenetix/planner/goal_aim.hpp>
 #include <frenetix/planner/receding_horizon.hpp>
 #include <frenetix/planner/tracking.hpp>
@@ -263,6 +264,44 @@ std::shared_ptr<const curvilinear::RouteReport> route_of(const scenario::Scenari
         curvilinear::analyze_route(s, p, setup.route));
 }
 
+/// The route was not found (status and message set in `run`).
+bool no_route(const curvilinear::RouteReport& report, ProblemRun& run) {
+    if (report.route.found && report.frame)
+        return false;
+    run.status = RunStatus::no_route;
+    run.message = report.reason;
+    return true;
+}
+
+/// A goal-dash run (LoopConfig::goal_dash): the first dash of the grid from the initial state
+/// into the goal, against the world over every step up to the goal's last, becomes the run's
+/// states; without one the run ends where it starts.
+ProblemRun dash_run(const scenario::Scenario& s, const scenario::PlanningProblem& p,
+                    const PlannerSetup& setup, const checks::DrivableArea& road,
+                    const WorldSource& world, const curvilinear::CurvilinearFrame& frame,
+                    const checks::PreparedGoal& goal, const KsState& ego, int last_step,
+                    ProblemRun run) {
+    const VehicleParameters& veh = setup.vehicle;
+    const int first = p.initial_state.time.start, steps = std::max(last_step - first, 0);
+    double cx = 0.0, cy = 0.0;
+    rear_to_centre(veh, ego, cx, cy);
+    const prediction::Occupancy occupancy =
+        world(first, steps + 1, reach_of({cx, cy}, ego.v, steps, s.dt(), veh, setup.planner.loop));
+    const DashWorld w{occupancy, road, goal, frame, {veh.length, veh.width, veh.b_r}};
+    const auto dash =
+        find_dash(veh, ego, first, last_step, s.dt(), setup.planner.loop.goal_dash, w);
+    if (!dash) {
+        run.status = RunStatus::goal_not_reached;
+        run.message = "no goal dash reaches the goal by time step " + std::to_string(last_step);
+        return run;
+    }
+    for (std::size_t i = 0; i < dash->size(); ++i)
+        run.states.push_back(
+            scenario::solution_state_of(veh, (*dash)[i], first + static_cast<int>(i) + 1));
+    run.status = RunStatus::goal_reached;
+    return run;
+}
+
 }  // namespace
 
 ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProblem& p,
@@ -281,11 +320,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     KsState ego = initial_ego(veh, p, run);
     double accel = p.initial_state.acceleration ? p.initial_state.acceleration->value() : 0.0;
     const auto report = route_of(s, p, setup);
-    if (!report->route.found || !report->frame) {
-        run.status = RunStatus::no_route;
-        run.message = report->reason;
+    if (no_route(*report, run))
         return run;
-    }
     const curvilinear::CurvilinearFrame& frame = *report->frame;
     if (loop.initial_steering_from_reference && !p.initial_state.steering_angle)
         steer_as_reference(veh, frame, ego, run);
@@ -293,6 +329,8 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     const int last_step = last_time_step(p, loop);
     SpeedLimits limits(s, report->route, std::max(loop.default_speed_mps, ego.v));
     const checks::PreparedGoal goal(p, s);  // before the cycle: its goal test refers to it
+    if (!loop.goal_dash.accel_fractions.empty())
+        return dash_run(s, p, setup, road, world, frame, goal, ego, last_step, std::move(run));
     PlanningCycle cycle(frame, veh, sampling, setup.planner.costs, setup.planner.evaluator, loop,
                         &road);
     const checks::EgoFootprint bare{veh.length, veh.width, veh.b_r};

@@ -22,6 +22,15 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     if (c.hurry_speed_factor > 0.0 && c.hurry_speed_factor <= 1.0)
         n.fail("hurry_speed_factor",
                "must be 0 (off) or above 1 (the regular factors are up to 1)");
+    c.goal_dash_accel_fractions = n.reals("goal_dash_accel_fractions");
+    for (double f : c.goal_dash_accel_fractions) {
+        if (!(f > 0.0 && f <= 1.0))
+            n.fail("goal_dash_accel_fractions", "each fraction must be in (0, 1]");
+    }
+    c.goal_dash_offset_step_m = n.real_in("goal_dash_offset_step_m", 0.05, 5.0);
+    c.goal_dash_turns = n.integer("goal_dash_turns");
+    if (c.goal_dash_turns < 1 || c.goal_dash_turns > 100)
+        n.fail("goal_dash_turns", "must be 1 to 100 turn curvatures a side");
     n.finish();
     return c;
 }
@@ -52,31 +61,37 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
     const std::string a = "accel_up_fraction " + number(accel_up_fraction);
     const std::string l = "lateral_span_m " + number(lateral_span_m);
     if (accel)
-        out.push_back({a, with_accel(base), false, std::nullopt, std::nullopt});
+        out.push_back({a, with_accel(base), false, std::nullopt, std::nullopt, std::nullopt});
     if (lateral)
-        out.push_back({l, with_lateral(base), false, std::nullopt, std::nullopt});
+        out.push_back({l, with_lateral(base), false, std::nullopt, std::nullopt, std::nullopt});
     if (accel && lateral)
-        out.push_back(
-            {a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt, std::nullopt});
+        out.push_back({a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt,
+                       std::nullopt, std::nullopt});
     if (!lateral_delays_s.empty()) {
         sampling::SamplingConfig c = lateral ? with_lateral(base) : base;
         c.lateral_delays = lateral_delays_s;
         std::string name = "lateral_delays_s";
         for (double d : lateral_delays_s)
             name += " " + number(d);
-        out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt, std::nullopt});
+        out.push_back(
+            {lateral ? name + ", " + l : name, c, false, std::nullopt, std::nullopt, std::nullopt});
     }
     if (initial_steering && !regular_steered)
-        out.push_back({"initial_steering", base, true, std::nullopt, std::nullopt});
+        out.push_back({"initial_steering", base, true, std::nullopt, std::nullopt, std::nullopt});
     if (goal_search_level_max > regular_goal_search_level_max) {
         const std::string g = "goal_search_level_max " + std::to_string(goal_search_level_max);
         out.push_back({accel ? a + ", " + g : g, accel ? with_accel(base) : base, false,
-                       goal_search_level_max, std::nullopt});
+                       goal_search_level_max, std::nullopt, std::nullopt});
     }
     if (hurry_speed_factor > 1.0) {
         const std::string h = "approach_speed_factor " + number(hurry_speed_factor);
         out.push_back({accel ? h + ", " + a : h, accel ? with_accel(base) : base, false,
-                       std::nullopt, hurry_speed_factor});
+                       std::nullopt, hurry_speed_factor, std::nullopt});
+    }
+    if (!goal_dash_accel_fractions.empty()) {
+        const DashGrid grid{goal_dash_accel_fractions, lateral_span_m, goal_dash_offset_step_m,
+                            goal_dash_turns};
+        out.push_back({"goal_dash", base, false, std::nullopt, std::nullopt, grid});
     }
     return out;
 }

@@ -260,6 +260,8 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
             variant.goal_search_level_max.value_or(loop.goal_search_level_max);
         if (variant.approach_speed_factor)
             setup.planner.loop.approach_speed_factor = *variant.approach_speed_factor;
+        if (variant.goal_dash)
+            setup.planner.loop.goal_dash = *variant.goal_dash;
         runs.run(std::move(setup), variant.name,
                  [](const Judgement& j, const Judgement&) { return j.verdict.valid(); });
     }

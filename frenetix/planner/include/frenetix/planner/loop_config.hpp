@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <frenetix/common/config.hpp>
+#include <frenetix/planner/dash_grid.hpp>
 
 namespace frenetix::planner {
 
@@ -87,6 +88,10 @@ struct LoopConfig {
     /// Margin added to the reach of a cycle (distance the ego can cover in the horizon plus its
     /// length) when obstacles are filtered by whether they can be reached at all.
     double reach_margin_m = 2.0;
+    /// A run that only tries the goal dashes of this grid from the initial state (the retry's
+    /// last variant sets it; not a key of the loop section): the first that reaches the goal is
+    /// the solution, and without one the run ends at once, goal not reached. Empty: a regular run.
+    DashGrid goal_dash{};
 
     friend bool operator==(const LoopConfig&, const LoopConfig&) = default;
     [[nodiscard]] static LoopConfig from_config(ConfigNode node);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <frenetix/common/config.hpp>
+#include <frenetix/planner/dash_grid.hpp>
 #include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::planner {
@@ -18,6 +19,8 @@ struct RetryVariant {
     std::optional<int> goal_search_level_max;
     /// LoopConfig::approach_speed_factor for this variant (none: the first regular factor).
     std::optional<double> approach_speed_factor;
+    /// LoopConfig::goal_dash for this variant (none: a regular run).
+    std::optional<DashGrid> goal_dash;
 };
 
 /// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
@@ -51,13 +54,21 @@ struct RetryConfig {
     /// (within the goal's deadlines) instead of just meeting the deadline: the ego takes a
     /// zipper merge before the car beside it (ZAM_Zip-1_6) rather than queueing behind it.
     double hurry_speed_factor = 1.5;
+    /// The very last variant, for goals that need a manoeuvre no Frenet candidate holds: goal
+    /// dashes from the initial state (DashGrid) at these fractions of the allowed acceleration
+    /// (empty: no such retry), holding offsets over [-lateral_span_m, lateral_span_m] spaced
+    /// goal_dash_offset_step_m, turning at goal_dash_turns curvatures a side.
+    std::vector<double> goal_dash_accel_fractions = {0.6, 0.8, 1.0};
+    double goal_dash_offset_step_m = 0.5;
+    int goal_dash_turns = 12;
 
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
     /// The variants of `base` in the order tried: acceleration and span alone, then both, then
     /// the delays (with the span when set), then the initial steering (unless the first
     /// factor's run was `regular_steered`), then the dense goal search when it is denser than
-    /// the regular runs' (`regular_goal_search_level_max`), then the hurry factor's.
+    /// the regular runs' (`regular_goal_search_level_max`), then the hurry factor's, then the goal
+    /// dashes.
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base,
                                                      int regular_goal_search_level_max,
                                                      bool regular_steered) const;
