@@ -99,3 +99,4 @@ retry:
   goal_dash_accel_fractions: [0.6, 0.8, 1.0]   # ([]: off)
   goal_dash_offset_step_m: 0.5      # spacing of the held offsets
   goal_dash_turns: 12               # turn curvatures a side, k / turns of the friction circle's
+  goal_dash_max_steps: 3000000      # KS steps one dash search may simulate (0: no limit; corpus: 2.28 million at most, CHN_Sha-12)

@@ -66,10 +66,11 @@ scenario::Scenario overtaking(double heading_lo, double heading_hi, int deadline
     return scenario::Scenario::create(std::move(d));
 }
 
-const DashGrid kGrid{{0.6, 0.8, 1.0}, 5.0, 0.5, 12};
+const DashGrid kGrid{{0.6, 0.8, 1.0}, 5.0, 0.5, 12, 3'000'000};
 
 /// find_dash on the scenario's problem from its initial state.
-std::optional<std::vector<KsState>> dash_of(const scenario::Scenario& s, const DashGrid& grid) {
+std::optional<std::vector<KsState>> dash_of(const scenario::Scenario& s, const DashGrid& grid,
+                                            std::uint64_t* steps = nullptr) {
     const auto p = ford();
     const auto& problem = s.planning_problems().front();
     const int last = problem.goal_states.front().time.end;
@@ -79,7 +80,7 @@ std::optional<std::vector<KsState>> dash_of(const scenario::Scenario& s, const D
     const curvilinear::CurvilinearFrame frame({{-50.0, 0.0}, {50.0, 0.0}, {150.0, 0.0}});
     const DashWorld w{world, road, goal, frame, {p.length, p.width, p.b_r}};
     const KsState start = centre_to_rear(p, 0.0, 0.0, 0.0, 15.0, 0.0);
-    return find_dash(p, start, 0, last, s.dt(), grid, w);
+    return find_dash(p, start, 0, last, s.dt(), grid, w, steps);
 }
 
 /// The dash as a solution: the initial state, then its states.
@@ -154,6 +155,32 @@ TEST(GoalDash, AnOvertakingCutsBackInWithTheGoalsHeading) {
     EXPECT_GE(st.back().orientation, -0.5);
     for (std::size_t i = 0; i + 1 < st.size(); ++i)
         EXPECT_FALSE(st[i].orientation <= -0.4 && std::abs(st[i].y) <= 1.0 && st[i].x >= 65.0) << i;
+}
+
+TEST(GoalDash, TheStepLimitStopsTheSearchExactlyThere) {
+    // The search is deterministic: with the limit at the steps the dash took it is found, one
+    // step fewer and it is not; no limit finds the same dash.
+    const scenario::Scenario s = overtaking(-0.5, -0.4, 60);
+    std::uint64_t used = 0;
+    const auto dash = dash_of(s, kGrid, &used);
+    ASSERT_TRUE(dash.has_value());
+    EXPECT_GT(used, dash->size());
+    DashGrid exact = kGrid;
+    exact.max_steps = used;
+    std::uint64_t again = 0;
+    const auto same = dash_of(s, exact, &again);
+    ASSERT_TRUE(same.has_value());
+    EXPECT_EQ(again, used);
+    EXPECT_EQ(same->size(), dash->size());
+    EXPECT_DOUBLE_EQ(same->back().x, dash->back().x);
+    exact.max_steps = used - 1;
+    EXPECT_FALSE(dash_of(s, exact, &again).has_value());
+    EXPECT_EQ(again, used - 1);
+    DashGrid unlimited = kGrid;
+    unlimited.max_steps = 0;
+    const auto free = dash_of(s, unlimited);
+    ASSERT_TRUE(free.has_value());
+    EXPECT_DOUBLE_EQ(free->back().y, dash->back().y);
 }
 
 TEST(GoalDash, NoneWhereTheGoalCannotBeReached) {

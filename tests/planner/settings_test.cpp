@@ -186,6 +186,7 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_DOUBLE_EQ(v[7].goal_dash->offset_span_m, 5.0);
     EXPECT_DOUBLE_EQ(v[7].goal_dash->offset_step_m, 0.5);
     EXPECT_EQ(v[7].goal_dash->turns, 12);
+    EXPECT_EQ(v[7].goal_dash->max_steps, 3'000'000u);
     EXPECT_DOUBLE_EQ(v[7].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     for (std::size_t i = 0; i < 7; ++i)
         EXPECT_FALSE(v[i].goal_dash.has_value()) << i;
@@ -202,13 +203,13 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
         EXPECT_EQ(w[i].name, v[i < 4 ? i : i + 1].name) << i;
         EXPECT_FALSE(w[i].initial_steering_from_reference) << i;
     }
-    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0, {}, 0.5, 12};
+    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0, {}, 0.5, 12, 0};
     const auto g = goal_only.variants(s.sampling, 2, false);
     ASSERT_EQ(g.size(), 1u);
     EXPECT_EQ(g[0].name, "goal_search_level_max 3");
     EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0, {}, 0.5, 12};
+    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0, {}, 0.5, 12, 0};
     EXPECT_TRUE(narrow.variants(s.sampling, 2, false).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
@@ -221,6 +222,8 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
         expect_config_error("goal_dash_accel_fractions: [0.6, 0.8, 1.0]", bad,
                             "goal_dash_accel_fractions");
     expect_config_error("goal_dash_turns: 12", "goal_dash_turns: 0", "goal_dash_turns");
+    expect_config_error("goal_dash_max_steps: 3000000", "goal_dash_max_steps: -1",
+                        "goal_dash_max_steps");
     expect_config_error("goal_dash_offset_step_m: 0.5", "goal_dash_offset_step_m: 0.0",
                         "goal_dash_offset_step_m");
     expect_config_error("lateral_delays_s: [0.5, 1.0, 1.5]", "lateral_delays_s: [0.0]",

@@ -11,6 +11,24 @@ namespace frenetix::planner {
 
 namespace {
 
+/// The simulated steps left to the search (DashGrid::max_steps).
+class StepBudget {
+  public:
+    explicit StepBudget(std::uint64_t max) : max_(max) {}
+    /// Counts one step; false once the budget is spent (the step is not simulated).
+    bool take() {
+        if (max_ != 0 && used_ >= max_)
+            return false;
+        ++used_;
+        return true;
+    }
+    [[nodiscard]] bool spent() const { return max_ != 0 && used_ >= max_; }
+    [[nodiscard]] std::uint64_t used() const { return used_; }
+
+  private:
+    std::uint64_t max_, used_ = 0;
+};
+
 /// The acceleration clamp_input leaves, scaled down by `fraction` (braking that the clamp forces,
 /// to keep the next step inside the friction circle, is kept as it is).
 KsInput scaled(const VehicleParameters& p, const KsState& s, double v_delta, double fraction,
@@ -67,11 +85,12 @@ std::vector<double> offsets(const DashGrid& g, double d0) {
 /// The hold phase: states[i] at first_step + i (states[0] = start) until the last step, or until
 /// the first state that collides, leaves the road or leaves the frame (not kept).
 std::vector<KsState> hold(const VehicleParameters& p, const KsState& start, int first_step,
-                          int last_step, double dt, double d, double fraction, const DashWorld& w) {
+                          int last_step, double dt, double d, double fraction, const DashWorld& w,
+                          StepBudget& budget) {
     std::vector<KsState> states{start};
     KsState s = start;
     for (int step = first_step + 1; step <= last_step; ++step) {
-        if (w.frame.to_frenet({s.x, s.y}).status != curvilinear::FrameStatus::ok)
+        if (w.frame.to_frenet({s.x, s.y}).status != curvilinear::FrameStatus::ok || !budget.take())
             break;
         s = ks_integrate(p, s, hold_input(p, s, w.frame, d, fraction, dt), dt);
         if (!clear_at(w, step, s))
@@ -86,10 +105,13 @@ std::vector<KsState> hold(const VehicleParameters& p, const KsState& start, int 
 std::optional<std::vector<KsState>> turn(const VehicleParameters& p,
                                          const std::vector<KsState>& held, std::size_t k,
                                          int first_step, int last_step, double dt,
-                                         double delta_target, double fraction, const DashWorld& w) {
+                                         double delta_target, double fraction, const DashWorld& w,
+                                         StepBudget& budget) {
     std::vector<KsState> states(held.begin() + 1, held.begin() + static_cast<long>(k) + 1);
     KsState s = held[k];
     for (int step = first_step + static_cast<int>(k) + 1; step <= last_step; ++step) {
+        if (!budget.take())
+            return std::nullopt;
         s = ks_integrate(p, s, turn_input(p, s, delta_target, fraction, dt), dt);
         states.push_back(s);
         if (in_goal(p, w, step, s)) {
@@ -123,6 +145,44 @@ std::vector<double> turn_targets(const VehicleParameters& p, const KsState& s, i
 
 }  // namespace
 
+namespace {
+
+/// find_dash's search within `budget`.
+std::optional<std::vector<KsState>> search(const VehicleParameters& p, const KsState& start,
+                                           int first_step, int last_step, double dt,
+                                           const DashGrid& grid, const DashWorld& w,
+                                           StepBudget& budget) {
+    if (grid.accel_fractions.empty() || last_step <= first_step)
+        return std::nullopt;
+    const auto f0 = w.frame.to_frenet({start.x, start.y});
+    const double d0 = f0.status == curvilinear::FrameStatus::ok ? f0.d : 0.0;
+    for (const double fraction : grid.accel_fractions) {
+        for (const double d : offsets(grid, d0)) {
+            const std::vector<KsState> held =
+                hold(p, start, first_step, last_step, dt, d, fraction, w, budget);
+            for (std::size_t k = 0; k < held.size(); ++k) {
+                const int step = first_step + static_cast<int>(k);
+                if (k > 0 && in_goal(p, w, step, held[k]))
+                    return std::vector<KsState>(held.begin() + 1,
+                                                held.begin() + static_cast<long>(k) + 1);
+                if (!goal_ahead(p, w, step, last_step, held[k], dt))
+                    break;
+                for (const double target : turn_targets(p, held[k], grid.turns)) {
+                    auto dash =
+                        turn(p, held, k, first_step, last_step, dt, target, fraction, w, budget);
+                    if (dash)
+                        return dash;
+                    if (budget.spent())
+                        return std::nullopt;
+                }
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
 KsInput hold_input(const VehicleParameters& p, const KsState& s,
                    const curvilinear::CurvilinearFrame& frame, double d, double accel_fraction,
                    double dt) {
@@ -145,31 +205,13 @@ KsInput turn_input(const VehicleParameters& p, const KsState& s, double delta_ta
 
 std::optional<std::vector<KsState>> find_dash(const VehicleParameters& p, const KsState& start,
                                               int first_step, int last_step, double dt,
-                                              const DashGrid& grid, const DashWorld& w) {
-    if (grid.accel_fractions.empty() || last_step <= first_step)
-        return std::nullopt;
-    const auto f0 = w.frame.to_frenet({start.x, start.y});
-    const double d0 = f0.status == curvilinear::FrameStatus::ok ? f0.d : 0.0;
-    for (const double fraction : grid.accel_fractions) {
-        for (const double d : offsets(grid, d0)) {
-            const std::vector<KsState> held =
-                hold(p, start, first_step, last_step, dt, d, fraction, w);
-            for (std::size_t k = 0; k < held.size(); ++k) {
-                const int step = first_step + static_cast<int>(k);
-                if (k > 0 && in_goal(p, w, step, held[k]))
-                    return std::vector<KsState>(held.begin() + 1,
-                                                held.begin() + static_cast<long>(k) + 1);
-                if (!goal_ahead(p, w, step, last_step, held[k], dt))
-                    break;
-                for (const double target : turn_targets(p, held[k], grid.turns)) {
-                    auto dash = turn(p, held, k, first_step, last_step, dt, target, fraction, w);
-                    if (dash)
-                        return dash;
-                }
-            }
-        }
-    }
-    return std::nullopt;
+                                              const DashGrid& grid, const DashWorld& w,
+                                              std::uint64_t* steps) {
+    StepBudget budget(grid.max_steps);
+    auto found = search(p, start, first_step, last_step, dt, grid, w, budget);
+    if (steps != nullptr)
+        *steps = budget.used();
+    return found;
 }
 
 }  // namespace frenetix::planner

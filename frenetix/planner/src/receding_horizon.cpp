@@ -288,11 +288,15 @@ ProblemRun dash_run(const scenario::Scenario& s, const scenario::PlanningProblem
     const prediction::Occupancy occupancy =
         world(first, steps + 1, reach_of({cx, cy}, ego.v, steps, s.dt(), veh, setup.planner.loop));
     const DashWorld w{occupancy, road, goal, frame, {veh.length, veh.width, veh.b_r}};
+    std::uint64_t simulated = 0;
     const auto dash =
-        find_dash(veh, ego, first, last_step, s.dt(), setup.planner.loop.goal_dash, w);
+        find_dash(veh, ego, first, last_step, s.dt(), setup.planner.loop.goal_dash, w, &simulated);
+    spdlog::logger& log = setup.logger ? *setup.logger : *spdlog::default_logger_raw();
+    log.debug("goal dash: {} after {} KS steps", dash ? "found" : "none", simulated);
     if (!dash) {
         run.status = RunStatus::goal_not_reached;
-        run.message = "no goal dash reaches the goal by time step " + std::to_string(last_step);
+        run.message = "no goal dash reaches the goal by time step " + std::to_string(last_step) +
+                      " (" + std::to_string(simulated) + " KS steps simulated)";
         return run;
     }
     for (std::size_t i = 0; i < dash->size(); ++i)

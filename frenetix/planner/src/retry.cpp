@@ -31,6 +31,9 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     c.goal_dash_turns = n.integer("goal_dash_turns");
     if (c.goal_dash_turns < 1 || c.goal_dash_turns > 100)
         n.fail("goal_dash_turns", "must be 1 to 100 turn curvatures a side");
+    c.goal_dash_max_steps = n.integer("goal_dash_max_steps");
+    if (c.goal_dash_max_steps < 0)
+        n.fail("goal_dash_max_steps", "must be 0 (no limit) or a number of KS steps");
     n.finish();
     return c;
 }
@@ -90,7 +93,7 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
     }
     if (!goal_dash_accel_fractions.empty()) {
         const DashGrid grid{goal_dash_accel_fractions, lateral_span_m, goal_dash_offset_step_m,
-                            goal_dash_turns};
+                            goal_dash_turns, static_cast<std::uint64_t>(goal_dash_max_steps)};
         out.push_back({"goal_dash", base, false, std::nullopt, std::nullopt, grid});
     }
     return out;

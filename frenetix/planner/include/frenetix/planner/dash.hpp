@@ -27,12 +27,11 @@ struct DashWorld {
 /// start's, turn step, turn curvature by size, right before left) whose states from `start` at
 /// `first_step` stay collision-free and on the road until the first that reaches the goal, by
 /// `last_step`; its states after the start (rear axle), the last one in the goal. None: no dash
-/// of the grid gets there. Deterministic: no clock, no threads.
-[[nodiscard]] std::optional<std::vector<KsState>> find_dash(const VehicleParameters& p,
-                                                            const KsState& start, int first_step,
-                                                            int last_step, double dt,
-                                                            const DashGrid& grid,
-                                                            const DashWorld& world);
+/// of the grid gets there within grid.max_steps simulated steps. `steps`, when given, is set to
+/// the steps simulated. Deterministic: no clock, no threads.
+[[nodiscard]] std::optional<std::vector<KsState>> find_dash(
+    const VehicleParameters& p, const KsState& start, int first_step, int last_step, double dt,
+    const DashGrid& grid, const DashWorld& world, std::uint64_t* steps = nullptr);
 
 /// One step of a dash's hold phase: pure pursuit of the offset `d` of the frame, then the input
 /// clamped (clamp_input) with the acceleration scaled by `accel_fraction`.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace frenetix::planner {
@@ -19,6 +20,10 @@ struct DashGrid {
     double offset_span_m = 0.0;  ///< held offsets over [-span, span] of the reference
     double offset_step_m = 0.5;  ///< their spacing
     int turns = 0;               ///< turn curvatures per side: k / turns of the friction's
+    /// KS steps the search may simulate before it gives up (0: no limit). Work, not time: where it
+    /// stops is the same on any machine; a goal far off in time with every turn circling near it
+    /// would otherwise cost minutes.
+    std::uint64_t max_steps = 0;
 
     friend bool operator==(const DashGrid&, const DashGrid&) = default;
 };

@@ -57,10 +57,13 @@ struct RetryConfig {
     /// The very last variant, for goals that need a manoeuvre no Frenet candidate holds: goal
     /// dashes from the initial state (DashGrid) at these fractions of the allowed acceleration
     /// (empty: no such retry), holding offsets over [-lateral_span_m, lateral_span_m] spaced
-    /// goal_dash_offset_step_m, turning at goal_dash_turns curvatures a side.
+    /// goal_dash_offset_step_m, turning at goal_dash_turns curvatures a side, within
+    /// goal_dash_max_steps simulated steps.
     std::vector<double> goal_dash_accel_fractions = {0.6, 0.8, 1.0};
     double goal_dash_offset_step_m = 0.5;
     int goal_dash_turns = 12;
+    /// KS steps one goal-dash search may simulate (DashGrid::max_steps; 0: no limit).
+    int goal_dash_max_steps = 3'000'000;
 
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
