@@ -1,6 +1,7 @@
 # KS feasibility, collision, road compliance, goal checks, solution-checker rules. May use the
 # curvilinear frame and the prediction, never costs or the planner.
 frenetix_add_library(checks
+  src/box_reach.cpp
   src/collision.cpp
   src/collision_kind.cpp
   src/goal.cpp

@@ -63,7 +63,7 @@ target_link_libraries(curvilinear_tests PRIVATE frenetix::curvilinear)
 target_compile_definitions(curvilinear_tests PRIVATE
   FRENETIX_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-frenetix_add_test(checks_tests checks/goal_test.cpp checks/goal_miss_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
+frenetix_add_test(checks_tests checks/box_reach_test.cpp checks/goal_test.cpp checks/goal_miss_test.cpp checks/kinematic_test.cpp checks/road_test.cpp
   checks/ks_feasibility_test.cpp
   checks/collision_test.cpp checks/collision_kind_test.cpp
   checks/solution_checker_test.cpp
