@@ -25,6 +25,7 @@ add_executable(frenetix
   cli/info_command.cpp
   cli/default_scenario_command.cpp
   cli/route_command.cpp
+  cli/reach_command.cpp
   cli/check_command.cpp
   cli/render_command.cpp
   cli/plan_command.cpp

@@ -6,8 +6,10 @@
 #include <deque>
 #include <numbers>
 #include <optional>
+#include <queue>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 
 #include <frenetix/checks/box_reach.hpp>
 #include <frenetix/common/oriented_box.hpp>
@@ -55,6 +57,38 @@ void validate(const ReachSearch& s) {
             "reach_by_arcs: arc, cells and max_poses must be positive, curvatures_per_side >= 1");
 }
 
+/// The poses still to expand: first in, first out (breadth first), or with a distance to the goal
+/// the nearest first, ties by insertion (best first; deterministic either way).
+class Frontier {
+  public:
+    explicit Frontier(bool by_distance) : by_distance_(by_distance) {}
+    void push(std::size_t node, double distance) {
+        if (by_distance_)
+            heap_.emplace(distance, node);
+        else
+            fifo_.push_back(node);
+    }
+    [[nodiscard]] bool empty() const { return by_distance_ ? heap_.empty() : fifo_.empty(); }
+    std::size_t pop() {
+        std::size_t n = 0;
+        if (by_distance_) {
+            n = heap_.top().second;
+            heap_.pop();
+        } else {
+            n = fifo_.front();
+            fifo_.pop_front();
+        }
+        return n;
+    }
+
+  private:
+    bool by_distance_;
+    std::deque<std::size_t> fifo_;
+    std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>,
+                        std::greater<>>
+        heap_;
+};
+
 struct Node {
     ReachPose pose;
     std::size_t parent;  ///< index into the node list (itself for a start)
@@ -75,9 +109,10 @@ std::vector<ReachPose> path_to(const std::vector<Node>& nodes, std::size_t i) {
 
 ReachResult reach_by_arcs(const DrivableArea& road, const VehicleParameters& p,
                           std::span<const ReachPose> starts,
-                          const std::function<bool(Vec2 centre)>& goal,
+                          const std::function<bool(Vec2 centre, double heading)>& goal,
                           const std::function<bool(const ReachPose&)>& within,
-                          const ReachSearch& search) {
+                          const ReachSearch& search,
+                          const std::function<double(Vec2 centre)>& to_goal) {
     validate(search);
     const Cells cells(search);
     const double kmax = p.kappa_max();
@@ -89,7 +124,7 @@ ReachResult reach_by_arcs(const DrivableArea& road, const VehicleParameters& p,
     };
     std::vector<Node> nodes;
     std::unordered_map<std::uint64_t, std::size_t> seen;
-    std::deque<std::size_t> queue;
+    Frontier queue(static_cast<bool>(to_goal));
     // Adds a pose not yet in its cell; true when it is in the goal.
     auto add = [&](const ReachPose& q, std::optional<std::size_t> parent) {
         const std::uint64_t cell = cells.of(q);
@@ -97,8 +132,9 @@ ReachResult reach_by_arcs(const DrivableArea& road, const VehicleParameters& p,
             return false;
         seen.emplace(cell, nodes.size());
         nodes.push_back({q, parent.value_or(nodes.size())});
-        queue.push_back(nodes.size() - 1);
-        return goal(centre(q));
+        const Vec2 c = centre(q);
+        queue.push(nodes.size() - 1, to_goal ? to_goal(c) : 0.0);
+        return goal(c, q.heading);
     };
     ReachResult r;
     for (const ReachPose& s : starts) {
@@ -110,8 +146,7 @@ ReachResult reach_by_arcs(const DrivableArea& road, const VehicleParameters& p,
     }
     const int n = search.curvatures_per_side;
     while (!queue.empty() && nodes.size() < search.max_poses) {
-        const std::size_t i = queue.front();
-        queue.pop_front();
+        const std::size_t i = queue.pop();
         for (const double length : {search.arc_m, -search.arc_m}) {
             if (length < 0.0 && !search.reverse)
                 break;

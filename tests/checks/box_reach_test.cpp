@@ -125,7 +125,7 @@ ReachResult through_corner(double radius, double half, bool reverse) {
     ReachSearch search;
     search.reverse = reverse;
     return reach_by_arcs(
-        road, p, starts, [&](Vec2 c) { return c.y > radius + 6.0; },
+        road, p, starts, [&](Vec2 c, double) { return c.y > radius + 6.0; },
         [](const ReachPose&) { return true; }, search);
 }
 
@@ -148,6 +148,26 @@ TEST(BoxReach, AWideCornerIsTakenForwardAndEveryStepOfThePathIsOnTheRoad) {
     EXPECT_GT(centre_of(p, r.path.back()).y, radius + 6.0);
 }
 
+TEST(BoxReach, BestFirstFindsTheCornerExitWithFewerPoses) {
+    const double radius = 7.0, half = 1.75;
+    const scenario::Scenario s = corner(radius, half);
+    const DrivableArea road = DrivableArea::build(s, RoadConfig{});
+    const VehicleParameters p = vehicle1();
+    const std::vector<ReachPose> starts = {{{-9.0 - p.b_r, 0.0}, 0.0}};
+    auto exit = [&](Vec2 c, double) { return c.y > radius + 6.0; };
+    auto anywhere = [](const ReachPose&) { return true; };
+    const ReachResult bfs = reach_by_arcs(road, p, starts, exit, anywhere, ReachSearch{});
+    const ReachResult best = reach_by_arcs(
+        road, p, starts, exit, anywhere, ReachSearch{},
+        [&](Vec2 c) { return std::hypot(radius - c.x, std::max(0.0, radius + 6.0 - c.y)); });
+    ASSERT_FALSE(bfs.path.empty());
+    ASSERT_FALSE(best.path.empty());
+    EXPECT_LT(best.poses, bfs.poses / 4);
+    EXPECT_GT(centre_of(p, best.path.back()).y, radius + 6.0);
+    for (const ReachPose& q : best.path)
+        EXPECT_TRUE(road.contains(OrientedBox(centre_of(p, q), q.heading, p.length, p.width)));
+}
+
 TEST(BoxReach, ANarrowTightCornerIsNotTakenEvenWithReversing) {
     // 2.3 m wide on a 3 m centre-line radius: the 4.30 m box sweeps more than the lane, and the
     // lane leaves no room to turn in several moves.
@@ -164,7 +184,7 @@ TEST(BoxReach, AGoalBehindIsReachedOnlyBackwards) {
     const DrivableArea road = DrivableArea::build(s, RoadConfig{});
     const VehicleParameters p = vehicle1();
     const std::vector<ReachPose> starts = {{{-4.0 - p.b_r, 0.0}, 0.0}};
-    auto behind = [](Vec2 c) { return c.x < -7.0; };
+    auto behind = [](Vec2 c, double) { return c.x < -7.0; };
     auto anywhere = [](const ReachPose&) { return true; };
     ReachSearch search;
     EXPECT_TRUE(reach_by_arcs(road, p, starts, behind, anywhere, search).path.empty());
@@ -181,7 +201,7 @@ TEST(BoxReach, RefusesAResolutionThatCannotSearch) {
     ReachSearch bad;
     bad.arc_m = 0.0;
     EXPECT_THROW((void)reach_by_arcs(
-                     road, vehicle1(), {}, [](Vec2) { return true; },
+                     road, vehicle1(), {}, [](Vec2, double) { return true; },
                      [](const ReachPose&) { return true; }, bad),
                  std::invalid_argument);
 }
@@ -208,7 +228,7 @@ ReachResult sha12_corner(const scenario::Scenario& s, const VehicleParameters& p
     ReachSearch search;
     search.reverse = reverse;
     return reach_by_arcs(
-        road, p, starts, [&](Vec2 c) { return in_polygon(c, goal); },
+        road, p, starts, [&](Vec2 c, double) { return in_polygon(c, goal); },
         [&](const ReachPose& q) {
             const Vec2 d = centre_of(p, q) - corner;
             return std::hypot(d.x, d.y) <= 25.0;

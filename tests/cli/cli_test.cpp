@@ -181,6 +181,46 @@ TEST(CliRoute, NoRouteExitsOneWithReason) {
         << r.out;
 }
 
+TEST(CliReach, DefaultScenarioReachedAndAPoseLimitReported) {
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);
+    const auto file = quote(dir.path() / "ZAM_FrenetixDemo-1_1_T-1.xml");
+    const auto r = test::run_command(kExe + " reach " + file);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("{\"planning_problem\": 300, \"reverse\": false, \"reached\": true, "
+                          "\"complete\": false, \"poses\": ",
+                          0),
+              0u)
+        << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    // The same again, byte for byte.
+    EXPECT_EQ(test::run_command(kExe + " reach " + file).out, r.out);
+    // One pose allowed: the start; the search stops before the goal and says so.
+    const auto one = test::run_command(kExe + " reach --max-poses 1 " + file);
+    EXPECT_EQ(one.exit_code, 1) << one.err;
+    EXPECT_NE(one.out.find("\"reached\": false, \"complete\": false, \"poses\": 1, "
+                           "\"path_m\": 0}"),
+              std::string::npos)
+        << one.out;
+    EXPECT_EQ(test::run_command(kExe + " reach --vehicle 5 " + file).exit_code, 2);
+    EXPECT_EQ(test::run_command(kExe + " reach " + quote(dir.path() / "none.xml")).exit_code, 2);
+}
+
+TEST(CliReach, ChnSha12sGoalHasNoForwardPathButOneWithReversing) {
+    const auto corpus = test::corpus_dir();
+    if (!corpus)
+        GTEST_SKIP() << "scenario corpus absent (set FRENETIX_SCENARIOS)";
+    const auto sha = quote(*corpus / "noninteractive" / "CHN_Sha-12_2_T-1.xml");
+    const auto fw = test::run_command(kExe + " reach " + sha);
+    EXPECT_EQ(fw.exit_code, 1) << fw.err;
+    EXPECT_NE(fw.out.find("\"reverse\": false, \"reached\": false, \"complete\": true"),
+              std::string::npos)
+        << fw.out;
+    const auto rev = test::run_command(kExe + " reach --reverse " + sha);
+    EXPECT_EQ(rev.exit_code, 0) << rev.err;
+    EXPECT_NE(rev.out.find("\"reverse\": true, \"reached\": true"), std::string::npos) << rev.out;
+}
+
 TEST(CliRoute, BadConfigExitsTwoNamingTheKey) {
     test::TempDir dir;
     ASSERT_EQ(test::run_command(kExe + " default-scenario " + quote(dir.path())).exit_code, 0);

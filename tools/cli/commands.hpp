@@ -19,6 +19,7 @@ using Action = std::function<int()>;
 void add_info_command(CLI::App& app, Action& action);
 void add_default_scenario_command(CLI::App& app, Action& action);
 void add_route_command(CLI::App& app, Action& action);
+void add_reach_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 void add_plan_command(CLI::App& app, Action& action);

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     add_info_command(app, action);
     add_default_scenario_command(app, action);
     add_route_command(app, action);
+    add_reach_command(app, action);
     add_check_command(app, action);
     add_render_command(app, action);
     add_plan_command(app, action);

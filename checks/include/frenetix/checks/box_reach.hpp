@@ -38,15 +38,18 @@ struct ReachResult {
 /// Where the vehicle's box can get on the road, ignoring time and traffic: a breadth-first
 /// search over short arcs (|curvature| <= kappa_max) from `starts`, every arc's end box inside
 /// the road (DrivableArea::contains) and its pose `within` the region, until a pose whose box
-/// centre satisfies `goal`. The vehicle may stop between arcs, so the steering rate never binds:
-/// this is what a crawl can reach, an upper bound on what any speed can. A path found is real
-/// (each end box checked, each arc the vehicle can drive); none found means none at this
-/// resolution, for the start poses given. Deterministic: no clock, no threads.
-[[nodiscard]] ReachResult reach_by_arcs(const DrivableArea& road, const VehicleParameters& p,
-                                        std::span<const ReachPose> starts,
-                                        const std::function<bool(Vec2 centre)>& goal,
-                                        const std::function<bool(const ReachPose&)>& within,
-                                        const ReachSearch& search);
+/// centre and heading satisfy `goal`. The vehicle may stop between arcs, so the steering rate never
+/// binds: this is what a crawl can reach, an upper bound on what any speed can. A path found is
+/// real (each end box checked, each arc the vehicle can drive); none found means none at this
+/// resolution, for the start poses given. Breadth first; with `to_goal` (a distance of a centre
+/// to the goal) best first, the nearest pose expanded first, which finds a far goal without
+/// searching the whole road around the start (an unreachable goal is searched as fully either
+/// way). Deterministic: no clock, no threads.
+[[nodiscard]] ReachResult reach_by_arcs(
+    const DrivableArea& road, const VehicleParameters& p, std::span<const ReachPose> starts,
+    const std::function<bool(Vec2 centre, double heading)>& goal,
+    const std::function<bool(const ReachPose&)>& within, const ReachSearch& search,
+    const std::function<double(Vec2 centre)>& to_goal = {});
 
 /// The pose one arc of signed length `length` (negative: backwards) and curvature `kappa` on
 /// (exact circular arc of the rear axle; straight for kappa 0).
