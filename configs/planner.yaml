@@ -100,3 +100,8 @@ retry:
   goal_dash_offset_step_m: 0.5      # spacing of the held offsets
   goal_dash_turns: 12               # turn curvatures a side, k / turns of the friction circle's
   goal_dash_max_steps: 3000000      # KS steps one dash search may simulate (0: no limit; corpus: 2.28 million at most, CHN_Sha-12)
+  # Then, only when the best run so far collides: every rung prefers plans that end where the ego
+  # can brake to a stop (at this fraction of a_max) and stand this long clear of the predicted
+  # traffic; a recorded follower that never brakes hits an ego that stops in its lane (CHN_Sha-12).
+  yield_hold_s: 5.0                 # (0: off)
+  yield_brake_fraction: 0.5

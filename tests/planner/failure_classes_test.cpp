@@ -3,7 +3,7 @@
 // corner line's runs beside the centre lines' (curvilinear/line_optimiser), and a time-only goal
 // whose straight branch is blocked while the traffic behind goes the other way (rightmost), and a
 // zipper merge to be taken before the car beside the ego (the hurry retry), and a recorded car
-// closing on a slow ego in a single lane.
+// closing on a slow ego in a single lane, or on one in a dead end (the yield retry).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <frenetix/checks/collision_kind.hpp>
 #include <frenetix/checks/solution_checker.hpp>
 #include <frenetix/planner/plan_config.hpp>
 #include <frenetix/planner/receding_horizon.hpp>
@@ -210,6 +211,135 @@ TEST(FollowerClosing, EveryRunSpeedsUpAheadOfACarThatWillNotBrake) {
     }
     EXPECT_GT(closest, 0.0);
     RecordProperty("closest_gap_m", std::to_string(closest));
+}
+
+/// A dead end with a lane beside its first part: lanelet 1 (y = 0) runs x 0..120 and ends there,
+/// lanelet 2 (y = 3.5, same direction, adjacent left) only x 0..50. The ego starts at x = 30 with
+/// 8 m/s; a recorded car drives lanelet 1 from x = 5 at 12 m/s, never braking, to its end (step
+/// 94, then the recording ends). The goal: lanelet 1 at x 95..115 at steps 150..170, after the car
+/// has gone. Anywhere in lanelet 1 before step 94 the car hits the ego from behind, and by the
+/// time it is close enough for the horizon to see it, lanelet 2 has ended: only moving aside early
+/// and letting it pass solves it.
+scenario::Scenario dead_end_scenario() {
+    scenario::ScenarioData d;
+    d.meta.benchmark_id = "ZAM_DeadEnd-1_1_T-1";
+    auto straight = [](int id, double y, double length) {
+        scenario::Lanelet l;
+        l.id = id;
+        for (int i = 0; i <= static_cast<int>(length / 5.0); ++i) {
+            l.left.points.push_back({5.0 * i, y + kHalfWidth});
+            l.right.points.push_back({5.0 * i, y - kHalfWidth});
+        }
+        l.types = {scenario::LaneletType::urban};
+        return l;
+    };
+    d.lanelets = {straight(1, 0.0, 120.0), straight(2, 2.0 * kHalfWidth, 50.0)};
+    d.lanelets[0].adjacent_left = scenario::Adjacent{2, scenario::DrivingDirection::same};
+    d.lanelets[1].adjacent_right = scenario::Adjacent{1, scenario::DrivingDirection::same};
+    std::vector<scenario::State> states;
+    for (int k = 0; k <= 94; ++k)
+        states.push_back(scenario::exact_state({5.0 + 1.2 * k, 0.0}, 0.0, 12.0, k));
+    d.obstacles.push_back(scenario::rectangle_obstacle(60, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, 4.5, 1.8,
+                                                       std::move(states)));
+    scenario::PlanningProblem p = test::planning_problem(1, {30.0, 0.0}, 0.0, 8.0);
+    scenario::GoalState g;
+    g.time = scenario::StepRange::between(150, 170);
+    g.position = scenario::GoalRegion{{}, {scenario::Rectangle{20.0, 3.5, {105.0, 0.0}, 0.0}}, {}};
+    p.goal_states.push_back(g);
+    d.planning_problems.push_back(p);
+    return scenario::Scenario::create(std::move(d));
+}
+
+/// Whether the judged solution's first collision is with a car coming from behind.
+bool hit_from_behind(const scenario::Scenario& s, const Solved& r) {
+    const auto& hit = r.judgement.verdict.first_collision;
+    if (!hit)
+        return false;
+    for (const auto& st : r.run.solution.problems.front().states) {
+        if (st.time == hit->step) {
+            const auto kind = checks::classify_collision(s, *hit, st);
+            return kind && kind->from_behind;
+        }
+    }
+    return false;
+}
+
+/// The shipped config with one regular run (first factors, centre lines) and, of the retries,
+/// only the yield run: what a test of the yield needs, at a tenth of the runs.
+PlanConfig one_run_and_the_yield() {
+    PlanConfig c = shipped();
+    LoopConfig& loop = c.setup.planner.loop;
+    loop.approach_speed_factors = {loop.approach_speed_factors.front()};
+    loop.longitudinal_jerk_factors = {loop.longitudinal_jerk_factors.front()};
+    c.setup.route.reference_path.line.trigger_curvature = 0.0;
+    RetryConfig& r = c.setup.planner.retry;
+    r.accel_up_fraction = 0.0;
+    r.lateral_span_m = 0.0;
+    r.lateral_delays_s.clear();
+    r.initial_steering = false;
+    r.goal_search_level_max = 0;
+    r.hurry_speed_factor = 0.0;
+    r.goal_dash_accel_fractions.clear();
+    return c;
+}
+
+TEST(FollowerClosing, TheYieldRunLetsACarThatWillNotBrakePassBeforeTheDeadEnd) {
+    const scenario::Scenario s = dead_end_scenario();
+    PlanConfig no_yield = one_run_and_the_yield();
+    no_yield.setup.planner.retry.yield_hold_s = 0.0;
+    const Solved before = solve(s, no_yield);
+    ASSERT_EQ(before.runs.size(), 1u);
+    EXPECT_FALSE(before.judgement.verdict.valid());
+    EXPECT_TRUE(hit_from_behind(s, before));
+    // Every run of the shipped config but the yield run collides (each approach factor, jerk
+    // factor and retry variant), and the yield run solves it.
+    const Solved after = solve(s, shipped());
+    ASSERT_TRUE(after.judgement.verdict.valid());
+    EXPECT_EQ(after.retry, "yield_hold_s 5");
+    for (const RunRecord& run : after.runs) {
+        if (run.retry != "yield_hold_s 5" && run.retry != "goal_dash") {
+            EXPECT_EQ(run.status, "collision") << run.retry << " " << run.approach_speed_factor;
+        }
+    }
+    // The car passed it beside: at every step where the two are level (centres within 5 m along
+    // x, while the car exists), the ego's centre is in lanelet 2 (y > 1.75); and they were level.
+    std::size_t level = 0;
+    for (const auto& st : after.run.solution.problems.front().states) {
+        if (st.time <= 94 && std::abs(5.0 + 1.2 * st.time - st.x) < 5.0) {
+            ++level;
+            EXPECT_GT(st.y, kHalfWidth) << "step " << st.time;
+        }
+    }
+    EXPECT_GT(level, 0u);
+}
+
+TEST(FollowerClosing, CHNSha12StopsOutOfTheWayOfTheCarBehind) {
+    // CHN_Sha-12: no forward path takes the corner (tests/checks/box_reach_test.cpp), so every
+    // run stops in it and car 314, a recording, drives into the ego from behind at step 147. The
+    // yield run stops in the opposite lane 12 short of the corner instead and lets 314 pass: still
+    // no solution (the goal needs a reversing turn), but no collision. (The corpus batch with the
+    // shipped config gives the same: goal not reached, 165 steps, by the yield run.)
+    const auto dir = test::corpus_dir();
+    if (!dir) {
+        GTEST_SKIP() << "scenario corpus not found: set FRENETIX_SCENARIOS or provide "
+                        "../shared/scenarios";
+    }
+    const scenario::Scenario s =
+        scenario::read_scenario(*dir / "noninteractive" / "CHN_Sha-12_2_T-1.xml");
+    PlanConfig no_yield = one_run_and_the_yield();
+    no_yield.setup.planner.retry.yield_hold_s = 0.0;
+    const Solved before = solve(s, no_yield);
+    EXPECT_TRUE(hit_from_behind(s, before));
+    const Solved after = solve(s, one_run_and_the_yield());
+    ASSERT_EQ(after.runs.size(), 2u);
+    EXPECT_EQ(after.retry, "yield_hold_s 5");
+    EXPECT_TRUE(after.judgement.verdict.collision_free);
+    EXPECT_FALSE(after.judgement.verdict.valid());
+    int last = 0;
+    for (const auto& st : after.run.solution.problems.front().states)
+        last = std::max(last, st.time);
+    EXPECT_EQ(last, 165);  // it drove to the goal's time, not a trivial run
 }
 
 TEST(BlockedBranch, ATimeOnlyGoalTakesTheOtherBranchOfTheFork) {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <frenetix/planner/selection.hpp>
 #include <frenetix/planner/tracking.hpp>
 #include <frenetix/prediction/occupancy.hpp>
+#include <frenetix/scenario/obstacle_builder.hpp>
 #include <frenetix/scenario/scenario.hpp>
 
 #include "../support/test_support.hpp"
@@ -109,6 +112,101 @@ TEST(Selection, CheapestCollisionFreeCandidateInCostOrder) {
     EXPECT_EQ(count(CandidateFate::unchecked), feasible - f.checked);
     for (std::size_t k = 0; k < f.rank; ++k)
         EXPECT_EQ(fates[one->result().ranking[k]], CandidateFate::colliding) << k;
+}
+
+/// The reference for the end hold: candidate c's own path, braked straight ahead from its last
+/// state at `b` to a stop and then standing, collision-free for `steps` steps after it.
+bool holds_by_hand(const Evaluator& e, std::size_t c, const prediction::Occupancy& world,
+                   const checks::EgoFootprint& ego, std::size_t steps, double b) {
+    const auto x = e.x(c), y = e.y(c), th = e.theta(c), v = e.v(c);
+    const std::size_t n = x.size();
+    const double v_end = std::max(v[n - 1], 0.0);
+    for (std::size_t k = 1; k <= steps; ++k) {
+        const double t = std::min(0.1 * static_cast<double>(k), b > 0.0 ? v_end / b : 1e9);
+        const double d = v_end * t - 0.5 * b * t * t;
+        const std::vector<double> px{x[n - 1] + d * std::cos(th[n - 1])},
+            py{y[n - 1] + d * std::sin(th[n - 1])}, pt{th[n - 1]};
+        if (checks::first_collision(world, static_cast<int>(n - 1 + k), px, py, pt, ego))
+            return false;
+    }
+    return true;
+}
+
+/// arc()'s road (parked_car_on_arc's, without its car) with one moving box: `length` x `width`
+/// centred on the arc at s0 + speed * t, d = 0.5, from step `from` to step 120.
+scenario::Scenario moving_box_on_arc(double s0, double speed, double length, double width,
+                                     int from) {
+    scenario::ScenarioData d = test::parked_car_on_arc(6.0).data();
+    d.obstacles.clear();
+    std::vector<scenario::State> states;
+    for (int k = from; k <= 120; ++k) {
+        const double s = s0 + speed * 0.1 * k;
+        Vec2 at{};
+        if (arc().to_cartesian(s, 0.5, at) != curvilinear::FrameStatus::ok)
+            throw std::logic_error("the arc has no point at the box's s");
+        states.push_back(scenario::exact_state(at, arc().at(s).theta, speed, k));
+    }
+    d.obstacles.push_back(scenario::rectangle_obstacle(8, scenario::ObstacleRole::dynamic_obstacle,
+                                                       scenario::ObstacleType::car, length, width,
+                                                       std::move(states)));
+    return scenario::Scenario::create(std::move(d));
+}
+
+TEST(Selection, TheEndHoldPrefersTheCheapestEndThatCanStopClear) {
+    // A car closing from 10 m behind the start at 14 m/s, never braking: ends on its line fail
+    // the hold, whatever they brake at. Then a box across the whole road from step 35 on (after
+    // every candidate's end): no end holds, and the first collision-free candidate is kept. In
+    // each case the choice is what the hand reference says, for any batch size and threads.
+    const std::vector<scenario::Scenario> worlds{moving_box_on_arc(0.0, 14.0, 4.5, 1.8, 0),
+                                                 moving_box_on_arc(40.0, 0.0, 200.0, 14.0, 35)};
+    std::size_t held_cases = 0, fallback_cases = 0;
+    for (const scenario::Scenario& sc : worlds) {
+        const auto world =
+            prediction::Occupancy::build(sc, 0, 31 + 60, prediction::PredictionConfig{});
+        auto one = evaluator(1), two = evaluator(2);
+        one->evaluate(request(8, 10, 10));
+        two->evaluate(request(8, 10, 10));
+        const auto& ranking = one->result().ranking;
+        const checks::EgoFootprint ego{4.508, 1.610};
+        SelectionChecks plain;
+        plain.ego = ego;
+        plain.batch = 1;
+        const Selection unheld = select_collision_free(*one, world, 0, plain);
+        ASSERT_TRUE(unheld.candidate.has_value());
+        for (const double b : {1.0, 3.0, 8.0}) {
+            SelectionChecks hold = plain;
+            hold.hold_steps = 60;
+            hold.hold_deceleration = b;
+            std::optional<std::size_t> first_clear, first_held;
+            std::size_t failed_before = 0;
+            for (std::size_t k = 0; k < one->result().feasible && !first_held; ++k) {
+                const std::size_t c = ranking[k];
+                if (checks::first_collision(world, 0, one->x(c), one->y(c), one->theta(c), ego))
+                    continue;
+                first_clear = first_clear.value_or(c);
+                if (holds_by_hand(*one, c, world, ego, 60, b))
+                    first_held = c;
+                else
+                    ++failed_before;
+            }
+            ASSERT_TRUE(first_clear.has_value());
+            EXPECT_EQ(*first_clear, *unheld.candidate);
+            const Selection a = select_collision_free(*one, world, 0, hold);
+            SelectionChecks wide = hold;
+            wide.batch = 64;
+            const Selection w = select_collision_free(*two, world, 0, wide);
+            ASSERT_TRUE(a.candidate.has_value()) << b;
+            EXPECT_EQ(a.candidate, w.candidate) << b;
+            EXPECT_EQ(a.unheld, w.unheld) << b;
+            EXPECT_EQ(a.end_held, first_held.has_value()) << b;
+            EXPECT_EQ(*a.candidate, first_held.value_or(*first_clear)) << b;
+            EXPECT_EQ(a.unheld, failed_before) << b;
+            held_cases += first_held && failed_before > 0;
+            fallback_cases += !first_held;
+        }
+    }
+    EXPECT_GE(held_cases, 2u);      // the follower: unheld ends passed over for a held one
+    EXPECT_EQ(fallback_cases, 3u);  // the box: nothing holds, the first clear one is kept
 }
 
 // What a judged candidate costs, by hand: without tracking and without a road, the cheapest

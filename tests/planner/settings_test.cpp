@@ -147,7 +147,7 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     const auto s = load_planner_settings(FRENETIX_TEST_CONFIG_DIR "/planner.yaml");
     // As when the first factor's run starts with straight wheels.
     const auto v = s.retry.variants(s.sampling, s.loop.goal_search_level_max, false);
-    ASSERT_EQ(v.size(), 8u);
+    ASSERT_EQ(v.size(), 9u);
     EXPECT_EQ(v[0].name, "accel_up_fraction 0.5");
     EXPECT_DOUBLE_EQ(v[0].sampling.accel_up_fraction, 0.5);
     EXPECT_DOUBLE_EQ(v[0].sampling.d_max, s.sampling.d_max);
@@ -188,28 +188,38 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
     EXPECT_EQ(v[7].goal_dash->turns, 12);
     EXPECT_EQ(v[7].goal_dash->max_steps, 3'000'000u);
     EXPECT_DOUBLE_EQ(v[7].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
+    // After them the yield run: the regular sampling, every rung preferring ends that can stop
+    // clear for 5 s (braking at half a_max).
+    EXPECT_EQ(v[8].name, "yield_hold_s 5");
+    ASSERT_TRUE(v[8].end_hold.has_value());
+    EXPECT_DOUBLE_EQ(v[8].end_hold->seconds, 5.0);
+    EXPECT_DOUBLE_EQ(v[8].end_hold->brake_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(v[8].sampling.d_max, s.sampling.d_max);
+    EXPECT_FALSE(v[8].goal_dash.has_value());
+    for (std::size_t i = 0; i < 8; ++i)
+        EXPECT_FALSE(v[i].end_hold.has_value()) << i;
     for (std::size_t i = 0; i < 7; ++i)
         EXPECT_FALSE(v[i].goal_dash.has_value()) << i;
     for (std::size_t i = 0; i < 6; ++i)
         EXPECT_FALSE(v[i].approach_speed_factor.has_value()) << i;
     for (std::size_t i = 0; i < 5; ++i)
         EXPECT_FALSE(v[i].goal_search_level_max.has_value()) << i;
-    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 7u);
+    EXPECT_EQ(s.retry.variants(s.sampling, 4, false).size(), 8u);
     // The first factor's run started steered: the same variants but the steered one, each
     // with straight wheels.
     const auto w = s.retry.variants(s.sampling, s.loop.goal_search_level_max, true);
-    ASSERT_EQ(w.size(), 7u);
+    ASSERT_EQ(w.size(), 8u);
     for (std::size_t i = 0; i < w.size(); ++i) {
         EXPECT_EQ(w[i].name, v[i < 4 ? i : i + 1].name) << i;
         EXPECT_FALSE(w[i].initial_steering_from_reference) << i;
     }
-    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0, {}, 0.5, 12, 0};
+    RetryConfig goal_only{0.0, 0.0, {}, false, 3, 0.0, {}, 0.5, 12, 0, 0.0, 0.5};
     const auto g = goal_only.variants(s.sampling, 2, false);
     ASSERT_EQ(g.size(), 1u);
     EXPECT_EQ(g[0].name, "goal_search_level_max 3");
     EXPECT_DOUBLE_EQ(g[0].sampling.accel_up_fraction, s.sampling.accel_up_fraction);
     // An option no wider than the regular sampling is no variant.
-    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0, {}, 0.5, 12, 0};
+    RetryConfig narrow{0.0, 2.0, {}, false, 2, 0.0, {}, 0.5, 12, 0, 0.0, 0.5};
     EXPECT_TRUE(narrow.variants(s.sampling, 2, false).empty());
     expect_config_error("  lateral_span_m: 5.0", "  lateral_span_m: -1.0", "lateral_span_m");
     expect_config_error("  goal_search_level_max: 4  ", "  goal_search_level_max: 9  ",
@@ -222,6 +232,9 @@ TEST(PlannerSettings, RetryVariantsAreEachOptionAloneThenBoth) {
         expect_config_error("goal_dash_accel_fractions: [0.6, 0.8, 1.0]", bad,
                             "goal_dash_accel_fractions");
     expect_config_error("goal_dash_turns: 12", "goal_dash_turns: 0", "goal_dash_turns");
+    expect_config_error("yield_hold_s: 5.0", "yield_hold_s: -1.0", "yield_hold_s");
+    expect_config_error("yield_brake_fraction: 0.5", "yield_brake_fraction: 0.0",
+                        "yield_brake_fraction");
     expect_config_error("goal_dash_max_steps: 3000000", "goal_dash_max_steps: -1",
                         "goal_dash_max_steps");
     expect_config_error("goal_dash_offset_step_m: 0.5", "goal_dash_offset_step_m: 0.0",

@@ -59,13 +59,17 @@ std::size_t regular_runs() {
     return loop.approach_speed_factors.size() * loop.longitudinal_jerk_factors.size();
 }
 
+/// Every run a scenario that fails without a collision gets: the regular ones and every retry
+/// variant but the yield run (which only follows a collision).
 std::size_t all_runs() {
     const PlanConfig cfg = load_plan_config(FRENETIX_TEST_CONFIG_DIR "/planner.yaml", 0);
     const auto& loop = cfg.setup.planner.loop;
-    return regular_runs() + cfg.setup.planner.retry
-                                .variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
-                                          loop.steered(loop.approach_speed_factors.front()))
-                                .size();
+    const auto variants =
+        cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
+                                         loop.steered(loop.approach_speed_factors.front()));
+    return regular_runs() +
+           static_cast<std::size_t>(std::count_if(variants.begin(), variants.end(),
+                                                  [](const auto& v) { return !v.end_hold; }));
 }
 
 TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
@@ -88,7 +92,8 @@ TEST(Solve, AnInitialStateThatAlreadyCollidesCostsOneRun) {
 
 TEST(Solve, AnUnsolvableButNotDoomedScenarioTriesEveryVariant) {
     // The goal's time window closes before the ego can get there: every run fails, none from
-    // its first state, so every factor and every retry variant is tried.
+    // its first state, so every factor and every retry variant is tried (but the yield run: no
+    // run collides).
     auto d = test::straight_road_scenario(false).data();
     d.planning_problems[0].goal_states[0].time = scenario::StepRange::between(0, 5);
     const auto s = scenario::Scenario::create(std::move(d));

@@ -66,6 +66,11 @@ PlanningCycle::PlanningCycle(const curvilinear::CurvilinearFrame& frame,
     // decide where it cuts, and that must not depend on the threads.
     checks_.batch = static_cast<std::size_t>(loop.selection_batch);
     checks_.fates = &fates_;
+    if (loop.end_hold) {
+        checks_.hold_steps =
+            static_cast<std::size_t>(std::lround(loop.end_hold->seconds / sampling.dt));
+        checks_.hold_deceleration = loop.end_hold->brake_fraction * vehicle.a_max;
+    }
     obstacle_cost_ = weights.distance_to_obstacles > 0.0;
     manoeuvres_ = manoeuvre_grid(loop.manoeuvre_accelerations, loop.manoeuvre_steering_angles);
 }
@@ -165,9 +170,14 @@ bool PlanningCycle::try_rung(Slot& slot, const EvaluationRequest& req,
                        "=" + std::to_string(log.rejections[k]);
             }
         }
-        logger().debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {};{}{}", step,
-                       log.name, log.sampled, log.feasible, log.colliding, log.off_road, why,
-                       log.chosen ? " -> chosen" : "");
+        std::string held;
+        if (checks_.hold_steps > 0 && log.chosen) {
+            held = sel.end_held ? " (end held; " : " (end not held; ";
+            held += std::to_string(sel.unheld) + " passing not held)";
+        }
+        logger().debug("step {}: {}: sampled {}, feasible {}, colliding {}, off road {};{}{}{}",
+                       step, log.name, log.sampled, log.feasible, log.colliding, log.off_road, why,
+                       log.chosen ? " -> chosen" : "", held);
     }
     out.rungs.push_back(std::move(log));
     if (!sel.candidate)

@@ -254,6 +254,14 @@ prediction::ReachFilter reach_of(Vec2 centre, double v, int horizon, double dt,
     return {centre, reach + veh.length + loop.reach_margin_m};
 }
 
+/// The steps after the current one each cycle's world covers: the horizon, and the end hold's
+/// look past it (the world must hold what can get there by then).
+int world_steps(const LoopConfig& loop, const sampling::SamplingConfig& sampling) {
+    const int held =
+        loop.end_hold ? static_cast<int>(std::lround(loop.end_hold->seconds / sampling.dt)) : 0;
+    return sampling.horizon_steps() + held;
+}
+
 /// Problem p's route, reference path and frame: the runs' shared ones, else its own.
 std::shared_ptr<const curvilinear::RouteReport> route_of(const scenario::Scenario& s,
                                                          const scenario::PlanningProblem& p,
@@ -318,7 +326,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
     const LoopConfig& loop = setup.planner.loop;
     sampling::SamplingConfig sampling = setup.planner.sampling;
     sampling.dt = dt;  // plan on the scenario's time grid
-    const int horizon = sampling.horizon_steps();
+    const int seen = world_steps(loop, sampling);
     ProblemRun run;
     run.planning_problem_id = p.id;
     KsState ego = initial_ego(veh, p, run);
@@ -349,7 +357,7 @@ ProblemRun run_problem(const scenario::Scenario& s, const scenario::PlanningProb
         double cx = 0.0, cy = 0.0;
         rear_to_centre(veh, ego, cx, cy);
         const prediction::Occupancy occupancy =
-            world(step, horizon + 1, reach_of({cx, cy}, ego.v, horizon, dt, veh, loop));
+            world(step, seen + 1, reach_of({cx, cy}, ego.v, seen, dt, veh, loop));
         if ((step > p.initial_state.time.start && collides(occupancy, step, ego, bare, run)) ||
             run_ends(s, p, {{cx, cy}, ego.psi, ego.v, step}, last_step, clock() - started,
                      loop.wall_time_limit_s, run))

@@ -34,6 +34,8 @@ RetryConfig RetryConfig::from_config(ConfigNode n) {
     c.goal_dash_max_steps = n.integer("goal_dash_max_steps");
     if (c.goal_dash_max_steps < 0)
         n.fail("goal_dash_max_steps", "must be 0 (no limit) or a number of KS steps");
+    c.yield_hold_s = n.real_in("yield_hold_s", 0.0, 60.0);
+    c.yield_brake_fraction = n.real_in("yield_brake_fraction", 0.05, 1.0);
     n.finish();
     return c;
 }
@@ -64,37 +66,44 @@ std::vector<RetryVariant> RetryConfig::variants(const sampling::SamplingConfig& 
     const std::string a = "accel_up_fraction " + number(accel_up_fraction);
     const std::string l = "lateral_span_m " + number(lateral_span_m);
     if (accel)
-        out.push_back({a, with_accel(base), false, std::nullopt, std::nullopt, std::nullopt});
+        out.push_back(
+            {a, with_accel(base), false, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
     if (lateral)
-        out.push_back({l, with_lateral(base), false, std::nullopt, std::nullopt, std::nullopt});
+        out.push_back(
+            {l, with_lateral(base), false, std::nullopt, std::nullopt, std::nullopt, std::nullopt});
     if (accel && lateral)
         out.push_back({a + ", " + l, with_accel(with_lateral(base)), false, std::nullopt,
-                       std::nullopt, std::nullopt});
+                       std::nullopt, std::nullopt, std::nullopt});
     if (!lateral_delays_s.empty()) {
         sampling::SamplingConfig c = lateral ? with_lateral(base) : base;
         c.lateral_delays = lateral_delays_s;
         std::string name = "lateral_delays_s";
         for (double d : lateral_delays_s)
             name += " " + number(d);
-        out.push_back(
-            {lateral ? name + ", " + l : name, c, false, std::nullopt, std::nullopt, std::nullopt});
+        out.push_back({lateral ? name + ", " + l : name, c, false, std::nullopt, std::nullopt,
+                       std::nullopt, std::nullopt});
     }
     if (initial_steering && !regular_steered)
-        out.push_back({"initial_steering", base, true, std::nullopt, std::nullopt, std::nullopt});
+        out.push_back({"initial_steering", base, true, std::nullopt, std::nullopt, std::nullopt,
+                       std::nullopt});
     if (goal_search_level_max > regular_goal_search_level_max) {
         const std::string g = "goal_search_level_max " + std::to_string(goal_search_level_max);
         out.push_back({accel ? a + ", " + g : g, accel ? with_accel(base) : base, false,
-                       goal_search_level_max, std::nullopt, std::nullopt});
+                       goal_search_level_max, std::nullopt, std::nullopt, std::nullopt});
     }
     if (hurry_speed_factor > 1.0) {
         const std::string h = "approach_speed_factor " + number(hurry_speed_factor);
         out.push_back({accel ? h + ", " + a : h, accel ? with_accel(base) : base, false,
-                       std::nullopt, hurry_speed_factor, std::nullopt});
+                       std::nullopt, hurry_speed_factor, std::nullopt, std::nullopt});
     }
     if (!goal_dash_accel_fractions.empty()) {
         const DashGrid grid{goal_dash_accel_fractions, lateral_span_m, goal_dash_offset_step_m,
                             goal_dash_turns, static_cast<std::uint64_t>(goal_dash_max_steps)};
-        out.push_back({"goal_dash", base, false, std::nullopt, std::nullopt, grid});
+        out.push_back({"goal_dash", base, false, std::nullopt, std::nullopt, grid, std::nullopt});
+    }
+    if (yield_hold_s > 0.0) {
+        out.push_back({"yield_hold_s " + number(yield_hold_s), base, false, std::nullopt,
+                       std::nullopt, std::nullopt, EndHold{yield_hold_s, yield_brake_fraction}});
     }
     return out;
 }

@@ -337,6 +337,75 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
     return pass;
 }
 
+/// Whether candidate c's tracked end passes the end hold (SelectionChecks::hold_steps): braked
+/// straight ahead from its last state to a stop, then standing, collision-free and on the road
+/// over the hold's steps after the path. Run serially on the few candidates that pass the other
+/// checks; its work is counted as that of the judges, so a budget cuts at the same place on any
+/// machine.
+bool end_holds(const Evaluator& e, std::size_t c, const prediction::Occupancy& world,
+               int first_step, const SelectionChecks& checks, JudgeWork& work) {
+    Path path;
+    path_of(e, c, checks, path, work);
+    const std::size_t n = path.x.size();
+    const std::size_t h = std::min(checks.hold_steps, kMaxSteps);
+    const double v = std::max(path.v[n - 1], 0.0);
+    const double b = checks.hold_deceleration;
+    const double stop_t = b > 0.0 ? v / b : 1e300;
+    const Vec2 u{std::cos(path.theta[n - 1]), std::sin(path.theta[n - 1])};
+    std::array<double, kMaxSteps> hx{}, hy{}, ht{};
+    for (std::size_t k = 0; k < h; ++k) {
+        const double t = std::min(static_cast<double>(k + 1) * checks.dt, stop_t);
+        const double s = v * t - 0.5 * b * t * t;
+        hx[k] = path.x[n - 1] + s * u.x;
+        hy[k] = path.y[n - 1] + s * u.y;
+        ht[k] = path.theta[n - 1];
+    }
+    const int after = first_step + static_cast<int>(n);
+    const auto hit = checks::first_collision(world, after, {hx.data(), h}, {hy.data(), h},
+                                             {ht.data(), h}, checks.ego);
+    work.collision += collision_states(hit, after, h);
+    if (hit)
+        return false;
+    // A stop off the road is no stop: braking straight on out of a corner would leave the lane
+    // a follower takes, and so pass the hold without being a place to stop at.
+    return checks.road == nullptr || on_road_counted(*checks.road, {hx.data(), h}, {hy.data(), h},
+                                                     {ht.data(), h}, checks.road_box, work);
+}
+
+/// The end hold on the candidate at ranking position `pos`, which passed the other checks: true
+/// (and sel.end_held) when its end holds; else it becomes the fallback unless an earlier one is,
+/// its fate colliding and counted in sel.unheld.
+bool passes_hold(const Evaluator& e, std::size_t pos, const prediction::Occupancy& world,
+                 int first_step, const SelectionChecks& checks, Selection& sel,
+                 std::optional<std::size_t>& fallback) {
+    const std::size_t c = e.result().ranking[pos];
+    JudgeWork w;
+    const bool held = end_holds(e, c, world, first_step, checks, w);
+    sel.work.tracked += w.tracked;
+    sel.work.collision += w.collision;
+    sel.work.road += w.road;
+    if (held) {
+        sel.end_held = true;
+        return true;
+    }
+    if (checks.fates != nullptr)
+        (*checks.fates)[c] = CandidateFate::colliding;
+    fallback = fallback.value_or(pos);
+    ++sel.unheld;
+    return false;
+}
+
+/// Without a choice, the fallback of the end hold (if any) is it.
+void take_fallback(const Evaluator& e, const SelectionChecks& checks,
+                   const std::optional<std::size_t>& fallback, Selection& sel) {
+    if (sel.candidate || !fallback)
+        return;
+    sel.candidate = e.result().ranking[*fallback];
+    sel.rank = *fallback;
+    if (checks.fates != nullptr)
+        (*checks.fates)[*sel.candidate] = CandidateFate::valid;
+}
+
 /// Walks `order` (ranking positions) in cost order, judging candidates in parallel batches, and
 /// records the first that passes. Batches start at checks.batch and double up to 64 times that:
 /// the first few are small, so a cycle whose cheapest candidates pass does little work, and a
@@ -346,12 +415,18 @@ std::uint8_t judge_tracked_stepwise(const Evaluator& e, std::size_t c,
 /// looked at only between batches: the work counted, and so where the budget cuts, is the same
 /// for any thread count and any load.
 /// In the goal pass, candidates that miss the goal are skipped (not counted as checked) and
-/// those checked are marked in `checked_mask`.
+/// those checked are marked in `checked_mask`. With `hold` (and SelectionChecks::hold_steps) a
+/// passing candidate whose end fails the hold is kept only as the fallback (its fate colliding
+/// unless it becomes the choice): the walk goes on for one that holds.
 enum class Pass { goal, rest, reference };
 void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int first_step,
                     const SelectionChecks& checks, const std::vector<std::size_t>& order,
-                    Pass pass_kind, Selection& sel, std::vector<std::uint8_t>* checked_mask) {
+                    Pass pass_kind, bool hold, Selection& sel,
+                    std::vector<std::uint8_t>* checked_mask) {
     const auto& ranking = e.result().ranking;
+    hold = hold && checks.hold_steps > 0;
+    std::optional<std::size_t> fallback;  // ranking position of the first that fails the hold
+    auto finish = [&] { take_fallback(e, checks, fallback, sel); };
     const std::size_t first_batch = std::max<std::size_t>(checks.batch, 1);
     std::vector<std::uint8_t> verdict;
     std::vector<JudgeWork> work;
@@ -368,6 +443,7 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
         const std::size_t end = std::min(order.size(), begin + batch);
         if (checks.work_limit && work_units(sel.work) >= *checks.work_limit) {
             sel.cut_short = true;
+            finish();
             return;
         }
         verdict.assign(end - begin, pass);
@@ -408,11 +484,14 @@ void check_in_order(const Evaluator& e, const prediction::Occupancy& world, int 
                 ++sel.off_road;
                 continue;
             }
+            if (hold && !passes_hold(e, order[k], world, first_step, checks, sel, fallback))
+                continue;
             sel.candidate = ranking[order[k]];
             sel.rank = order[k];
             return;
         }
     }
+    finish();
 }
 
 void init_fates(const Evaluator& e, const SelectionChecks& checks) {
@@ -466,7 +545,8 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
                 first.push_back(k);
         }
         first_mask.assign(feasible, 0);
-        check_in_order(e, world, first_step, checks, first, Pass::reference, sel, &first_mask);
+        check_in_order(e, world, first_step, checks, first, Pass::reference, false, sel,
+                       &first_mask);
         if (sel.candidate) {
             sel.reaches_goal = true;
             return sel;
@@ -475,7 +555,7 @@ Selection select_exhaustive(const Evaluator& e, const prediction::Occupancy& wor
             return sel;
     }
     check_in_order(e, world, first_step, checks, unmarked(feasible, first_mask), Pass::reference,
-                   sel, nullptr);
+                   true, sel, nullptr);
     return sel;
 }
 
@@ -497,7 +577,7 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
     // at all on candidates that cannot get near the goal.
     if (checks.reaches_goal) {
         goal_checked.assign(feasible, 0);
-        check_in_order(e, world, first_step, checks, unmarked(feasible, {}), Pass::goal, sel,
+        check_in_order(e, world, first_step, checks, unmarked(feasible, {}), Pass::goal, false, sel,
                        &goal_checked);
         if (sel.candidate) {
             sel.reaches_goal = true;
@@ -507,8 +587,8 @@ Selection select_collision_free(const Evaluator& e, const prediction::Occupancy&
             return sel;
     }
     // The rest in cost order (those of the goal pass were already checked).
-    check_in_order(e, world, first_step, checks, unmarked(feasible, goal_checked), Pass::rest, sel,
-                   nullptr);
+    check_in_order(e, world, first_step, checks, unmarked(feasible, goal_checked), Pass::rest, true,
+                   sel, nullptr);
     return sel;
 }
 

@@ -15,12 +15,27 @@ namespace frenetix::planner {
 
 namespace {
 
-/// Valid beats invalid; among valid ones a computed lower TR1 wins.
-bool better(const Judgement& candidate, const Judgement& best) {
-    if (candidate.verdict.valid() != best.verdict.valid())
-        return candidate.verdict.valid();
-    return candidate.verdict.valid() && candidate.cost_computed &&
-           (!best.cost_computed || candidate.cost.total < best.cost.total);
+/// What a run's result is ranked by: its judgement and how many steps it planned (the most of
+/// any planning problem).
+struct Outcome {
+    const Judgement& judgement;
+    std::size_t steps;
+};
+
+/// Valid beats invalid; among valid ones a computed lower TR1 wins; among invalid ones a
+/// collision-free run that planned at least as far beats one that collides (both fail, but a plan
+/// that misses its goal is of use where one that crashes is not; a goal-dash run that found no
+/// dash plans no step and so avoids every collision trivially).
+bool better(const Outcome& candidate, const Outcome& best) {
+    const checks::SolutionVerdict& c = candidate.judgement.verdict;
+    const checks::SolutionVerdict& b = best.judgement.verdict;
+    if (c.valid() != b.valid())
+        return c.valid();
+    if (!c.valid())
+        return c.collision_free && !b.collision_free && candidate.steps >= best.steps;
+    return candidate.judgement.cost_computed &&
+           (!best.judgement.cost_computed ||
+            candidate.judgement.cost.total < best.judgement.cost.total);
 }
 
 /// Whether no run can give a valid solution: some problem's first state (the initial state,
@@ -162,6 +177,9 @@ class Runs {
 
     [[nodiscard]] const PlannerSetup& shared() const { return shared_; }
     [[nodiscard]] bool valid() const { return best_ && best_->judgement.verdict.valid(); }
+    [[nodiscard]] bool collides() const {
+        return best_ && !best_->judgement.verdict.collision_free;
+    }
     /// No further run is worth making: the first could never be valid, or the time is up.
     [[nodiscard]] bool over() { return best_ && (doomed_ || out_of_time()); }
 
@@ -174,11 +192,14 @@ class Runs {
         ScenarioRun r = plan_scenario(s_, setup);
         Judgement j = judge(s_, r.solution, cfg_.vehicles, cfg_.checker_road, cfg_.tr1);
         runs_.push_back(record_of(r, j, setup, retry, clock_() - run_started));
+        const std::size_t steps = runs_.back().steps;
         if (!best_) {
             doomed_ = !j.verdict.valid() && doomed_from_start(s_, r.solution, cfg_);
             best_ = kept(std::move(r), std::move(j), setup, retry);
-        } else if (keep(j, best_->judgement)) {
+            best_steps_ = steps;
+        } else if (keep(Outcome{j, steps}, Outcome{best_->judgement, best_steps_})) {
             best_ = kept(std::move(r), std::move(j), setup, retry);
+            best_steps_ = steps;
         }
     }
 
@@ -210,6 +231,7 @@ class Runs {
     double started_;
     PlannerSetup shared_;
     std::optional<Solved> best_;
+    std::size_t best_steps_ = 0;  // the steps of best_'s run
     std::vector<RunRecord> runs_;
     bool doomed_ = false;
     /// A run the time limit left out: the result is not what the machine-independent search
@@ -242,12 +264,15 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
             }
         }
     }
-    // Second chances, only when nothing so far is valid: the first valid variant is kept.
+    // Second chances, only when nothing so far is valid: the first valid variant is kept (or the
+    // first collision-free one, when the best so far collides).
     for (const auto& variant :
          cfg.setup.planner.retry.variants(cfg.setup.planner.sampling, loop.goal_search_level_max,
                                           loop.steered(loop.approach_speed_factors.front()))) {
         if (runs.valid() || runs.over())
             break;
+        if (variant.end_hold && !runs.collides())
+            continue;  // the yield run is for a collision only
         PlannerSetup setup = runs.shared();
         setup.route = centre_lines(setup.route);
         // As the regular run: the first jerk factor, the first continuation.
@@ -262,8 +287,8 @@ Solved solve(const scenario::Scenario& s, const PlanConfig& cfg,
             setup.planner.loop.approach_speed_factor = *variant.approach_speed_factor;
         if (variant.goal_dash)
             setup.planner.loop.goal_dash = *variant.goal_dash;
-        runs.run(std::move(setup), variant.name,
-                 [](const Judgement& j, const Judgement&) { return j.verdict.valid(); });
+        setup.planner.loop.end_hold = variant.end_hold;
+        runs.run(std::move(setup), variant.name, better);
     }
     return runs.finish();
 }

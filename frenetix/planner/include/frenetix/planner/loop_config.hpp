@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/planner/dash_grid.hpp>
+#include <frenetix/planner/end_hold.hpp>
 
 namespace frenetix::planner {
 
@@ -92,6 +94,9 @@ struct LoopConfig {
     /// last variant sets it; not a key of the loop section): the first that reaches the goal is
     /// the solution, and without one the run ends at once, goal not reached. Empty: a regular run.
     DashGrid goal_dash{};
+    /// The end hold every rung's selection prefers (the retry's yield variant sets it; not a key
+    /// of the loop section). None: a regular run.
+    std::optional<EndHold> end_hold;
 
     friend bool operator==(const LoopConfig&, const LoopConfig&) = default;
     [[nodiscard]] static LoopConfig from_config(ConfigNode node);

@@ -6,6 +6,7 @@
 
 #include <frenetix/common/config.hpp>
 #include <frenetix/planner/dash_grid.hpp>
+#include <frenetix/planner/end_hold.hpp>
 #include <frenetix/sampling/grid.hpp>
 
 namespace frenetix::planner {
@@ -21,6 +22,8 @@ struct RetryVariant {
     std::optional<double> approach_speed_factor;
     /// LoopConfig::goal_dash for this variant (none: a regular run).
     std::optional<DashGrid> goal_dash;
+    /// LoopConfig::end_hold for this variant (none: a regular run).
+    std::optional<EndHold> end_hold;
 };
 
 /// Second chances (`retry` section of planner.yaml): when no run of loop.approach_speed_factors
@@ -64,6 +67,13 @@ struct RetryConfig {
     int goal_dash_turns = 12;
     /// KS steps one goal-dash search may simulate (DashGrid::max_steps; 0: no limit).
     int goal_dash_max_steps = 3'000'000;
+    /// After the goal dashes, only when the best run so far ends in a collision: a run whose
+    /// rungs prefer plans that end where the ego can brake to a stop and stand for this long
+    /// (s) clear of the predicted traffic (EndHold; 0: no such retry), braking at
+    /// yield_brake_fraction x a_max. A run that stops out of a follower's way beats one that is
+    /// hit (solve keeps a collision-free failure over a colliding one).
+    double yield_hold_s = 5.0;
+    double yield_brake_fraction = 0.5;
 
     friend bool operator==(const RetryConfig&, const RetryConfig&) = default;
     [[nodiscard]] static RetryConfig from_config(ConfigNode node);
@@ -71,7 +81,7 @@ struct RetryConfig {
     /// the delays (with the span when set), then the initial steering (unless the first
     /// factor's run was `regular_steered`), then the dense goal search when it is denser than
     /// the regular runs' (`regular_goal_search_level_max`), then the hurry factor's, then the goal
-    /// dashes.
+    /// dashes, then the yield run.
     [[nodiscard]] std::vector<RetryVariant> variants(const sampling::SamplingConfig& base,
                                                      int regular_goal_search_level_max,
                                                      bool regular_steered) const;

@@ -31,6 +31,10 @@ struct Selection {
     std::size_t colliding = 0;             ///< of those, how many collided
     std::size_t off_road = 0;              ///< of those, how many left the road (collision-free)
     bool reaches_goal = false;             ///< the candidate reaches the goal within the horizon
+    /// With SelectionChecks::hold_steps: the candidate's end passed the hold (false: none that
+    /// passed did, and the cheapest that passed is the choice).
+    bool end_held = false;
+    std::size_t unheld = 0;  ///< passing candidates whose end failed the hold
     /// SelectionChecks::work_limit was reached before every candidate was judged: the choice (if
     /// any) is the cheapest valid one among those judged, in cost order before the first left
     /// unjudged.
@@ -126,6 +130,12 @@ struct SelectionChecks {
     /// The reference search, for tests: the goal test on every feasible candidate first, then the
     /// checks in cost order. The lazy search (false) gives the same result with less work.
     bool exhaustive = false;
+    /// The end hold (EndHold; 0 steps: none): outside the goal pass (a plan that reaches the goal
+    /// ends there), the first passing candidate in cost order whose last tracked state, braked
+    /// straight ahead at hold_deceleration (m/s^2) to a stop and then standing, is collision-free
+    /// for hold_steps steps after the path's end is chosen; the first passing one when none is.
+    std::size_t hold_steps = 0;
+    double hold_deceleration = 0.0;
 };
 
 /// Walks the feasible candidates in cost order, checking them in parallel batches (in the
