@@ -1,11 +1,12 @@
 // Plans the whole non-interactive corpus with `frenetix batch` (as a user would) and fails when
 // fewer scenarios come out valid than the shipped figure in tests/data/corpus_figures.tsv, which
 // the README quotes, when the TR1 median rises above its figure, or when fewer than its figure of
-// the scenarios FRENETIX solves have a lower TR1 than FRENETIX's. Raise the figures when the
-// planner does better.
+// the scenarios FRENETIX solves have a lower TR1 than FRENETIX's, or when more end in a
+// collision from behind than its figure. Raise the figures when the planner does better.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -119,6 +120,25 @@ void expect_tr1_figures(const std::filesystem::path& corpus,
               << " of " << both << " (shipped figure " << lower_min << ")" << not_lower << "\n";
 }
 
+/// No more runs may end in a collision from behind (the other vehicle driving into the ego, as
+/// `plan`'s JSON classifies it in each scenario's result.json) than the shipped figure.
+void expect_from_behind_figure(const std::filesystem::path& batch_out) {
+    int from_behind = 0;
+    std::string which;
+    for (const auto& entry : std::filesystem::directory_iterator(batch_out)) {
+        std::ifstream in(entry.path() / "result.json");
+        if (!in)
+            continue;
+        const std::string json((std::istreambuf_iterator<char>(in)), {});
+        if (json.find("\"from_behind\": true") != std::string::npos) {
+            ++from_behind;
+            which += " " + entry.path().filename().string();
+        }
+    }
+    EXPECT_LE(from_behind, shipped_figure("from_behind_max")) << "hit from behind:" << which;
+    std::cout << "[ corpus ] " << from_behind << " ending in a collision from behind\n";
+}
+
 TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
     const auto dir = test::corpus_dir();
     if (!dir) {
@@ -165,6 +185,7 @@ TEST(CorpusRegression, ValidCountDoesNotDropBelowTheShippedFigure) {
     std::cout << "[ corpus ] " << valid << " of " << rows << " valid (shipped figure " << figure
               << ")" << unsolved << "\n";
     expect_tr1_figures(*dir, tr1);
+    expect_from_behind_figure(out.path());
 }
 
 }  // namespace
